@@ -1,0 +1,47 @@
+# Jupyter Book 1.x configuration: the Robotics 1 midterm of 22 November 2024, solved.
+title: "Robotics 1 — Midterm of 22 November 2024, solved"
+author: "The Robotics 1 book authors"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, .venv, "**.ipynb_checkpoints", README.md, CONTRIBUTING.md]
+
+execute:
+  # The book renders the outputs stored in the notebooks; `./run test` has
+  # just verified them with strict nbval, so nothing is executed twice.
+  # `./run refresh` re-executes them when they must change.
+  execute_notebooks: "off"
+  allow_errors: false
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+    - linkify
+    - substitution
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_download_button: true     # each chapter's notebook can be downloaded from its page
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: ""
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+sphinx:
+  extra_extensions:
+    - sphinx_exercise
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
+  config:
+    nb_output_stderr: warning   # a warning printed by a cell fails the -W build
+    nb_merge_streams: true
+    numfig: false               # figures keep the exam's numbering (Fig. 1 ... 7), see CONTRIBUTING.md
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    nb_ipywidgets_js: {}        # widgets have static stand-ins in the HTML; load no widget JS

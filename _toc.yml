@@ -1,0 +1,5 @@
+# Table of contents: one chapter per exercise of the exam.
+format: jb-book
+root: book/intro
+chapters:
+  - file: book/exercise4
