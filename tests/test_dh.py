@@ -1,0 +1,155 @@
+"""Tests of robotics1.dh: standard DH link transforms and chains."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from robotics1.dh import DHChain, DHLink, dh_matrix, joint_symbols
+from robotics1.rotations import rot_x, rot_z
+
+L = sp.Symbol("L", positive=True)
+Q = joint_symbols(3)
+
+# The exam's solution: Table 2, wT0 and 3Te.
+TABLE2 = [(-sp.pi / 2, 0, 0, 0, "P"), (-sp.pi / 2, 0, 0, -sp.pi / 2, "P"), (0, L, 0, 0, "R")]
+W_T_0 = sp.Matrix([[0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 0], [0, 0, 0, 1]])
+T3_E = sp.Matrix([[0, 0, 1, 0], [0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 0, 1]])
+
+
+def homogeneous(R=None, p=(0, 0, 0), symbolic=False):
+    """An independent 4x4 builder for the tests (not robotics1.transforms)."""
+    if symbolic:
+        T = sp.eye(4)
+        if R is not None:
+            T[:3, :3] = sp.Matrix(R)
+        T[:3, 3] = sp.Matrix(p)
+        return T
+    T = np.eye(4)
+    if R is not None:
+        T[:3, :3] = np.asarray(R, dtype=float)
+    T[:3, 3] = p
+    return T
+
+
+def dh_product(alpha, a, d, theta, symbolic=False):
+    """Rz(theta) Tz(d) Tx(a) Rx(alpha), as four separate factors."""
+    return (homogeneous(rot_z(theta), symbolic=symbolic) @ homogeneous(p=(0, 0, d), symbolic=symbolic)
+            @ homogeneous(p=(a, 0, 0), symbolic=symbolic) @ homogeneous(rot_x(alpha), symbolic=symbolic))
+
+
+def test_dh_matrix_equals_product_numeric():
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        alpha, theta = rng.uniform(-np.pi, np.pi, 2)
+        a, d = rng.uniform(-2, 2, 2)
+        np.testing.assert_allclose(dh_matrix(alpha, a, d, theta), dh_product(alpha, a, d, theta),
+                                   rtol=0, atol=1e-12)
+
+
+def test_dh_matrix_equals_product_symbolic():
+    alpha, a, d, theta = sp.symbols("alpha a d theta", real=True)
+    diff = sp.simplify(dh_matrix(alpha, a, d, theta) - dh_product(alpha, a, d, theta, symbolic=True))
+    assert diff == sp.zeros(4, 4)
+
+
+def test_symbolic_and_numeric_agree():
+    a1, a2 = sp.symbols("a1 a2", positive=True)
+    chain = DHChain([(sp.pi / 2, a1, 0, 0, "R"), (0, a2, 0, sp.pi / 6, "P"), (-sp.pi / 3, 0, 0.5, 0, "R")])
+    q = joint_symbols(3)
+    T_sym = chain.fk(q)
+    assert isinstance(T_sym, sp.MatrixBase)
+    rng = np.random.default_rng(1)
+    for _ in range(20):
+        vals = rng.uniform(-1.5, 1.5, 3)
+        lengths = {a1: 0.7, a2: 1.3}
+        T_num = chain.subs(lengths).fk(vals)
+        assert isinstance(T_num, np.ndarray) and T_num.dtype == float
+        T_eval = np.array(T_sym.subs(lengths).subs(dict(zip(q, vals))).evalf(), dtype=float)
+        np.testing.assert_allclose(T_num, T_eval, atol=1e-12)
+
+
+def test_joint_variable_adds_to_theta_or_d():
+    rev = DHLink(0, 1, 0.2, 0.3, "R")
+    pri = DHLink(0, 1, 0.2, 0.3, "P")
+    np.testing.assert_allclose(rev.transform(0.5), dh_matrix(0, 1, 0.2, 0.8), atol=1e-15)
+    np.testing.assert_allclose(pri.transform(0.5), dh_matrix(0, 1, 0.7, 0.3), atol=1e-15)
+
+
+def test_table2_chain_gives_the_exam_position_exactly():
+    chain = DHChain(TABLE2, base=W_T_0, tool=T3_E)
+    q1, q2, q3 = Q
+    T = chain.fk(Q, simplify=True)
+    expected = sp.Matrix([q2 - L * sp.sin(q3), q1 + L * sp.cos(q3), 0])
+    assert sp.simplify(T[:3, 3] - expected) == sp.zeros(3, 1)
+    # Homogeneous form as written in the solution.
+    p_hom = chain.fk(Q) @ sp.Matrix([0, 0, 0, 1])
+    assert sp.simplify(p_hom - sp.Matrix([*expected, 1])) == sp.zeros(4, 1)
+    # The table itself, with the variables in their columns (Table 2).
+    assert chain.table() == sp.Matrix([[-sp.pi / 2, 0, q1, 0], [-sp.pi / 2, 0, q2, -sp.pi / 2], [0, L, 0, q3]])
+
+
+def test_table2_orientation_of_the_gripper():
+    # z_e (approach) lies along the last link, y_e (jaws' slide) normal to it, in the plane.
+    chain = DHChain(TABLE2, base=W_T_0, tool=T3_E)
+    q3 = Q[2]
+    R = chain.fk(Q, simplify=True)[:3, :3]
+    link_dir = sp.Matrix([-sp.sin(q3), sp.cos(q3), 0])
+    assert sp.simplify(R[:, 2] - link_dir) == sp.zeros(3, 1)
+    assert sp.simplify(R[:, 1].dot(link_dir)) == 0 and R[2, 1] == 0
+    assert sp.simplify(R.det() - 1) == 0
+
+
+def test_transforms_lists_every_frame():
+    chain = DHChain(TABLE2, base=W_T_0, tool=T3_E).subs({L: 0.5})
+    poses = chain.transforms([1.0, 2.0, -0.4])
+    assert len(poses) == chain.n + 2
+    np.testing.assert_allclose(poses[0], np.array(W_T_0, dtype=float))
+    np.testing.assert_allclose(poses[-1], poses[-2] @ np.array(T3_E, dtype=float), atol=1e-15)
+    np.testing.assert_allclose(poses[-1], chain.fk([1.0, 2.0, -0.4]))
+    origins = chain.origins([1.0, 2.0, -0.4])
+    assert origins.shape == (5, 3)
+    np.testing.assert_allclose(origins[-1], [2.0 - 0.5 * np.sin(-0.4), 1.0 + 0.5 * np.cos(-0.4), 0.0],
+                               atol=1e-12)
+
+
+def test_link_transform_is_A_i():
+    chain = DHChain(TABLE2)
+    q1, q2, q3 = Q
+    assert chain.link_transform(3, q3) == dh_matrix(0, L, 0, q3)
+    A2 = chain.link_transform(2, 0.3)
+    assert sp.simplify(A2 - dh_matrix(-sp.pi / 2, 0, sp.Float(0.3), -sp.pi / 2)) == sp.zeros(4, 4)
+    with pytest.raises(ValueError, match="Expected a link index i in 1..3, got 0"):
+        chain.link_transform(0, q1)
+
+
+def test_exact_constants_with_numeric_q_give_numbers():
+    chain = DHChain(TABLE2[:2])
+    T = chain.fk([0.1, 0.2])
+    assert isinstance(T, np.ndarray) and T.dtype == float
+
+
+def test_properties_and_markdown():
+    chain = DHChain(TABLE2)
+    assert chain.n == 3
+    assert chain.joints == ("prismatic", "prismatic", "revolute")
+    assert "| 2 | $- \\frac{\\pi}{2}$ | $0$ | $q_{2}$ | $- \\frac{\\pi}{2}$ |" in chain.to_markdown()
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="Expected joint to be 'revolute'/'R' or 'prismatic'/'P', got 'X'"):
+        DHLink(0, 0, 0, 0, "X")
+    chain = DHChain(TABLE2)
+    with pytest.raises(ValueError, match="Expected q with 3 joint values, got 2"):
+        chain.fk([0.0, 1.0])
+    with pytest.raises(ValueError, match="Expected q to be a sequence"):
+        chain.fk(1.0)
+    with pytest.raises(ValueError, match="Expected base to be a finite 4x4"):
+        DHChain(TABLE2, base=np.eye(3))
+    with pytest.raises(ValueError, match="Expected at least one DH link"):
+        DHChain([])
+    with pytest.raises(ValueError, match="Expected link 1 to be a DHLink"):
+        DHChain([(0, 1, 0)])
+    with pytest.raises(ValueError, match="Expected q2 to be a finite real number"):
+        chain.fk([0.0, float("nan"), 0.0])
+    with pytest.raises(ValueError, match="substitute the symbols first"):
+        DHLink(0, L, 0, 0, "R").transform(0.1, symbolic=False)
