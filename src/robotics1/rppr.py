@@ -1,0 +1,536 @@
+r"""The RPPR spatial robot of Exercise 5: task kinematics, classified inverse
+kinematics, Jacobian and workspace.
+
+The robot has the DH table (standard DH, joints R, P, P, R; the last link
+has length ``L``)
+
+=====  ==========  =====  =====  ==========
+ i     alpha_i     a_i    d_i    theta_i
+=====  ==========  =====  =====  ==========
+ 1     0           0      0      q1
+ 2     pi/2        0      q2     0
+ 3     0           0      q3     0
+ 4     0           L      0      q4
+=====  ==========  =====  =====  ==========
+
+and its task vector is the position of the origin of ``RF_4`` plus the angle
+``q4`` (eq. (1) of the exam)
+
+.. math::
+
+    r(q) = \begin{pmatrix} p_x \\ p_y \\ p_z \\ \alpha \end{pmatrix}
+         = \begin{pmatrix} q_3 \sin q_1 + L \cos q_1 \cos q_4 \\
+                           -q_3 \cos q_1 + L \sin q_1 \cos q_4 \\
+                           q_2 + L \sin q_4 \\ q_4 \end{pmatrix}.
+
+The inverse problem :func:`inverse_kinematics` always names its class:
+
+* ``"regular"``: two solutions ``q+`` (``q3 > 0``) and ``q-`` (``q3 < 0``);
+* ``"singular-single"``: ``q3 = 0`` and one solution (the target lies on the
+  cylinder ``p_x^2 + p_y^2 = L^2 cos^2 alpha``);
+* ``"singular-infinite"``: ``q3 = 0`` and ``p_x = p_y = 0`` (so
+  ``alpha = +-pi/2``): ``q1`` is free, ``q2, q3, q4`` are fixed;
+* ``"none"``: the target is inside that cylinder, out of the workspace
+  ``WS1(alpha)`` for this ``alpha``.
+
+Examples
+--------
+>>> import numpy as np
+>>> res = inverse_kinematics([2, 2, 4, -np.pi / 4], L=1.5)
+>>> res.kind, np.round(res.solutions[0], 4).tolist()
+('regular', [1.9718, 5.0607, 2.622, -0.7854])
+>>> inverse_kinematics([0, 0, 3, np.pi / 2], L=1.5).kind
+'singular-infinite'
+>>> inverse_kinematics([1, 1, 2, 0], L=1.5).kind
+'none'
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+
+from ._backend import as_real, backend
+
+__all__ = [
+    "KINDS",
+    "RPPRInverse",
+    "dh_chain",
+    "task_vector",
+    "branch",
+    "inverse_kinematics",
+    "jacobian",
+    "jacobian_determinant",
+    "ws1_radius",
+    "in_ws1",
+    "in_secondary_workspace",
+    "reachable_alpha",
+]
+
+#: The four classes of the inverse problem, in the order of the exam's cases.
+KINDS = ("regular", "singular-infinite", "none", "singular-single")
+
+# Default tolerance [m] on the signed radial distance of the target from the
+# singular cylinder sqrt(px^2+py^2) = L|cos(alpha)|. Well above the rounding
+# of double-precision trigonometry at metre scale (~1e-16 m, e.g. L*cos(pi/2)
+# = 9.2e-17), well below any physical resolution; a target classified
+# singular within it is reproduced by forward kinematics to within it.
+DEFAULT_TOL = 1e-9
+
+
+# --------------------------------------------------------------------------- #
+# input checks
+# --------------------------------------------------------------------------- #
+def _check_L(L):
+    L = as_real(L, "L")
+    if not isinstance(L, sp.Basic) and L <= 0:
+        raise ValueError(f"Expected L to be a positive length, got {L!r}.")
+    if isinstance(L, sp.Basic) and L.is_positive is False:
+        raise ValueError(f"Expected L to be a positive length, got {L!r}.")
+    return L
+
+
+def _check_vector(v, name: str, what: str):
+    if isinstance(v, sp.MatrixBase):
+        v = list(v)
+    if isinstance(v, (str, bytes)) or not hasattr(v, "__len__"):
+        raise ValueError(f"Expected {name} to be a sequence of 4 numbers {what}, got {v!r}.")
+    items = list(np.asarray(v, dtype=object).ravel()) if isinstance(v, np.ndarray) else list(v)
+    if len(items) != 4:
+        raise ValueError(f"Expected {name} to have 4 components {what}, got {len(items)}: {v!r}.")
+    return [as_real(x, f"{name}[{i}]") for i, x in enumerate(items)]
+
+
+# --------------------------------------------------------------------------- #
+# the model
+# --------------------------------------------------------------------------- #
+def dh_chain(L):
+    """Table 1 as a :class:`robotics1.dh.DHChain`; ``L`` a number or a symbol.
+
+    Each table entry is the constant offset; the joint variable adds to
+    ``theta`` (revolute joints 1, 4) or ``d`` (prismatic joints 2, 3).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> dh_chain(sp.Symbol("L", positive=True)).table()
+    Matrix([
+    [   0, 0,  0, q1],
+    [pi/2, 0, q2,  0],
+    [   0, 0, q3,  0],
+    [   0, L,  0, q4]])
+    """
+    from .dh import DHChain, DHLink  # imported here: dh is a sibling topic module
+
+    L = _check_L(L)
+    return DHChain([
+        DHLink(alpha=0, a=0, d=0, theta=0, joint="R"),
+        DHLink(alpha=sp.pi / 2, a=0, d=0, theta=0, joint="P"),
+        DHLink(alpha=0, a=0, d=0, theta=0, joint="P"),
+        DHLink(alpha=0, a=L, d=0, theta=0, joint="R"),
+    ])
+
+
+def task_vector(q, L):
+    r"""The task vector ``r(q) = (p_x, p_y, p_z, alpha)`` of eq. (1).
+
+    Parameters
+    ----------
+    q : sequence of 4, ``(q1, q2, q3, q4)`` [rad, m, m, rad]
+        Numbers or sympy expressions.
+    L : positive number or sympy symbol
+        Length of the last link [m].
+
+    Returns
+    -------
+    r : array, shape (4,) (numbers) or sympy.Matrix, shape (4, 1) (symbols)
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> q = sp.symbols("q1:5"); L = sp.Symbol("L", positive=True)
+    >>> task_vector(q, L).T
+    Matrix([[L*cos(q1)*cos(q4) + q3*sin(q1), L*sin(q1)*cos(q4) - q3*cos(q1), L*sin(q4) + q2, q4]])
+    >>> task_vector([0.0, 1.0, 0.0, 0.0], 1.5)
+    array([1.5, 0. , 1. , 0. ])
+    """
+    q1, q2, q3, q4 = _check_vector(q, "q", "(q1, q2, q3, q4)")
+    L = _check_L(L)
+    bk = backend(q1, q2, q3, q4, L)
+    r = bk.matrix([
+        [q3 * bk.sin(q1) + L * bk.cos(q1) * bk.cos(q4)],
+        [-q3 * bk.cos(q1) + L * bk.sin(q1) * bk.cos(q4)],
+        [q2 + L * bk.sin(q4)],
+        [q4],
+    ])
+    return r if bk.symbolic else r.ravel()
+
+
+def branch(r_d, L, sign: int = +1):
+    r"""One branch of the closed-form inverse kinematics, eqs. (2), (3), (5), (6).
+
+    .. math::
+
+        q_4 = \alpha, \quad q_2 = p_z - L\sin\alpha, \quad
+        q_3 = \pm\sqrt{p_x^2 + p_y^2 - L^2\cos^2\alpha}, \\
+        q_1 = \mathrm{atan2}\{p_y L\cos\alpha + p_x q_3,\;
+                              p_x L\cos\alpha - p_y q_3\}.
+
+    The bare formula, for symbols and for numbers: it is valid only where the
+    problem is regular (``p_x^2 + p_y^2 > L^2\cos^2\alpha``). For numbers
+    use :func:`inverse_kinematics`, which classifies first.
+
+    Parameters
+    ----------
+    r_d : sequence of 4, ``(p_x, p_y, p_z, alpha)``
+    L : positive number or sympy symbol
+    sign : {+1, -1}
+        The sign of ``q3``.
+
+    Returns
+    -------
+    q : array, shape (4,) or sympy.Matrix, shape (4, 1)
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> px, py, pz, a = sp.symbols("p_x p_y p_z alpha", real=True)
+    >>> branch([px, py, pz, a], sp.Symbol("L", positive=True), -1)[2]
+    -sqrt(-L**2*cos(alpha)**2 + p_x**2 + p_y**2)
+    """
+    if sign not in (1, -1):
+        raise ValueError(f"Expected sign +1 or -1, got {sign!r}.")
+    px, py, pz, alpha = _check_vector(r_d, "r_d", "(p_x, p_y, p_z, alpha)")
+    L = _check_L(L)
+    bk = backend(px, py, pz, alpha, L)
+    c = L * bk.cos(alpha)
+    q4 = alpha
+    q2 = pz - L * bk.sin(alpha)
+    q3 = sign * bk.sqrt(px**2 + py**2 - c**2)
+    q1 = bk.atan2(py * c + px * q3, px * c - py * q3)
+    q = bk.matrix([[q1], [q2], [q3], [q4]])
+    return q if bk.symbolic else q.ravel()
+
+
+# --------------------------------------------------------------------------- #
+# classified inverse kinematics
+# --------------------------------------------------------------------------- #
+@dataclass(frozen=True)
+class RPPRInverse:
+    """The classified solution of the inverse kinematics of the RPPR robot.
+
+    Attributes
+    ----------
+    kind : {"regular", "singular-infinite", "singular-single", "none"}
+    solutions : tuple of tuples of 4 floats
+        ``(q+, q-)`` when regular (``q+`` has ``q3 > 0``), ``(q,)`` when
+        singular-single, ``()`` otherwise.
+    free : tuple of str
+        The joints left undetermined: ``("q1",)`` when singular-infinite.
+    fixed : dict
+        The joints that are determined, by name (every joint when regular
+        or singular-single has one solution, ``q2, q3, q4`` when
+        singular-infinite, ``{}`` when none).
+    reason : str
+        Why this class, in words, with the numbers that decided it.
+    margin : float
+        Signed distance [m] of the target from the singular cylinder,
+        ``sqrt(p_x^2 + p_y^2) - L|cos(alpha)|``: positive outside (regular),
+        negative inside (none), within ``tol`` of 0 singular.
+    r_d, L, tol : the data.
+    """
+
+    kind: str
+    solutions: tuple
+    free: tuple
+    fixed: dict = field(hash=False)
+    reason: str
+    margin: float
+    r_d: tuple
+    L: float
+    tol: float
+
+    @property
+    def is_singular(self) -> bool:
+        return self.kind.startswith("singular")
+
+    @property
+    def q_plus(self):
+        """``q+`` (``q3 > 0``) as an array, regular case only."""
+        if self.kind != "regular":
+            raise ValueError(f"Expected a regular result to have q+, got kind {self.kind!r}.")
+        return np.array(self.solutions[0])
+
+    @property
+    def q_minus(self):
+        """``q-`` (``q3 < 0``) as an array, regular case only."""
+        if self.kind != "regular":
+            raise ValueError(f"Expected a regular result to have q-, got kind {self.kind!r}.")
+        return np.array(self.solutions[1])
+
+    def with_free(self, q1: float):
+        """One member of the family of a singular-infinite result, for a chosen ``q1``.
+
+        Examples
+        --------
+        >>> res = inverse_kinematics([0, 0, 3, np.pi / 2], L=1.5)
+        >>> np.round(res.with_free(0.3), 4).tolist()
+        [0.3, 1.5, 0.0, 1.5708]
+        """
+        if self.kind != "singular-infinite":
+            raise ValueError(f"Expected a singular-infinite result, got kind {self.kind!r}.")
+        q1 = as_real(q1, "q1")
+        return np.array([float(q1), self.fixed["q2"], self.fixed["q3"], self.fixed["q4"]])
+
+    def __str__(self) -> str:
+        fmt = lambda q: "(" + ", ".join(f"{x:.4f}" for x in q) + ")"  # noqa: E731
+        if self.kind == "regular":
+            body = f"q+ = {fmt(self.solutions[0])}, q- = {fmt(self.solutions[1])}"
+        elif self.kind == "singular-single":
+            body = f"q = {fmt(self.solutions[0])}"
+        elif self.kind == "singular-infinite":
+            body = "q1 free, " + ", ".join(f"{k} = {v:.4f}" for k, v in self.fixed.items())
+        else:
+            body = "no solution"
+        return f"{self.kind}: {body}  [{self.reason}]"
+
+
+def _py(x) -> float:
+    """A plain Python float (clean reprs), with -0.0 turned into 0.0."""
+    return float(x) + 0.0
+
+
+def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
+    r"""Classified closed-form inverse kinematics of the RPPR robot.
+
+    With :math:`c = L\cos\alpha`, :math:`\rho = \sqrt{p_x^2 + p_y^2}` and the
+    signed distance :math:`m = \rho - |c|` of the target from the singular
+    cylinder :math:`\rho = L|\cos\alpha|` (where :math:`q_3 = 0`):
+
+    * :math:`m < -\mathrm{tol}`: ``"none"`` (inside the cylinder, eq. (5)
+      would give an imaginary ``q3``);
+    * :math:`|m| \le \mathrm{tol}` and :math:`\rho \le \mathrm{tol}`:
+      ``"singular-infinite"``, ``q3 = 0`` and the target on ``z_0`` (so
+      :math:`\cos\alpha \approx 0`): ``q1`` is free;
+    * :math:`|m| \le \mathrm{tol}`, :math:`\rho > \mathrm{tol}`:
+      ``"singular-single"``, ``q3 = 0`` and
+      :math:`q_1 = \mathrm{atan2}(p_y c, p_x c)`;
+    * :math:`m > \mathrm{tol}`: ``"regular"``, :func:`branch` with both signs.
+
+    Always ``q4 = alpha`` and ``q2 = p_z - L sin(alpha)``. Deciding on ``m``
+    with a tolerance keeps rounding (``L cos(pi/2) = 9e-17``, so
+    :math:`p_x^2+p_y^2-L^2\cos^2\alpha = -2\cdot10^{-32}` for a target on
+    ``z_0``) from flipping the class; no ``atan2(0, 0)`` is ever evaluated.
+
+    Parameters
+    ----------
+    r_d : sequence of 4 real numbers, ``(p_x, p_y, p_z, alpha)`` [m, m, m, rad]
+    L : float > 0
+        Length of the last link [m].
+    tol : float >= 0, optional
+        Tolerance [m] on ``m``; default 1e-9. Forward kinematics of a returned
+        solution reproduces ``r_d`` to within ``tol`` (singular-single), within
+        ``3 tol`` for every ``q1`` (singular-infinite), to rounding (regular).
+
+    Returns
+    -------
+    RPPRInverse
+
+    Raises
+    ------
+    ValueError
+        ``r_d`` not 4 finite real numbers, ``L <= 0``, ``tol < 0``.
+
+    Examples
+    --------
+    >>> res = inverse_kinematics([0, 1.5, 4, 0], L=1.5)
+    >>> print(res)
+    singular-single: q = (1.5708, 4.0000, 0.0000, 0.0000)  [q3 = 0: the target is on the cylinder px^2 + py^2 = L^2 cos^2(alpha) of radius 1.5 (margin 0)]
+    >>> inverse_kinematics([0, 0, 3, np.pi / 2], L=1.5).free
+    ('q1',)
+    >>> inverse_kinematics([1, 1], L=1.5)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected r_d to have 4 components (p_x, p_y, p_z, alpha), got 2: [1, 1].
+    """
+    vals = _check_vector(r_d, "r_d", "(p_x, p_y, p_z, alpha)")
+    try:
+        px, py, pz, alpha = (float(v) for v in vals)
+    except TypeError as err:
+        raise ValueError(f"Expected r_d to be 4 numbers (not free symbols), got {r_d!r}.") from err
+    L = _check_L(L)
+    try:
+        L = float(L)
+    except TypeError as err:
+        raise ValueError(f"Expected L to be a number, got {L!r}.") from err
+    tol = as_real(tol, "tol")
+    if tol < 0:
+        raise ValueError(f"Expected tol >= 0, got {tol!r}.")
+
+    c = L * math.cos(alpha)
+    rho = math.hypot(px, py)
+    margin = rho - abs(c)
+    q2 = _py(pz - L * math.sin(alpha))
+    q4 = _py(alpha)
+    common = dict(margin=_py(margin), r_d=(px, py, pz, alpha), L=L, tol=tol)
+    radius = f"{abs(c):.4g}"
+
+    if margin < -tol:
+        return RPPRInverse(
+            kind="none", solutions=(), free=(), fixed={},
+            reason=(f"out of the workspace WS1(alpha): sqrt(px^2 + py^2) = {rho:.4g} < L|cos(alpha)| = {radius}, "
+                    f"q3^2 = px^2 + py^2 - L^2 cos^2(alpha) = {rho**2 - c**2:.4g} < 0"),
+            **common)
+    if margin <= tol:
+        if rho <= tol:
+            return RPPRInverse(
+                kind="singular-infinite", solutions=(), free=("q1",),
+                fixed={"q2": q2, "q3": 0.0, "q4": q4},
+                reason=(f"q3 = 0 and px^2 + py^2 = 0 (target on z0, L cos(alpha) = {c:.2g}): "
+                        "q1 is undefined, any value solves"),
+                **common)
+        q1 = _py(math.atan2(py * c, px * c))  # c != 0 here: |c| >= rho - tol > 0
+        q = (q1, q2, 0.0, q4)
+        return RPPRInverse(
+            kind="singular-single", solutions=(q,), free=(),
+            fixed={"q1": q1, "q2": q2, "q3": 0.0, "q4": q4},
+            reason=(f"q3 = 0: the target is on the cylinder px^2 + py^2 = L^2 cos^2(alpha) "
+                    f"of radius {radius} (margin {margin:.2g})"),
+            **common)
+    sols = tuple(tuple(_py(x) for x in branch((px, py, pz, alpha), L, s)) for s in (+1, -1))
+    return RPPRInverse(
+        kind="regular", solutions=sols, free=(), fixed={},
+        reason=f"sqrt(px^2 + py^2) = {rho:.4g} > L|cos(alpha)| = {radius}: two solutions, q3 = +-{sols[0][2]:.4g}",
+        **common)
+
+
+# --------------------------------------------------------------------------- #
+# Jacobian and singularities
+# --------------------------------------------------------------------------- #
+def jacobian(q, L):
+    r"""The analytic Jacobian :math:`J(q) = \partial r / \partial q` of eq. (1), shape (4, 4).
+
+    .. math::
+
+        J = \begin{pmatrix}
+            q_3 c_1 - L s_1 c_4 & 0 & s_1 & -L c_1 s_4 \\
+            q_3 s_1 + L c_1 c_4 & 0 & -c_1 & -L s_1 s_4 \\
+            0 & 1 & 0 & L c_4 \\
+            0 & 0 & 0 & 1 \end{pmatrix}
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> q = sp.symbols("q1:5"); L = sp.Symbol("L", positive=True)
+    >>> sp.simplify(jacobian(q, L) - task_vector(q, L).jacobian(sp.Matrix(q))) == sp.zeros(4, 4)
+    True
+    """
+    q1, q2, q3, q4 = _check_vector(q, "q", "(q1, q2, q3, q4)")
+    L = _check_L(L)
+    bk = backend(q1, q2, q3, q4, L)
+    s1, c1, s4, c4 = bk.sin(q1), bk.cos(q1), bk.sin(q4), bk.cos(q4)
+    return bk.matrix([
+        [q3 * c1 - L * s1 * c4, 0, s1, -L * c1 * s4],
+        [q3 * s1 + L * c1 * c4, 0, -c1, -L * s1 * s4],
+        [0, 1, 0, L * c4],
+        [0, 0, 0, 1],
+    ])
+
+
+def _det(M):
+    """Determinant by Laplace expansion along the first row (numbers or symbols)."""
+    n = M.shape[0]
+    if n == 1:
+        return M[0, 0]
+    total = 0
+    for j in range(n):
+        if M[0, j] == 0:
+            continue
+        keep = [k for k in range(n) if k != j]
+        minor = M[1:, keep] if hasattr(M, "dtype") else M.extract(list(range(1, n)), keep)
+        total = total + (-1) ** j * M[0, j] * _det(minor)
+    return total
+
+
+def jacobian_determinant(q, L):
+    r"""``det J(q)``, which works out to ``q3``: the robot is singular iff ``q3 = 0``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> q = sp.symbols("q1:5"); L = sp.Symbol("L", positive=True)
+    >>> jacobian_determinant(q, L)
+    q3
+    >>> round(float(jacobian_determinant([0.3, 1.0, -2.0, 0.5], 1.5)), 12)
+    -2.0
+    """
+    bk = backend(*_check_vector(q, "q", "(q1, q2, q3, q4)"), _check_L(L))
+    return bk.simplify(_det(jacobian(q, L)))
+
+
+# --------------------------------------------------------------------------- #
+# workspace
+# --------------------------------------------------------------------------- #
+def ws1_radius(alpha, L):
+    r"""Radius ``L|cos(alpha)|`` of the cylinder about ``z_0`` whose outside is ``WS1(alpha)``.
+
+    ``WS1(alpha)`` is the set of positions reachable with the orientation
+    ``alpha`` (``q2, q3`` unlimited): :math:`p_x^2 + p_y^2 \ge L^2\cos^2\alpha`.
+    Their union over ``alpha`` (radius 0 at ``alpha = +-pi/2``) is all of
+    :math:`\mathbb{R}^3`; their intersection (radius ``L`` at ``alpha = 0``) is the
+    outside of the cylinder of radius ``L``.
+
+    Examples
+    --------
+    >>> ws1_radius(0.0, 1.5), round(float(ws1_radius(np.pi / 3, 1.5)), 12)
+    (1.5, 0.75)
+    """
+    alpha = as_real(alpha, "alpha")
+    L = _check_L(L)
+    bk = backend(alpha, L)
+    c = L * bk.cos(alpha)
+    return sp.Abs(c) if bk.symbolic else float(abs(c))
+
+
+def in_ws1(p, alpha, L, tol: float = DEFAULT_TOL) -> bool:
+    """Whether the position ``p`` (3 numbers) is in ``WS1(alpha)``, within ``tol`` [m]."""
+    p = np.asarray(p, dtype=float)
+    if p.shape != (3,) or not np.all(np.isfinite(p)):
+        raise ValueError(f"Expected p to be 3 finite numbers, got {p!r}.")
+    return bool(math.hypot(p[0], p[1]) >= float(ws1_radius(alpha, L)) - tol)
+
+
+def in_secondary_workspace(p, L, tol: float = DEFAULT_TOL) -> bool:
+    """Whether ``p`` is in ``WS1(alpha)`` for every ``alpha``: outside radius ``L``, within ``tol``."""
+    return in_ws1(p, 0.0, L, tol)
+
+
+def reachable_alpha(p, L):
+    r"""The orientations ``alpha`` in ``(-pi, pi]`` with which ``p`` can be reached.
+
+    :math:`|\cos\alpha| \le \rho / L`, with :math:`\rho = \sqrt{p_x^2+p_y^2}`:
+    every ``alpha`` when :math:`\rho \ge L`, otherwise the two arcs
+    :math:`\alpha_0 \le |\alpha| \le \pi - \alpha_0` with
+    :math:`\alpha_0 = \arccos(\rho / L)`.
+
+    Returns
+    -------
+    intervals : list of (low, high) pairs [rad]
+
+    Examples
+    --------
+    >>> [tuple(round(x, 4) for x in iv) for iv in reachable_alpha([1, 1, 2], 1.5)]
+    [(-2.8018, -0.3398), (0.3398, 2.8018)]
+    """
+    p = np.asarray(p, dtype=float)
+    if p.shape != (3,) or not np.all(np.isfinite(p)):
+        raise ValueError(f"Expected p to be 3 finite numbers, got {p!r}.")
+    L = float(_check_L(L))
+    rho = math.hypot(p[0], p[1])
+    if rho >= L:
+        return [(-math.pi, math.pi)]
+    a0 = math.acos(rho / L)
+    return [(-(math.pi - a0), -a0), (a0, math.pi - a0)]

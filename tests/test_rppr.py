@@ -1,0 +1,291 @@
+"""Tests of robotics1.rppr: the RPPR robot of Exercise 5."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from robotics1 import rppr
+from robotics1.rppr import (branch, in_secondary_workspace, in_ws1, inverse_kinematics, jacobian,
+                            jacobian_determinant, reachable_alpha, task_vector, ws1_radius)
+
+L_EXAM = 1.5
+q1, q2, q3, q4 = Q = sp.symbols("q1:5", real=True)
+Ls = sp.Symbol("L", positive=True)
+
+
+def fk_error(q, r_d, L):
+    """Largest component error of r(q) against r_d (angles compared modulo 2 pi)."""
+    r = task_vector(q, L)
+    d = np.asarray(r, float) - np.asarray(r_d, float)
+    d[3] = math.remainder(d[3], 2 * math.pi)
+    return float(np.max(np.abs(d)))
+
+
+# ----------------------------------------------------------------- the model
+def test_task_vector_symbolic_is_eq_1():
+    r = task_vector(Q, Ls)
+    printed = sp.Matrix([sp.sin(q1) * q3 + Ls * sp.cos(q1) * sp.cos(q4),
+                         -sp.cos(q1) * q3 + Ls * sp.sin(q1) * sp.cos(q4),
+                         q2 + Ls * sp.sin(q4), q4])
+    assert sp.simplify(r - printed) == sp.zeros(4, 1)
+
+
+def test_task_vector_numeric_matches_symbolic():
+    rng = np.random.default_rng(0)
+    r_sym = sp.lambdify((Q, Ls), task_vector(Q, Ls), "numpy")
+    for _ in range(50):
+        q = rng.uniform(-3, 3, 4)
+        L = rng.uniform(0.1, 3)
+        np.testing.assert_allclose(task_vector(q, L), np.asarray(r_sym(q, L), float).ravel(), atol=1e-12)
+
+
+def test_dh_chain_symbolic_0T4_is_the_solution_matrix():
+    T = rppr.dh_chain(Ls).fk(Q)
+    c1, s1, c4, s4 = sp.cos(q1), sp.sin(q1), sp.cos(q4), sp.sin(q4)
+    printed = sp.Matrix([
+        [c1 * c4, -c1 * s4, s1, s1 * q3 + Ls * c1 * c4],
+        [s1 * c4, -s1 * s4, -c1, -c1 * q3 + Ls * s1 * c4],
+        [s4, c4, 0, q2 + Ls * s4],
+        [0, 0, 0, 1]])
+    assert sp.simplify(T - printed) == sp.zeros(4, 4)
+
+
+def test_task_vector_is_origin_of_RF4_plus_q4_numerically():
+    rng = np.random.default_rng(1)
+    chain = rppr.dh_chain(L_EXAM)
+    for _ in range(200):
+        q = rng.uniform(-4, 4, 4)
+        T = chain.fk(q)
+        np.testing.assert_allclose(task_vector(q, L_EXAM), np.r_[T[:3, 3], q[3]], atol=1e-12)
+
+
+# ------------------------------------------------------------ the exam cases
+def test_exam_case_1_regular():
+    res = inverse_kinematics([2, 2, 4, -np.pi / 4], L_EXAM)
+    assert res.kind == "regular" and not res.is_singular
+    np.testing.assert_allclose(res.q_plus, [1.9718, 5.0607, 2.6220, -0.7854], atol=5e-5)
+    np.testing.assert_allclose(res.q_minus, [-0.4010, 5.0607, -2.6220, -0.7854], atol=5e-5)
+    for q in res.solutions:
+        assert fk_error(q, res.r_d, L_EXAM) < 1e-12
+
+
+def test_exam_case_2_singular_infinite():
+    res = inverse_kinematics([0, 0, 3, np.pi / 2], L_EXAM)
+    assert res.kind == "singular-infinite" and res.is_singular
+    assert res.free == ("q1",) and res.solutions == ()
+    np.testing.assert_allclose([res.fixed[k] for k in ("q2", "q3", "q4")], [1.5, 0, 1.5708], atol=5e-5)
+    for a in np.linspace(-np.pi, np.pi, 13):
+        assert fk_error(res.with_free(a), res.r_d, L_EXAM) < 1e-12
+
+
+def test_exam_case_3_none():
+    res = inverse_kinematics([1, 1, 2, 0], L_EXAM)
+    assert res.kind == "none" and res.solutions == () and res.fixed == {}
+    assert "workspace" in res.reason and res.margin < 0
+
+
+def test_exam_case_4_singular_single():
+    res = inverse_kinematics([0, 1.5, 4, 0], L_EXAM)
+    assert res.kind == "singular-single"
+    assert len(res.solutions) == 1
+    np.testing.assert_allclose(res.solutions[0], [1.5708, 4, 0, 0], atol=5e-5)
+    assert fk_error(res.solutions[0], res.r_d, L_EXAM) < 1e-12
+
+
+def test_rounding_does_not_flip_the_class():
+    # px^2 + py^2 - L^2 cos^2(pi/2) is -2e-32 in floats: still singular, not "none"
+    assert L_EXAM**2 * math.cos(math.pi / 2) ** 2 > 0
+    assert inverse_kinematics([0, 0, 3, math.pi / 2], L_EXAM).kind == "singular-infinite"
+    assert inverse_kinematics([0, 0, 3, -math.pi / 2], L_EXAM).kind == "singular-infinite"
+    # on the cylinder, computed through trigonometry, in every direction
+    for t in np.linspace(-np.pi, np.pi, 37):
+        for a in (0.0, 0.4, -1.1, 2.5):
+            c = L_EXAM * abs(math.cos(a))
+            res = inverse_kinematics([c * math.cos(t), c * math.sin(t), 1.0, a], L_EXAM)
+            assert res.kind == "singular-single", (t, a, res)
+
+
+def test_exact_sympy_inputs_are_accepted():
+    res = inverse_kinematics([0, 0, 3, sp.pi / 2], sp.Rational(3, 2))
+    assert res.kind == "singular-infinite"
+
+
+# ------------------------------------------------------- random round trips
+def _random_targets(rng, n, L):
+    """Targets of every class, many of them within 1e-9 of a singularity."""
+    out = []
+    for k in range(n):
+        alpha = rng.uniform(-np.pi, np.pi)
+        R = L * abs(math.cos(alpha))
+        t = rng.uniform(-np.pi, np.pi)
+        pz = rng.uniform(-5, 5)
+        kind = k % 6
+        if kind == 0:      # regular, well outside
+            rho = R + rng.uniform(0.01, 5)
+        elif kind == 1:    # inside: none
+            rho = R * rng.uniform(0, 0.999) if R > 1e-6 else None
+        elif kind == 2:    # within 1e-9 of the singular cylinder, either side
+            rho = max(R + rng.uniform(-1e-9, 1e-9), 0.0)
+        elif kind == 3:    # just outside the tolerance band: regular, tiny q3
+            rho = R + rng.uniform(2e-9, 1e-6)
+        elif kind == 4:    # q1 undefined: on z0 with alpha within ~1e-10 of +-pi/2
+            alpha = math.copysign(math.pi / 2, rng.uniform(-1, 1)) + rng.uniform(-5e-11, 5e-11)
+            rho = rng.uniform(0, 5e-10)
+        else:              # just inside the tolerance band: none
+            rho = R - rng.uniform(2e-9, 1e-6) if R > 1e-6 else None
+        if rho is None:
+            continue
+        out.append((rho * math.cos(t), rho * math.sin(t), pz, alpha))
+    return out
+
+
+@pytest.mark.parametrize("L", [L_EXAM, 0.2, 3.0])
+def test_fk_of_every_solution_reproduces_the_target(L):
+    rng = np.random.default_rng(2024 + int(10 * L))
+    tol = 1e-9
+    seen = dict.fromkeys(rppr.KINDS, 0)
+    for r_d in _random_targets(rng, 3000, L):
+        res = inverse_kinematics(r_d, L, tol=tol)
+        seen[res.kind] += 1
+        rho = math.hypot(r_d[0], r_d[1])
+        m = rho - L * abs(math.cos(r_d[3]))
+        assert math.isclose(res.margin, m, abs_tol=1e-15)
+        if res.kind == "regular":
+            assert m > tol and len(res.solutions) == 2
+            qp, qm = res.q_plus, res.q_minus
+            assert qp[2] > 0 > qm[2]
+            for q in (qp, qm):
+                assert np.all(np.isfinite(q))
+                assert fk_error(q, r_d, L) < 1e-9 * max(1.0, rho)
+        elif res.kind == "singular-single":
+            assert abs(m) <= tol and rho > tol
+            (q,) = res.solutions
+            assert q[2] == 0.0 and np.all(np.isfinite(q))
+            assert fk_error(q, r_d, L) <= tol + 1e-12
+        elif res.kind == "singular-infinite":
+            assert abs(m) <= tol and rho <= tol and res.free == ("q1",)
+            for a in rng.uniform(-np.pi, np.pi, 3):
+                assert fk_error(res.with_free(a), r_d, L) <= 3 * tol + 1e-12
+        else:
+            assert m < -tol and res.solutions == ()
+    assert all(v > 100 for v in seen.values()), seen
+
+
+def test_q_plus_and_q_minus_are_the_two_branches():
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        q = np.r_[rng.uniform(-np.pi, np.pi), rng.uniform(-3, 3), rng.uniform(0.05, 3), rng.uniform(-3, 3)]
+        q[3] = math.remainder(q[3], 2 * math.pi)
+        res = inverse_kinematics(task_vector(q, L_EXAM), L_EXAM)
+        assert res.kind == "regular"
+        np.testing.assert_allclose(res.q_plus, q, atol=1e-9)
+        # the other solution: q3 -> -q3 and q1 -> q1 + 2 atan2(q3, L cos q4) (mod 2 pi)
+        qm = res.q_minus
+        assert math.isclose(qm[2], -q[2], abs_tol=1e-12)
+
+
+def test_branch_symbolic_solves_eq_1():
+    px, py, pz, a = sp.symbols("p_x p_y p_z alpha", real=True)
+    for s in (1, -1):
+        q = branch([px, py, pz, a], Ls, s)
+        assert q[3] == a and sp.simplify(q[1] - (pz - Ls * sp.sin(a))) == 0
+        # check r(q) = r_d numerically at a regular sample point
+        subs = {px: 2, py: 2, pz: 4, a: -sp.pi / 4, Ls: sp.Rational(3, 2)}
+        r = task_vector(list(q.subs(subs)), sp.Rational(3, 2))
+        assert np.allclose(np.array(r, dtype=float).ravel(), [2, 2, 4, -np.pi / 4], atol=1e-12)
+
+
+# ---------------------------------------------------------- Jacobian
+def test_jacobian_is_the_derivative_of_r():
+    J = jacobian(Q, Ls)
+    assert sp.simplify(J - task_vector(Q, Ls).jacobian(sp.Matrix(Q))) == sp.zeros(4, 4)
+
+
+def test_jacobian_determinant_is_q3():
+    assert sp.simplify(jacobian_determinant(Q, Ls) - q3) == 0
+    assert sp.simplify(jacobian_determinant(Q, Ls) - jacobian(Q, Ls).det()) == 0
+    rng = np.random.default_rng(3)
+    for _ in range(100):
+        q = rng.uniform(-3, 3, 4)
+        J = jacobian(q, L_EXAM)
+        assert math.isclose(jacobian_determinant(q, L_EXAM), np.linalg.det(J), abs_tol=1e-12)
+        assert math.isclose(np.linalg.det(J), q[2], abs_tol=1e-12)
+
+
+def test_jacobian_numeric_against_finite_differences():
+    rng = np.random.default_rng(4)
+    h = 1e-6
+    for _ in range(20):
+        q = rng.uniform(-3, 3, 4)
+        J = jacobian(q, L_EXAM)
+        Jfd = np.column_stack([(task_vector(q + h * e, L_EXAM) - task_vector(q - h * e, L_EXAM)) / (2 * h)
+                               for e in np.eye(4)])
+        np.testing.assert_allclose(J, Jfd, atol=1e-8)
+
+
+# ---------------------------------------------------------- workspace
+def test_workspace():
+    assert ws1_radius(0.0, L_EXAM) == 1.5
+    assert sp.simplify(ws1_radius(sp.Symbol("alpha", real=True), Ls) - Ls * sp.Abs(sp.cos(sp.Symbol("alpha", real=True)))) == 0
+    assert not in_ws1([1, 1, 2], 0.0, L_EXAM)          # r_d3
+    assert in_ws1([0, 1.5, 4], 0.0, L_EXAM)            # r_d4, on the boundary
+    assert in_ws1([0, 0, 3], np.pi / 2, L_EXAM)        # r_d2, radius ~0
+    assert in_secondary_workspace([0, 1.5, 4], L_EXAM)
+    assert not in_secondary_workspace([1, 1, 2], L_EXAM)
+    assert reachable_alpha([2, 0, 0], L_EXAM) == [(-math.pi, math.pi)]
+    rng = np.random.default_rng(5)
+    for _ in range(500):
+        p = rng.uniform(-2, 2, 3)
+        alpha = rng.uniform(-np.pi, np.pi)
+        inside = any(lo <= alpha <= hi for lo, hi in reachable_alpha(p, L_EXAM))
+        margin = math.hypot(p[0], p[1]) - L_EXAM * abs(math.cos(alpha))
+        if abs(margin) > 1e-9:
+            assert inside == in_ws1(p, alpha, L_EXAM)
+            assert inside == (inverse_kinematics([*p, alpha], L_EXAM).kind != "none")
+
+
+# ---------------------------------------------------------- bad input
+@pytest.mark.parametrize("r_d, L, match", [
+    ([1, 2, 3], 1.5, "Expected r_d to have 4 components"),
+    ([1, 2, 3, 4, 5], 1.5, "Expected r_d to have 4 components"),
+    ([1, float("nan"), 3, 0], 1.5, r"Expected r_d\[1\] to be a finite real number"),
+    ([1, 2, float("inf"), 0], 1.5, r"Expected r_d\[2\] to be a finite real number"),
+    ([1, 2, 3, 0], 0.0, "Expected L to be a positive length"),
+    ([1, 2, 3, 0], -1.0, "Expected L to be a positive length"),
+    ([1, 2, 3, 0], float("nan"), "Expected L to be a finite real number"),
+    ("abcd", 1.5, "Expected r_d to be a sequence"),
+    (3.0, 1.5, "Expected r_d to be a sequence"),
+])
+def test_bad_input(r_d, L, match):
+    with pytest.raises(ValueError, match=match):
+        inverse_kinematics(r_d, L)
+
+
+def test_bad_input_other_functions():
+    with pytest.raises(ValueError, match="Expected q to have 4 components"):
+        task_vector([0, 0, 0], 1.5)
+    with pytest.raises(ValueError, match="Expected L to be a positive length"):
+        task_vector([0, 0, 0, 0], -2)
+    with pytest.raises(ValueError, match="Expected tol >= 0"):
+        inverse_kinematics([1, 2, 3, 0], 1.5, tol=-1e-9)
+    with pytest.raises(ValueError, match="Expected r_d to be 4 numbers"):
+        inverse_kinematics([sp.Symbol("x"), 2, 3, 0], 1.5)
+    with pytest.raises(ValueError, match="Expected sign"):
+        branch([1, 2, 3, 0], 1.5, 0)
+    res = inverse_kinematics([1, 1, 2, 0], L_EXAM)
+    with pytest.raises(ValueError, match="Expected a regular result"):
+        res.q_plus
+    with pytest.raises(ValueError, match="Expected a singular-infinite result"):
+        res.with_free(0.0)
+
+
+def test_result_is_frozen_and_prints():
+    res = inverse_kinematics([2, 2, 4, -np.pi / 4], L_EXAM)
+    with pytest.raises(AttributeError):
+        res.kind = "none"
+    assert str(res).startswith("regular: q+ = (1.9718, 5.0607, 2.6220, -0.7854), q- = (-0.4010, 5.0607, -2.6220, -0.7854)")
+    assert all(type(x) is float for q in res.solutions for x in q)
