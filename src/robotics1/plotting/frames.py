@@ -1,0 +1,319 @@
+r"""3D drawing of frames and bodies at a pose, reused by every 3D chapter.
+
+* :func:`make_3d_axes`: a 3D axes with equal aspect (a metre is as long on
+  every axis) and the world axes labelled ``x_w, y_w, z_w``;
+* :func:`plot_frame` / :class:`FrameArtist`: a reference frame drawn as three
+  unit segments, x red, y green, z blue, labelled like :math:`x_c`;
+* :func:`plot_cylinder` / :class:`CylinderArtist`: a cylinder surface at a
+  pose, axis along the frame's z, centred at its origin, with a mark (a stripe
+  along its side and a radius on each face, along the frame's x) so that a
+  rotation about its own axis shows;
+* :func:`plot_ground`: a light rectangle of the plane ``z = 0``.
+
+A pose ``T`` is a 4x4 homogeneous transform (checked with
+:func:`robotics1.transforms.check_transform`) or a 3x3 rotation (then the
+frame sits at the origin); float arrays and numeric ``sympy.Matrix`` both work.
+The artists have ``set_data(T)`` returning their matplotlib artists, so a
+``FuncAnimation`` can move them (the model is pytransform3d's ``Frame``).
+
+Examples
+--------
+>>> import numpy as np
+>>> from robotics1.transforms import transform_from
+>>> ax = make_3d_axes(limits=[(0, 1), (-1, 1), (0, 0.5)])
+>>> ax = plot_frame(np.eye(4), ax=ax, length=0.3, label="w")
+>>> cyl = CylinderArtist(ax, radius=0.1, height=0.5,
+...                      T=transform_from([[0, 0, 1], [1, 0, 0], [0, 1, 0]], [0.25, 0, 0.1]))
+>>> frame = FrameArtist(ax, length=0.2, label="c")
+>>> artists = frame.set_data(cyl.T)
+>>> len(artists)
+7
+>>> import matplotlib.pyplot as plt; plt.close("all")
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import to_rgba
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+from ..transforms import check_transform
+
+__all__ = [
+    "AXIS_COLORS",
+    "make_3d_axes",
+    "plot_frame",
+    "FrameArtist",
+    "plot_cylinder",
+    "CylinderArtist",
+    "plot_ground",
+    "pose_array",
+]
+
+AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
+"""Colours of the x, y and z axes of a drawn frame."""
+
+# A drawing needs no more precision than a pixel: poses computed in floats, or
+# from values printed at 4 decimals, must be accepted.
+DRAW_TOL = 1e-3
+
+
+def pose_array(T, tol: float = DRAW_TOL) -> np.ndarray:
+    """``T`` as a checked float 4x4 array: a 4x4 transform, or a 3x3 rotation
+    placed at the origin.
+
+    Examples
+    --------
+    >>> pose_array(np.eye(3))[:, 3]
+    array([0., 0., 0., 1.])
+    >>> pose_array(np.ones((2, 2)))
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected a pose: a 4x4 homogeneous transform or a 3x3 rotation, got shape (2, 2).
+    """
+    try:
+        M = np.array(T.tolist() if hasattr(T, "tolist") and not isinstance(T, np.ndarray) else T, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"Expected a numeric pose to draw (no free symbols), got {T!r}.") from err
+    if M.shape == (3, 3):
+        M = np.block([[M, np.zeros((3, 1))], [np.zeros((1, 3)), np.ones((1, 1))]])
+    elif M.shape != (4, 4):
+        raise ValueError(f"Expected a pose: a 4x4 homogeneous transform or a 3x3 rotation, got shape {M.shape}.")
+    return np.asarray(check_transform(M, tol=tol), dtype=float)
+
+
+def _positive(value, name):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not np.isfinite(value) or value <= 0:
+        raise ValueError(f"Expected {name} to be a positive number, got {value!r}.")
+    return float(value)
+
+
+def _limits(limits):
+    if limits is None:
+        return [(-1.0, 1.0)] * 3
+    if isinstance(limits, numbers.Real) and not isinstance(limits, bool):
+        s = _positive(limits, "limits")
+        return [(-s, s)] * 3
+    try:
+        pairs = [(float(lo), float(hi)) for lo, hi in limits]
+    except (TypeError, ValueError):
+        pairs = None
+    if pairs is None or len(pairs) != 3 or any(not lo < hi for lo, hi in pairs):
+        raise ValueError(f"Expected limits to be a positive number or three (low, high) pairs with low < high, "
+                         f"got {limits!r}.")
+    return pairs
+
+
+def make_3d_axes(ax=None, limits=None, figsize=(5, 4), elev: float = 22.0, azim: float = -50.0,
+                 labels=("$x_w$", "$y_w$", "$z_w$"), ticks: bool = True):
+    """A 3D axes with equal aspect.
+
+    Parameters
+    ----------
+    ax : matplotlib 3D axes, optional
+        Reuse this one (it must have ``projection="3d"``); by default a new
+        figure of size ``figsize`` is made.
+    limits : float or three (low, high) pairs, optional
+        ``s`` means ``[-s, s]`` on every axis; default ``[-1, 1]``. The box's
+        sides are proportional to the ranges, so the aspect is equal.
+    elev, azim : float
+        The view, in degrees (as ``Axes3D.view_init``).
+    labels : three str or None
+        The axis labels (world axes by default); None leaves them empty.
+    ticks : bool
+        False hides the tick labels (for small animation frames).
+
+    Returns
+    -------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+    """
+    if ax is None:
+        fig = plt.figure(figsize=figsize)
+        ax = fig.add_subplot(projection="3d")
+    elif getattr(ax, "name", None) != "3d":
+        raise ValueError(f"Expected a 3D axes (projection='3d'), got {type(ax).__name__}.")
+    pairs = _limits(limits)
+    ax.set_xlim(*pairs[0])
+    ax.set_ylim(*pairs[1])
+    ax.set_zlim(*pairs[2])
+    ax.set_box_aspect([hi - lo for lo, hi in pairs])
+    ax.view_init(elev=elev, azim=azim)
+    if labels is not None:
+        ax.set_xlabel(labels[0])
+        ax.set_ylabel(labels[1])
+        ax.set_zlabel(labels[2])
+    if not ticks:
+        ax.set_xticklabels([])
+        ax.set_yticklabels([])
+        ax.set_zticklabels([])
+    return ax
+
+
+class FrameArtist:
+    """A reference frame drawn in a 3D axes, movable with :meth:`set_data`.
+
+    Parameters
+    ----------
+    ax : matplotlib 3D axes
+    T : pose, optional
+        4x4 transform or 3x3 rotation; identity by default.
+    length : float
+        Length of each drawn axis, in data units.
+    label : str, optional
+        The frame's name: ``"c"`` labels the axes :math:`x_c, y_c, z_c`
+        (a LaTeX subscript such as ``"in"`` or ``"0"`` works too).
+    linewidth : float
+    colors : three colours
+        Of x, y and z (red, green, blue by default).
+    fontsize : float
+    origin : bool
+        Also mark the origin with a dot.
+
+    Attributes
+    ----------
+    T : array, shape (4, 4)
+        The pose drawn now.
+    lines, texts : lists of matplotlib artists
+    """
+
+    def __init__(self, ax, T=None, length: float = 1.0, label: str | None = None, linewidth: float = 2.0,
+                 colors=AXIS_COLORS, fontsize: float = 10.0, origin: bool = True):
+        self.ax = ax
+        self.length = _positive(length, "length")
+        if len(colors) != 3:
+            raise ValueError(f"Expected three colours (x, y, z), got {colors!r}.")
+        self.lines = [ax.plot([0, 0], [0, 0], [0, 0], color=c, lw=linewidth, solid_capstyle="round")[0]
+                      for c in colors]
+        self.texts = []
+        if label is not None:
+            self.texts = [ax.text(0, 0, 0, f"${n}_{{{label}}}$", color=c, fontsize=fontsize,
+                                  ha="center", va="center")
+                          for n, c in zip("xyz", colors)]
+        self.dot = ax.plot([0], [0], [0], "o", color="k", ms=2.5)[0] if origin else None
+        self.set_data(np.eye(4) if T is None else T)
+
+    @property
+    def artists(self):
+        """Every matplotlib artist of the frame (for ``FuncAnimation(blit=...)``)."""
+        return [*self.lines, *self.texts, *([self.dot] if self.dot is not None else [])]
+
+    def set_data(self, T):
+        """Move the frame to the pose ``T``; returns :attr:`artists`."""
+        self.T = pose_array(T)
+        o, R = self.T[:3, 3], self.T[:3, :3]
+        for k, line in enumerate(self.lines):
+            tip = o + self.length * R[:, k]
+            line.set_data_3d([o[0], tip[0]], [o[1], tip[1]], [o[2], tip[2]])
+        for k, text in enumerate(self.texts):
+            text.set_position_3d(o + 1.15 * self.length * R[:, k])
+        if self.dot is not None:
+            self.dot.set_data_3d([o[0]], [o[1]], [o[2]])
+        return self.artists
+
+
+def plot_frame(T, ax=None, length: float = 1.0, label: str | None = None, **kwargs):
+    """Draw the frame at pose ``T`` (4x4 transform or 3x3 rotation) and return ``ax``.
+
+    ``ax=None`` makes a new axes with :func:`make_3d_axes`; the other keywords
+    go to :class:`FrameArtist` (``linewidth``, ``colors``, ``fontsize``, ``origin``).
+    """
+    if ax is None:
+        ax = make_3d_axes()
+    FrameArtist(ax, T, length=length, label=label, **kwargs)
+    return ax
+
+
+class CylinderArtist:
+    """A cylinder at a pose: axis along the frame's z, centred at the frame's
+    origin, flat faces at ``z = ±height/2``; movable with :meth:`set_data`.
+
+    The side is ``n_sides`` flat panels, shaded by a fixed light so that the
+    body reads as round. A mark along the frame's x (a stripe along the side
+    and a radius on each face, colour ``mark_color``) shows how far it has
+    turned about its own axis.
+
+    Parameters
+    ----------
+    ax : matplotlib 3D axes
+    radius, height : float
+    T : pose, optional
+        Identity by default.
+    color : colour
+        Of the surface; ``alpha`` is its opacity (see-through by default, so
+        that a frame drawn at the centre stays visible).
+    mark_color : colour or None
+        None draws no mark.
+    n_sides : int
+    """
+
+    _LIGHT = np.array([-0.4, -0.6, 0.7]) / np.linalg.norm([-0.4, -0.6, 0.7])
+
+    def __init__(self, ax, radius: float, height: float, T=None, color="tab:gray", alpha: float = 0.35,
+                 mark_color="tab:orange", mark_width: float = 2.5, n_sides: int = 36,
+                 edgecolor="none"):
+        self.ax = ax
+        self.radius = _positive(radius, "radius")
+        self.height = _positive(height, "height")
+        if isinstance(n_sides, bool) or not isinstance(n_sides, numbers.Integral) or n_sides < 3:
+            raise ValueError(f"Expected n_sides to be an integer >= 3, got {n_sides!r}.")
+        self._rgba = np.array(to_rgba(color, alpha))
+        a = np.linspace(0.0, 2.0 * np.pi, n_sides + 1)
+        c, s = np.cos(a), np.sin(a)
+        r, h2 = self.radius, self.height / 2.0
+        # Local geometry (the cylinder's own frame), homogeneous points as rows.
+        side = [[[r * c[k], r * s[k], -h2], [r * c[k + 1], r * s[k + 1], -h2],
+                 [r * c[k + 1], r * s[k + 1], h2], [r * c[k], r * s[k], h2]] for k in range(n_sides)]
+        caps = [[[r * c[k], r * s[k], z] for k in range(n_sides)] for z in (-h2, h2)]
+        self._faces = [np.array(f) for f in side + caps]
+        mid = (a[:-1] + a[1:]) / 2.0
+        self._normals = np.vstack([np.column_stack([np.cos(mid), np.sin(mid), np.zeros(n_sides)]),
+                                   [[0, 0, -1], [0, 0, 1]]])
+        self.surface = Poly3DCollection([f for f in self._faces], edgecolor=edgecolor, linewidths=0.3)
+        ax.add_collection3d(self.surface, autolim=False)
+        # The mark: face-centre -> rim on the bottom face, along the side, rim -> centre on the top face.
+        self._mark = np.array([[0, 0, -h2], [r, 0, -h2], [r, 0, h2], [0, 0, h2]], dtype=float)
+        self.mark = (ax.plot(*self._mark.T, color=mark_color, lw=mark_width)[0]
+                     if mark_color is not None else None)
+        self.set_data(np.eye(4) if T is None else T)
+
+    @property
+    def artists(self):
+        """Every matplotlib artist of the cylinder."""
+        return [self.surface, *([self.mark] if self.mark is not None else [])]
+
+    def set_data(self, T):
+        """Move the cylinder to the pose ``T``; returns :attr:`artists`."""
+        self.T = pose_array(T)
+        R, o = self.T[:3, :3], self.T[:3, 3]
+        self.surface.set_verts([f @ R.T + o for f in self._faces])
+        light = np.clip((self._normals @ R.T) @ self._LIGHT, 0.0, 1.0)
+        shade = 0.55 + 0.45 * light
+        colors = np.tile(self._rgba, (len(shade), 1))
+        colors[:, :3] *= shade[:, None]
+        self.surface.set_facecolor(colors)
+        if self.mark is not None:
+            pts = self._mark @ R.T + o
+            self.mark.set_data_3d(pts[:, 0], pts[:, 1], pts[:, 2])
+        return self.artists
+
+
+def plot_cylinder(T, radius: float, height: float, ax=None, **kwargs):
+    """Draw a cylinder at pose ``T`` (see :class:`CylinderArtist`) and return ``ax``."""
+    if ax is None:
+        ax = make_3d_axes()
+    CylinderArtist(ax, radius, height, T=T, **kwargs)
+    return ax
+
+
+def plot_ground(ax, xlim=None, ylim=None, z: float = 0.0, color="tab:olive", alpha: float = 0.12):
+    """A light rectangle of the plane ``z`` (the ground), by default over the
+    axes' current x and y limits; returns ``ax``."""
+    x0, x1 = ax.get_xlim() if xlim is None else xlim
+    y0, y1 = ax.get_ylim() if ylim is None else ylim
+    quad = [[(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)]]
+    ax.add_collection3d(Poly3DCollection(quad, facecolor=to_rgba(color, alpha), edgecolor="none"),
+                      autolim=False)
+    return ax
