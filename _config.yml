@@ -40,8 +40,11 @@ sphinx:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
   config:
-    nb_output_stderr: warning   # a warning printed by a cell fails the -W build
+    nb_output_stderr: warn      # stderr in a stored output (e.g. a warning) fails the -W build
     nb_merge_streams: true
     numfig: false               # figures keep the exam's numbering (Fig. 1 ... 7), see CONTRIBUTING.md
+    exercise_style: solution_follow_exercise   # a solution block is titled just "Solution"
+    html_static_path: [_static]
+    html_css_files: [book.css]
     suppress_warnings: ["mystnb.unknown_mime_type"]
     nb_ipywidgets_js: {}        # widgets have static stand-ins in the HTML; load no widget JS

@@ -31,7 +31,7 @@ def refresh(path: pathlib.Path, timeout: int = 600) -> float:
         kernel_name="python3",
         resources={"metadata": {"path": str(path.parent)}},
         record_timing=False,      # no timestamps in cell metadata
-        store_widget_state=False,  # widget state is random ids; the HTML uses static stand-ins
+        store_widget_state=True,  # nbclient needs it for Output widgets; dropped below (random ids)
     )
     start = time.perf_counter()
     client.execute()
@@ -41,7 +41,7 @@ def refresh(path: pathlib.Path, timeout: int = 600) -> float:
         if cell.cell_type == "code":
             cell.metadata.pop("scrolled", None)
             cell.metadata.pop("collapsed", None)
-    nb.metadata.pop("widgets", None)
+    nb.metadata.pop("widgets", None)  # widget state: random model ids, and the HTML uses static stand-ins
     nb.metadata["kernelspec"] = KERNELSPEC
     nbformat.validate(nb)
     nbformat.write(nb, path)

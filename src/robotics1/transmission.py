@@ -1,0 +1,219 @@
+r"""Gear transmissions, inertia matching and incremental encoders.
+
+A :class:`GearTrain` is a chain of toothed gears, each meshing the next
+(gear 0 on the motor, the last one on the link). At an external mesh the two
+gears turn in opposite senses and their angles are in the inverse ratio of
+their radii:
+
+.. math:: r_i \, \theta_i = - r_{i+1} \, \theta_{i+1}.
+
+So the angle of gear ``a`` per unit angle of gear ``b`` is
+
+.. math:: \frac{\theta_a}{\theta_b} = (-1)^{|b-a|} \frac{r_b}{r_a},
+
+and the *reduction ratio* between them, the magnitude, is ``r_b / r_a``
+(the textbook's :math:`n`: :math:`\theta_m = n \theta_l`).
+
+Every function works on numbers and on sympy symbols (exact ``Rational``
+data give exact results).
+
+Examples
+--------
+>>> train = GearTrain([0.5, 40, 10], names=["motor", "encoder", "link"])
+>>> train.reduction("motor", "encoder"), train.reduction("encoder", "link"), train.reduction("motor", "link")
+(80.0, 0.25, 20.0)
+>>> train.sense("motor", "encoder"), train.sense("motor", "link")
+(-1, 1)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ._backend import as_real, is_symbolic
+
+__all__ = [
+    "GearTrain",
+    "link_acceleration",
+    "optimal_reduction",
+    "matched_link_inertia",
+    "encoder_pulses_per_turn",
+    "disc_lines",
+    "speed_from_pulse_rate",
+]
+
+
+def _positive(value, name):
+    value = as_real(value, name)
+    if not is_symbolic(value) and value <= 0:
+        raise ValueError(f"Expected {name} to be positive, got {value!r}.")
+    if is_symbolic(value) and value.is_positive is False:
+        raise ValueError(f"Expected {name} to be positive, got {value!r}.")
+    return value
+
+
+@dataclass(frozen=True)
+class GearTrain:
+    """A chain of gears, each meshing the next one externally.
+
+    Parameters
+    ----------
+    radii : sequence of positive numbers or sympy expressions
+        Pitch radii, from the motor gear to the link gear (any length unit).
+    names : sequence of str, optional
+        A name per gear, usable wherever an index is.
+    """
+
+    radii: tuple
+    names: tuple = ()
+
+    def __init__(self, radii, names=None):
+        radii = tuple(_positive(r, f"radius {i}") for i, r in enumerate(radii))
+        if len(radii) < 2:
+            raise ValueError(f"Expected at least 2 gears, got {len(radii)}.")
+        names = tuple(names) if names is not None else tuple(str(i) for i in range(len(radii)))
+        if len(names) != len(radii):
+            raise ValueError(f"Expected {len(radii)} names, one per gear, got {len(names)}.")
+        object.__setattr__(self, "radii", radii)
+        object.__setattr__(self, "names", names)
+
+    def index(self, gear) -> int:
+        """The position of ``gear`` (a name or an index) in the train."""
+        if isinstance(gear, str):
+            if gear not in self.names:
+                raise ValueError(f"Expected a gear name among {list(self.names)}, got {gear!r}.")
+            return self.names.index(gear)
+        if isinstance(gear, int) and 0 <= gear < len(self.radii):
+            return gear
+        raise ValueError(f"Expected a gear index 0..{len(self.radii) - 1} or a name, got {gear!r}.")
+
+    def reduction(self, a, b):
+        """Reduction ratio ``|theta_a / theta_b| = r_b / r_a`` (e.g. motor over link: n)."""
+        return self.radii[self.index(b)] / self.radii[self.index(a)]
+
+    def sense(self, a, b) -> int:
+        """+1 if gears ``a`` and ``b`` turn in the same sense, -1 if opposite."""
+        return -1 if abs(self.index(a) - self.index(b)) % 2 else 1
+
+    def ratio(self, a, b):
+        """Signed ratio ``theta_a / theta_b = sense * reduction``."""
+        return self.sense(a, b) * self.reduction(a, b)
+
+    def angle(self, of, given, value):
+        """Angle (or speed, or acceleration) of gear ``of`` when gear ``given`` has ``value``."""
+        return self.ratio(of, given) * value
+
+
+def link_acceleration(tau_m, J_m, J_l, n):
+    r"""Link acceleration produced by a motor torque through a reduction ``n``.
+
+    With no gravity and no friction, the torque balance on the motor axis,
+    :math:`\tau_m = J_m \ddot\theta_m + J_l \ddot\theta_l / n` with
+    :math:`\ddot\theta_m = n \ddot\theta_l`, gives
+
+    .. math:: \ddot\theta_l = \frac{n \, \tau_m}{J_m n^2 + J_l}.
+
+    Examples
+    --------
+    >>> round(link_acceleration(10, 7.1e-4, 0.284, 20), 2)
+    352.11
+    """
+    return n * tau_m / (J_m * n**2 + J_l)
+
+
+def optimal_reduction(J_m, J_l):
+    r"""The reduction ratio that maximises the link acceleration for a given
+    motor torque: :math:`n^\star = \sqrt{J_l / J_m}` (from
+    :math:`\partial \ddot\theta_l / \partial n = 0`).
+
+    Examples
+    --------
+    >>> round(optimal_reduction(7.1e-4, 0.284), 6)
+    20.0
+    """
+    J_m, J_l = _positive(J_m, "J_m"), _positive(J_l, "J_l")
+    return sp.sqrt(J_l / J_m) if is_symbolic(J_m, J_l) else math.sqrt(J_l / J_m)
+
+
+def matched_link_inertia(J_m, n):
+    r"""The link inertia for which the reduction ``n`` is optimal (inertia
+    matching): :math:`J_l = J_m n^2`.
+
+    Examples
+    --------
+    >>> round(matched_link_inertia(7.1e-4, 20), 6)
+    0.284
+    """
+    return _positive(J_m, "J_m") * _positive(n, "n") ** 2
+
+
+def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9):
+    r"""Counts per turn an encoder needs to resolve ``link_resolution_deg`` on the link.
+
+    The encoder turns ``encoder_per_link`` times per link turn (``theta_e =
+    n_el theta_l`` in magnitude), so one link step of :math:`\Delta_l` degrees
+    is :math:`\Delta_e = n_{el} \Delta_l` degrees on the encoder axis, and the
+    encoder needs :math:`N = \lceil 360 / \Delta_e \rceil` counts per turn.
+
+    Parameters
+    ----------
+    link_resolution_deg : positive number or sympy Rational
+        Wanted resolution on the link side [deg].
+    encoder_per_link : positive number
+        Encoder turns per link turn (the reduction from encoder to link).
+    rel_tol : float
+        With float data, ``360 / Delta_e`` is rounded up only when it exceeds
+        an integer by more than this relative amount, so that binary rounding
+        (144000.00000000003) does not add a count. Default 1e-9.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> encoder_pulses_per_turn(0.01, 0.25)
+    144000
+    >>> import sympy as sp
+    >>> encoder_pulses_per_turn(sp.Rational(1, 100), sp.Rational(1, 4))
+    144000
+    """
+    res = _positive(link_resolution_deg, "link_resolution_deg")
+    k = _positive(encoder_per_link, "encoder_per_link")
+    counts = 360 / (k * res)
+    if is_symbolic(counts):
+        return int(sp.ceiling(counts))
+    nearest = round(counts)
+    if abs(counts - nearest) <= rel_tol * counts:
+        return int(nearest)
+    return int(math.ceil(counts))
+
+
+def disc_lines(pulses_per_turn: int, quadrature: int = 4) -> int:
+    """Lines on the optical disc for ``pulses_per_turn`` counts after
+    electronic quadrature (x4 by default): ``ceil(N / quadrature)``.
+
+    Examples
+    --------
+    >>> disc_lines(144000)
+    36000
+    """
+    if quadrature not in (1, 2, 4):
+        raise ValueError(f"Expected quadrature 1, 2 or 4, got {quadrature!r}.")
+    if int(pulses_per_turn) != pulses_per_turn or pulses_per_turn <= 0:
+        raise ValueError(f"Expected a positive whole number of pulses per turn, got {pulses_per_turn!r}.")
+    return -(-int(pulses_per_turn) // quadrature)
+
+
+def speed_from_pulse_rate(pulse_rate, pulses_per_turn):
+    """Average speed of the encoder axis [turns/s] from its count rate [pulses/s].
+
+    Examples
+    --------
+    >>> round(speed_from_pulse_rate(100, 144000), 8)
+    0.00069444
+    """
+    return pulse_rate / _positive(pulses_per_turn, "pulses_per_turn")
