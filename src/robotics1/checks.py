@@ -70,7 +70,7 @@ def assert_printed(value, printed, decimals: int, name: str | None = None,
     if np.all(diff <= tol):
         return
     idx = np.unravel_index(int(np.argmax(diff)), diff.shape) if diff.shape else ()
-    where = f"{label}{list(idx)}" if idx else label
+    where = f"{label}[{', '.join(str(int(i)) for i in idx)}]" if idx else label
     raise AssertionError(
         f"{where}: computed {v[idx]:.6g} does not match the printed {p[idx]:.6g} at {decimals} decimals "
         f"(|difference| {diff[idx]:.2g} > {0.5 * 10.0 ** (-decimals):.2g})."

@@ -1,0 +1,89 @@
+"""Gear trains, inertia matching and encoders: numbers, symbols and errors."""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from robotics1 import transmission as tr
+
+
+@pytest.fixture
+def exam_train():
+    return tr.GearTrain([0.5, 40.0, 10.0], names=["motor", "middle", "link"])
+
+
+def test_reductions_and_senses(exam_train):
+    assert exam_train.reduction("motor", "middle") == pytest.approx(80.0, rel=1e-15)
+    assert exam_train.reduction("middle", "link") == pytest.approx(0.25, rel=1e-15)
+    assert exam_train.reduction("motor", "link") == pytest.approx(20.0, rel=1e-15)
+    assert exam_train.sense("motor", "middle") == -1
+    assert exam_train.sense("motor", "link") == 1
+    assert exam_train.ratio("middle", "motor") == pytest.approx(-1 / 80)
+
+
+def test_ratios_compose_along_any_train():
+    rng = np.random.default_rng(4)
+    for _ in range(200):
+        radii = rng.uniform(0.1, 50.0, size=rng.integers(2, 7))
+        train = tr.GearTrain(radii)
+        last = len(radii) - 1
+        chained = np.prod([train.ratio(i, i + 1) for i in range(last)])
+        assert train.ratio(0, last) == pytest.approx(chained, rel=1e-12)
+        # the mesh condition r_i theta_i = -r_{i+1} theta_{i+1}
+        for i in range(last):
+            assert radii[i] * train.angle(i, i + 1, 1.0) == pytest.approx(-radii[i + 1], rel=1e-12)
+
+
+def test_symbolic_train_gives_exact_expressions():
+    rm, re_, rl = sp.symbols("r_m r_e r_l", positive=True)
+    train = tr.GearTrain([rm, re_, rl])
+    assert sp.simplify(train.reduction(0, 2) - rl / rm) == 0
+    assert train.ratio(0, 1) == -re_ / rm
+
+
+def test_link_acceleration_is_maximal_at_the_matched_ratio():
+    J_m, J_l, tau = 7.1e-4, 0.284, 10.0
+    n_star = tr.optimal_reduction(J_m, J_l)
+    assert n_star == pytest.approx(20.0, rel=1e-12)
+    best = tr.link_acceleration(tau, J_m, J_l, n_star)
+    for n in np.linspace(1, 60, 500):
+        assert tr.link_acceleration(tau, J_m, J_l, n) <= best * (1 + 1e-12)
+    assert best == pytest.approx(tau / (2 * n_star * J_m), rel=1e-12)
+    assert tr.matched_link_inertia(J_m, n_star) == pytest.approx(J_l, rel=1e-12)
+
+
+def test_optimal_reduction_symbolic():
+    Jm, Jl = sp.symbols("J_m J_l", positive=True)
+    assert tr.optimal_reduction(Jm, Jl) == sp.sqrt(Jl / Jm)
+
+
+def test_encoder_counts_exact_and_float_agree():
+    assert tr.encoder_pulses_per_turn(0.01, 0.25) == 144000
+    assert tr.encoder_pulses_per_turn(sp.Rational(1, 100), sp.Rational(1, 4)) == 144000
+    # a resolution that does not divide a turn evenly rounds up: 360 / 0.7 = 514.28...
+    assert tr.encoder_pulses_per_turn(0.7, 1) == 515
+    assert tr.disc_lines(144000) == 36000
+    assert tr.disc_lines(10, quadrature=4) == 3
+    assert tr.speed_from_pulse_rate(100, 144000) == pytest.approx(100 / 144000)
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: tr.GearTrain([1.0]), "Expected at least 2 gears, got 1"),
+        (lambda: tr.GearTrain([1.0, -2.0]), "Expected radius 1 to be positive, got -2.0"),
+        (lambda: tr.GearTrain([1.0, float("nan")]), "Expected radius 1 to be a finite real number, got nan"),
+        (lambda: tr.GearTrain([1.0, 2.0], names=["a"]), "Expected 2 names, one per gear, got 1"),
+        (lambda: tr.GearTrain([1.0, 2.0]).reduction("motor", 0), "Expected a gear name among"),
+        (lambda: tr.GearTrain([1.0, 2.0]).reduction(0, 5), "Expected a gear index 0..1 or a name, got 5"),
+        (lambda: tr.disc_lines(100, quadrature=3), "Expected quadrature 1, 2 or 4, got 3"),
+        (lambda: tr.disc_lines(10.5), "Expected a positive whole number of pulses per turn"),
+        (lambda: tr.encoder_pulses_per_turn(0, 0.25), "Expected link_resolution_deg to be positive, got 0.0"),
+        (lambda: tr.optimal_reduction(-1, 1), "Expected J_m to be positive"),
+    ],
+)
+def test_bad_input_is_refused_clearly(call, message):
+    with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(".", r"\.")):
+        call()
