@@ -1,0 +1,568 @@
+"""Tests of robotics1.rotations: Euler/RPY angles of all 24 conventions,
+axis-angle, rotation checks, and the exam's Exercise 1 as reference values.
+
+scipy's ``Rotation`` is the independent check (test-only dependency).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+import warnings
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.spatial.transform import Rotation
+
+from robotics1.checks import assert_printed
+from robotics1.rotations import (
+    CHECK_TOL,
+    SEQUENCES,
+    SINGULAR_TOL,
+    AxisAngleSolution,
+    EulerSolution,
+    axis_angle_from_rotation,
+    check_rotation,
+    euler_from_rotation,
+    rot_axis,
+    rot_x,
+    rot_y,
+    rot_z,
+    rotation_from_axis_angle,
+    rotation_from_euler,
+    scipy_sequence,
+    skew,
+)
+
+CONVENTIONS = [(seq, axes) for seq in SEQUENCES for axes in ("moving", "fixed")]
+RTOL = ATOL = 1e-12  # round trips on matrices
+
+
+def proper(seq: str) -> bool:
+    return seq[0] == seq[2]
+
+
+def same_angles(a, b, atol=1e-9) -> bool:
+    """Equal modulo 2 pi, entry by entry."""
+    d = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    return bool(np.all(np.abs(np.angle(np.exp(1j * d))) <= atol))
+
+
+def max_err(A, B) -> float:
+    return float(np.max(np.abs(np.asarray(A, dtype=float) - np.asarray(B, dtype=float))))
+
+
+# --------------------------------------------------------------------------
+# sequences, names, errors
+# --------------------------------------------------------------------------
+
+def test_the_twelve_sequences():
+    assert len(SEQUENCES) == 12 and len(set(SEQUENCES)) == 12
+    assert sum(proper(s) for s in SEQUENCES) == 6
+    for s in SEQUENCES:
+        assert s[0] != s[1] and s[1] != s[2] and set(s) <= set("XYZ")
+    # every other 3-letter word over x, y, z is refused
+    for word in map("".join, itertools.product("XYZ", repeat=3)):
+        if word not in SEQUENCES:
+            with pytest.raises(ValueError, match=rf"Expected sequence .* got '{word}'"):
+                rotation_from_euler(word, (0.1, 0.2, 0.3))
+
+
+@pytest.mark.parametrize("bad", ["XXY", "ZYY", "xy", "XYZX", "ABC", "", 3, None, ("Z", "X", "Y")])
+def test_unknown_sequence_says_what_was_expected(bad):
+    with pytest.raises(ValueError, match=r"Expected sequence to be 3 letters from x, y, z .*XYX.*ZYZ.*, got"):
+        rotation_from_euler(bad, (0.1, 0.2, 0.3))
+    with pytest.raises(ValueError, match=r"Expected sequence"):
+        euler_from_rotation(np.eye(3), bad)
+
+
+@pytest.mark.parametrize("bad", ["intrinsic", "extrinsic", "Moving axes", "", None])
+def test_unknown_axes_word(bad):
+    with pytest.raises(ValueError, match=r"Expected axes to be 'moving' .* or 'fixed' .*, got"):
+        rotation_from_euler("ZXY", (0.1, 0.2, 0.3), axes=bad)
+    with pytest.raises(ValueError, match=r"Expected axes"):
+        euler_from_rotation(np.eye(3), "ZXY", axes=bad)
+
+
+def test_case_insensitive():
+    ang = (0.3, -1.1, 2.0)
+    np.testing.assert_array_equal(rotation_from_euler("zxy", ang), rotation_from_euler("ZXY", ang))
+    np.testing.assert_array_equal(rotation_from_euler("yXy", ang, axes="FIXED"),
+                                  rotation_from_euler("YXY", ang, axes="fixed"))
+    assert euler_from_rotation(rot_x(0.4), "zyz").sequence == "ZYZ"
+
+
+@pytest.mark.parametrize("bad", [(0.1, 0.2), (0.1, 0.2, 0.3, 0.4), 0.5, "abc", (0.1, float("nan"), 0.3),
+                                 (0.1, float("inf"), 0.3), (1j, 0.0, 0.0)])
+def test_bad_angles(bad):
+    with pytest.raises(ValueError, match=r"Expected angles"):
+        rotation_from_euler("ZXY", bad)
+
+
+def test_scipy_sequence_names():
+    assert scipy_sequence("zxy") == "ZXY"
+    assert scipy_sequence("YXY", axes="fixed") == "yxy"
+    assert [scipy_sequence(s, "fixed") for s in SEQUENCES] == [s.lower() for s in SEQUENCES]
+
+
+# --------------------------------------------------------------------------
+# rotation_from_euler: definition, scipy, symbols
+# --------------------------------------------------------------------------
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+def test_direct_map_is_the_product_of_elementary_rotations(seq, axes):
+    rng = np.random.default_rng(sum(map(ord, seq + axes)))
+    for _ in range(20):
+        a = rng.uniform(-np.pi, np.pi, 3)
+        R1, R2, R3 = (rot_axis(s, v) for s, v in zip(seq, a))
+        expected = R1 @ R2 @ R3 if axes == "moving" else R3 @ R2 @ R1
+        np.testing.assert_allclose(rotation_from_euler(seq, a, axes), expected, rtol=0, atol=1e-15)
+        # fixed abc with (p, q, r) == moving cba with (r, q, p)
+        other = "fixed" if axes == "moving" else "moving"
+        np.testing.assert_allclose(rotation_from_euler(seq[::-1], a[::-1], other), expected, atol=1e-15)
+
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+def test_direct_map_agrees_with_scipy(seq, axes):
+    rng = np.random.default_rng(7 + SEQUENCES.index(seq))
+    for a in rng.uniform(-np.pi, np.pi, (50, 3)):
+        expected = Rotation.from_euler(scipy_sequence(seq, axes), a).as_matrix()
+        np.testing.assert_allclose(rotation_from_euler(seq, a, axes), expected, rtol=RTOL, atol=ATOL)
+
+
+def test_direct_map_input_types():
+    a = [0.1, -0.2, 0.3]
+    ref = rotation_from_euler("XYZ", a)
+    assert ref.dtype == np.float64 and ref.shape == (3, 3)
+    for same in (tuple(a), np.array(a), np.array(a).reshape(3, 1), sp.Matrix([sp.Float(v) for v in a])):
+        np.testing.assert_allclose(np.array(rotation_from_euler("XYZ", same), dtype=float), ref, atol=1e-15)
+    np.testing.assert_array_equal(rotation_from_euler("XYZ", (0, 0, 0)), np.eye(3))
+
+
+def test_symbolic_ZXY_is_the_exams_matrix():
+    al, be, ga = sp.symbols("alpha beta gamma", real=True)
+    c, s = sp.cos, sp.sin
+    printed = sp.Matrix([
+        [c(al) * c(ga) - s(al) * s(be) * s(ga), -s(al) * c(be), c(al) * s(ga) + s(al) * s(be) * c(ga)],
+        [s(al) * c(ga) + c(al) * s(be) * s(ga), c(al) * c(be), s(al) * s(ga) - c(al) * s(be) * c(ga)],
+        [-c(be) * s(ga), s(be), c(be) * c(ga)],
+    ])
+    R = rotation_from_euler("ZXY", (al, be, ga))
+    assert isinstance(R, sp.MatrixBase)
+    assert sp.simplify(R - printed) == sp.zeros(3, 3)
+
+
+def test_symbolic_YXY_fixed_is_the_exams_matrix():
+    phi, chi, psi = sp.symbols("phi chi psi", real=True)
+    c, s = sp.cos, sp.sin
+    printed = sp.Matrix([
+        [c(phi) * c(psi) - s(phi) * c(chi) * s(psi), s(chi) * s(psi), s(phi) * c(psi) + c(phi) * c(chi) * s(psi)],
+        [s(phi) * s(chi), c(chi), -c(phi) * s(chi)],
+        [-c(phi) * s(psi) - s(phi) * c(chi) * c(psi), s(chi) * c(psi), c(phi) * c(chi) * c(psi) - s(phi) * s(psi)],
+    ])
+    R = rotation_from_euler("YXY", (phi, chi, psi), axes="fixed")
+    assert sp.simplify(R - printed) == sp.zeros(3, 3)
+    assert sp.simplify(R - rot_y(psi) * rot_x(chi) * rot_y(phi)) == sp.zeros(3, 3)
+
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+def test_symbolic_and_numeric_from_one_definition(seq, axes):
+    q = sp.symbols("q1:4", real=True)
+    R = rotation_from_euler(seq, q, axes)
+    values = (0.7, -0.4, 2.9)
+    num = np.array(R.subs(dict(zip(q, values))).evalf(), dtype=float)
+    np.testing.assert_allclose(num, rotation_from_euler(seq, values, axes), atol=1e-14)
+    # a mix of a symbol and floats is symbolic
+    mixed = rotation_from_euler(seq, (q[0], 0.5, sp.pi / 3), axes)
+    assert isinstance(mixed, sp.MatrixBase) and mixed.free_symbols == {q[0]}
+
+
+def test_exact_symbolic_values():
+    R = rotation_from_euler("ZXY", (sp.pi / 2, sp.pi / 4, -sp.pi / 4))
+    h = sp.sqrt(2) / 2
+    expected = sp.Matrix([[sp.Rational(1, 2), -h, sp.Rational(1, 2)], [h, 0, -h],
+                          [sp.Rational(1, 2), h, sp.Rational(1, 2)]])
+    assert sp.simplify(R - expected) == sp.zeros(3, 3)
+
+
+# --------------------------------------------------------------------------
+# euler_from_rotation: round trips, scipy, ordering
+# --------------------------------------------------------------------------
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+def test_random_round_trips(seq, axes):
+    """200 seeded round trips per convention (4800 in all)."""
+    rng = np.random.default_rng(2024 + 31 * SEQUENCES.index(seq) + (axes == "fixed"))
+    for a in rng.uniform(-np.pi, np.pi, (200, 3)):
+        R = rotation_from_euler(seq, a, axes)
+        sol = euler_from_rotation(R, seq, axes)
+        assert sol.kind == "regular" and len(sol.solutions) == 2
+        assert sol.sequence == seq and sol.axes == axes
+        for triple in sol.solutions:
+            assert all(-np.pi <= v <= np.pi for v in triple)
+            np.testing.assert_allclose(rotation_from_euler(seq, triple, axes), R, rtol=RTOL, atol=ATOL)
+        assert any(same_angles(triple, a) for triple in sol.solutions)
+        # the + square root first; sigma is |sin| (proper) or |cos| (Tait-Bryan) of the middle angle
+        first, second = sol.solutions[0][1], sol.solutions[1][1]
+        f = math.sin if proper(seq) else math.cos
+        assert f(first) > 0 > f(second)
+        assert sol.sigma == pytest.approx(abs(f(a[1])), abs=1e-12)
+
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+def test_inverse_agrees_with_scipy(seq, axes):
+    """scipy's as_euler returns one of the two regular solutions."""
+    rng = np.random.default_rng(99 + SEQUENCES.index(seq))
+    name = scipy_sequence(seq, axes)
+    for a in rng.uniform(-np.pi, np.pi, (50, 3)):
+        R = Rotation.from_euler(name, a).as_matrix()
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # regular: scipy does not warn
+            theirs = Rotation.from_matrix(R).as_euler(name)
+        sol = euler_from_rotation(R, seq, axes)
+        assert any(same_angles(triple, theirs) for triple in sol.solutions)
+
+
+def test_inverse_is_silent():
+    """Neither case warns: the case is in the result."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert euler_from_rotation(rot_z(0.3) @ rot_x(0.2), "ZXZ").kind == "regular"
+        assert euler_from_rotation(rot_z(0.3), "ZXZ").kind == "singular"
+
+
+def test_solution_is_frozen():
+    sol = euler_from_rotation(rot_z(0.3) @ rot_x(0.2), "ZXZ")
+    assert isinstance(sol, EulerSolution)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        sol.kind = "singular"
+    with pytest.raises(ValueError, match="Expected a singular solution"):
+        sol.family(0.0)
+
+
+# --------------------------------------------------------------------------
+# singular and near-singular cases (compare matrices, not angles)
+# --------------------------------------------------------------------------
+
+def singular_middles(seq):
+    return (0.0, np.pi) if proper(seq) else (np.pi / 2, -np.pi / 2)
+
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+def test_exactly_singular(seq, axes):
+    rng = np.random.default_rng(5 + SEQUENCES.index(seq))
+    for middle in singular_middles(seq):
+        for _ in range(10):
+            a, c = rng.uniform(-np.pi, np.pi, 2)
+            R = rotation_from_euler(seq, (a, middle, c), axes)
+            sol = euler_from_rotation(R, seq, axes)
+            assert sol.kind == "singular" and sol.solutions == ()
+            assert sol.sigma <= SINGULAR_TOL
+            assert sol.middle == pytest.approx(middle)
+            combo = a + c if sol.fixed == "sum" else a - c
+            assert same_angles(sol.value, combo)
+            for t in (-3.0, -1.0, 0.0, 0.5, a, 2.5):
+                member = sol.family(t)
+                assert member[0] == t
+                np.testing.assert_allclose(rotation_from_euler(seq, member, axes), R, rtol=RTOL, atol=ATOL)
+            np.testing.assert_allclose(rotation_from_euler(seq, sol.representative, axes), R, atol=ATOL)
+            assert sol.representative[0] == 0.0
+            # scipy warns and chooses; its choice is one member of our family
+            with pytest.warns(UserWarning, match="Gimbal lock"):
+                theirs = Rotation.from_matrix(R).as_euler(scipy_sequence(seq, axes))
+            assert same_angles(sol.family(theirs[0]), theirs, atol=1e-7)
+
+
+def test_which_combination_is_fixed():
+    # proper Euler: middle 0 -> sum, middle pi -> difference
+    assert euler_from_rotation(rotation_from_euler("ZXZ", (0.5, 0.0, 0.2)), "ZXZ").fixed == "sum"
+    sol = euler_from_rotation(rotation_from_euler("ZXZ", (0.5, np.pi, 0.2)), "ZXZ")
+    assert (sol.fixed, round(sol.value, 12), sol.middle) == ("difference", 0.3, pytest.approx(np.pi))
+    # fixed axes: the combination is read in the order of the given angles
+    sol = euler_from_rotation(rotation_from_euler("YXY", (0.5, np.pi, 0.2), "fixed"), "YXY", "fixed")
+    assert (sol.fixed, round(sol.value, 12)) == ("difference", 0.3)
+    # Tait-Bryan: ZYX with middle +pi/2 -> difference, -pi/2 -> sum (the parity of ZYX is odd)
+    sol = euler_from_rotation(rotation_from_euler("ZYX", (0.5, np.pi / 2, 0.2)), "ZYX")
+    assert (sol.fixed, round(sol.value, 12)) == ("difference", 0.3)
+    sol = euler_from_rotation(rotation_from_euler("ZYX", (0.5, -np.pi / 2, 0.2)), "ZYX")
+    assert (sol.fixed, round(sol.value, 12)) == ("sum", 0.7)
+
+
+def test_symbolic_family():
+    sol = euler_from_rotation(rot_z(0.7), "ZXZ")
+    t = sp.Symbol("t", real=True)
+    first, middle, third = sol.family(t)
+    assert first == t and middle == 0.0
+    assert sp.simplify(first + third - 0.7) == 0
+
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+@pytest.mark.parametrize("offset", [1e-9, -1e-9, 1e-7, -1e-6])
+def test_near_singular_is_regular_and_accurate(seq, axes, offset):
+    rng = np.random.default_rng(11 + SEQUENCES.index(seq))
+    for middle in singular_middles(seq):
+        for _ in range(5):
+            a, c = rng.uniform(-np.pi, np.pi, 2)
+            R = rotation_from_euler(seq, (a, middle + offset, c), axes)
+            sol = euler_from_rotation(R, seq, axes)
+            assert sol.kind == "regular"
+            assert sol.sigma == pytest.approx(abs(offset), rel=1e-6)
+            for triple in sol.solutions:
+                np.testing.assert_allclose(rotation_from_euler(seq, triple, axes), R, rtol=RTOL, atol=ATOL)
+
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+def test_the_tolerance_decides_the_case(seq, axes):
+    middle = singular_middles(seq)[0]
+    R = rotation_from_euler(seq, (0.4, middle + 1e-9, -1.3), axes)
+    assert euler_from_rotation(R, seq, axes).kind == "regular"  # default tol 1e-10
+    sol = euler_from_rotation(R, seq, axes, tol=1e-8)
+    assert sol.kind == "singular" and sol.tol == 1e-8
+    # any member reproduces R to within about sigma
+    for t in (0.0, 1.0):
+        assert max_err(rotation_from_euler(seq, sol.family(t), axes), R) < 3e-9
+
+
+def test_no_nan_anywhere():
+    rng = np.random.default_rng(3)
+    for seq, axes in CONVENTIONS:
+        for middle in singular_middles(seq) + (0.3,):
+            for offset in (0.0, 1e-15, 1e-12, 1e-9):
+                R = rotation_from_euler(seq, (rng.uniform(-3, 3), middle + offset, rng.uniform(-3, 3)), axes)
+                sol = euler_from_rotation(R, seq, axes)
+                values = [v for s in sol.solutions for v in s] + [sol.sigma]
+                values += [sol.middle, sol.value] if sol.kind == "singular" else []
+                assert np.all(np.isfinite(values))
+
+
+# --------------------------------------------------------------------------
+# Exercise 1 of the exam: reference values
+# --------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def exam():
+    R_i = rotation_from_euler("ZXY", (np.pi / 2, np.pi / 4, -np.pi / 4))
+    R_f = rotation_from_axis_angle((0.0, -np.sqrt(2) / 2, np.sqrt(2) / 2), np.pi / 6)
+    return R_i, R_f, R_i.T @ R_f
+
+
+def test_exam_matrices(exam):
+    R_i, R_f, R_if = exam
+    assert_printed(R_i, [[0.5000, -0.7071, 0.5000], [0.7071, 0, -0.7071], [0.5000, 0.7071, 0.5000]],
+                   decimals=4, name="R_i")
+    assert_printed(R_f, [[0.8660, -0.3536, -0.3536], [0.3536, 0.9330, -0.0670], [0.3536, -0.0670, 0.9330]],
+                   decimals=4, name="R_f")
+    assert_printed(R_if, [[0.8598, 0.4495, 0.2424], [-0.3624, 0.2026, 0.9097], [0.3598, -0.8700, 0.3371]],
+                   decimals=4, name="R_if")
+
+
+def test_exam_YXY_inverse(exam):
+    R_i, R_f, R_if = exam
+    sol = euler_from_rotation(R_if, "YXY", axes="fixed")
+    assert sol.kind == "regular"
+    assert_printed(sol.sigma, 0.9793, decimals=4, name="sigma")
+    # the exam's formula: sigma = sqrt(R21^2 + R23^2)
+    assert sol.sigma == pytest.approx(math.hypot(R_if[1, 0], R_if[1, 2]), abs=1e-15)
+    assert_printed(sol.solutions[0], [-2.7625, 1.3668, 2.6647], decimals=4, name="(phi+, chi+, psi+)")
+    assert_printed(sol.solutions[1], [0.3791, -1.3668, -0.4769], decimals=4, name="(phi-, chi-, psi-)")
+    # the exam's formulas for the + solution
+    R = R_if
+    phi, chi, psi = sol.solutions[0]
+    assert chi == pytest.approx(math.atan2(math.hypot(R[1, 0], R[1, 2]), R[1, 1]), abs=1e-15)
+    assert phi == pytest.approx(math.atan2(R[1, 0], -R[1, 2]), abs=1e-15)
+    assert psi == pytest.approx(math.atan2(R[0, 1], R[2, 1]), abs=1e-15)
+    for triple in sol.solutions:
+        np.testing.assert_allclose(R_i @ rotation_from_euler("YXY", triple, "fixed") @ R_f.T, np.eye(3),
+                                   atol=1e-14)
+
+
+def test_exam_exact_symbolic(exam):
+    R_i = rotation_from_euler("ZXY", (sp.pi / 2, sp.pi / 4, -sp.pi / 4))
+    R_f = rotation_from_axis_angle((0, -sp.sqrt(2) / 2, sp.sqrt(2) / 2), sp.pi / 6)
+    R_if = R_i.T * R_f
+    np.testing.assert_allclose(np.array(R_if.evalf(), dtype=float), exam[2], atol=1e-15)
+    # the inverse accepts an exact sympy matrix (evaluated to floats)
+    sol = euler_from_rotation(R_if, "YXY", axes="fixed")
+    assert_printed(sol.solutions[1], [0.3791, -1.3668, -0.4769], decimals=4)
+
+
+# --------------------------------------------------------------------------
+# axis-angle
+# --------------------------------------------------------------------------
+
+def random_unit(rng):
+    r = rng.normal(size=3)
+    return r / np.linalg.norm(r)
+
+
+def test_rodrigues_symbolic_is_the_textbook_formula():
+    rx, ry, rz, th = sp.symbols("r_x r_y r_z theta", real=True)
+    c, s = sp.cos(th), sp.sin(th)
+    r = sp.Matrix([rx, ry, rz])
+    printed = r * r.T + (sp.eye(3) - r * r.T) * c + skew(r) * s
+    textbook = sp.Matrix([
+        [rx**2 * (1 - c) + c, rx * ry * (1 - c) - rz * s, rx * rz * (1 - c) + ry * s],
+        [rx * ry * (1 - c) + rz * s, ry**2 * (1 - c) + c, ry * rz * (1 - c) - rx * s],
+        [rx * rz * (1 - c) - ry * s, ry * rz * (1 - c) + rx * s, rz**2 * (1 - c) + c],
+    ])
+    R = rotation_from_axis_angle((rx, ry, rz), th)
+    assert sp.simplify(R - printed) == sp.zeros(3, 3)
+    assert sp.simplify(R - textbook) == sp.zeros(3, 3)
+    assert sp.simplify(rotation_from_axis_angle((1, 0, 0), th) - rot_x(th)) == sp.zeros(3, 3)
+
+
+def test_rodrigues_agrees_with_scipy_and_elementary():
+    rng = np.random.default_rng(17)
+    for _ in range(500):
+        r, th = random_unit(rng), rng.uniform(-np.pi, np.pi)
+        np.testing.assert_allclose(rotation_from_axis_angle(r, th), Rotation.from_rotvec(th * r).as_matrix(),
+                                   rtol=RTOL, atol=ATOL)
+    for axis, rot in zip(np.eye(3), (rot_x, rot_y, rot_z)):
+        np.testing.assert_allclose(rotation_from_axis_angle(axis, 0.8), rot(0.8), atol=1e-15)
+
+
+def test_axis_must_be_unit():
+    with pytest.raises(ValueError, match=r"Expected r to be a unit vector .* got \|r\| = 1.41421; pass r / \|r\|"):
+        rotation_from_axis_angle((1.0, 1.0, 0.0), 0.3)
+    with pytest.raises(ValueError, match=r"Expected r to be a unit vector \(\|r\| = 1 exactly\), got \|r\| = sqrt\(2\)"):
+        rotation_from_axis_angle((1, 1, 0), sp.pi / 3)
+    with pytest.raises(ValueError, match=r"Expected r to hold 3 real numbers"):
+        rotation_from_axis_angle((1.0, 0.0), 0.3)
+    with pytest.raises(ValueError, match=r"Expected theta to be a finite real number"):
+        rotation_from_axis_angle((1.0, 0.0, 0.0), float("nan"))
+    # within the tolerance is accepted, not renormalised
+    rotation_from_axis_angle((1.0 + 1e-12, 0.0, 0.0), 0.3)
+    with pytest.raises(ValueError):
+        rotation_from_axis_angle((1.0 + 1e-6, 0.0, 0.0), 0.3)
+    rotation_from_axis_angle((1.0 + 1e-6, 0.0, 0.0), 0.3, unit_tol=1e-5)
+
+
+def test_axis_angle_round_trips():
+    rng = np.random.default_rng(23)
+    for _ in range(2000):
+        r, th = random_unit(rng), rng.uniform(-np.pi, np.pi)
+        R = rotation_from_axis_angle(r, th)
+        sol = axis_angle_from_rotation(R)
+        assert isinstance(sol, AxisAngleSolution) and sol.kind == "regular" and sol.case == "regular"
+        assert 0 < sol.theta < np.pi
+        (r1, t1), (r2, t2) = sol.solutions
+        np.testing.assert_allclose(r2, -r1) and (t2 == -t1)
+        for axis, angle in sol.solutions:
+            np.testing.assert_allclose(rotation_from_axis_angle(axis, angle), R, rtol=RTOL, atol=ATOL)
+        assert any(np.allclose(axis * angle, r * th, atol=1e-9) for axis, angle in sol.solutions)
+        np.testing.assert_allclose(sol.axis * sol.theta, Rotation.from_matrix(R).as_rotvec(), atol=1e-9)
+
+
+def test_axis_angle_theta_zero():
+    for R in (np.eye(3), rotation_from_axis_angle((0.0, 0.6, 0.8), 1e-13)):
+        sol = axis_angle_from_rotation(R)
+        assert (sol.kind, sol.case, sol.theta, sol.axis, sol.solutions) == ("singular", "theta=0", 0.0, None, ())
+        assert "undefined" in sol.describe()
+
+
+def test_axis_angle_theta_pi():
+    rng = np.random.default_rng(29)
+    for _ in range(200):
+        r = random_unit(rng)
+        for th in (np.pi, -np.pi, np.pi - 1e-13):
+            R = rotation_from_axis_angle(r, th)
+            sol = axis_angle_from_rotation(R)
+            assert sol.case == "theta=pi" and sol.theta == np.pi
+            (r1, t1), (r2, t2) = sol.solutions
+            assert t1 == t2 == np.pi
+            np.testing.assert_allclose(r2, -r1)
+            assert min(max_err(r1, r), max_err(r1, -r)) < 1e-12
+            for axis, angle in sol.solutions:
+                assert max_err(rotation_from_axis_angle(axis, angle), R) < 1e-12
+
+
+@pytest.mark.parametrize("th", [1e-9, -1e-9, np.pi - 1e-9, -np.pi + 1e-9, 1e-6, np.pi - 1e-6])
+def test_axis_angle_near_singular_is_regular_and_accurate(th):
+    rng = np.random.default_rng(31)
+    for _ in range(50):
+        r = random_unit(rng)
+        R = rotation_from_axis_angle(r, th)
+        sol = axis_angle_from_rotation(R)
+        assert sol.kind == "regular"
+        for axis, angle in sol.solutions:
+            np.testing.assert_allclose(rotation_from_axis_angle(axis, angle), R, rtol=RTOL, atol=ATOL)
+        # the axis itself is accurate (it is well defined here)
+        assert min(max_err(sol.axis, r), max_err(sol.axis, -r)) < 1e-6
+
+
+def test_axis_angle_of_the_exam(exam):
+    sol = axis_angle_from_rotation(exam[1])
+    assert sol.kind == "regular"
+    assert sol.theta == pytest.approx(np.pi / 6, abs=1e-15)
+    np.testing.assert_allclose(sol.axis, [0, -np.sqrt(2) / 2, np.sqrt(2) / 2], atol=1e-15)
+
+
+# --------------------------------------------------------------------------
+# check_rotation
+# --------------------------------------------------------------------------
+
+def test_check_rotation_accepts_rotations():
+    R = rotation_from_euler("ZXY", (0.1, 0.2, 0.3))
+    np.testing.assert_array_equal(check_rotation(R), R)
+    assert check_rotation(R.tolist()).dtype == np.float64
+    exact = rotation_from_euler("ZXY", (sp.pi / 2, sp.pi / 4, -sp.pi / 4))
+    np.testing.assert_allclose(check_rotation(exact), rotation_from_euler("ZXY", (np.pi / 2, np.pi / 4, -np.pi / 4)),
+                               atol=1e-15)
+    a = sp.Symbol("a", real=True)
+    assert check_rotation(rot_z(a) * rot_x(a)) == rot_z(a) * rot_x(a)
+    # 4-decimal matrices need an explicit tolerance
+    printed = [[0.8598, 0.4495, 0.2424], [-0.3624, 0.2026, 0.9097], [0.3598, -0.8700, 0.3371]]
+    with pytest.raises(ValueError, match="orthonormal"):
+        check_rotation(printed)
+    check_rotation(printed, tol=1e-3)
+    assert CHECK_TOL == 1e-9
+
+
+@pytest.mark.parametrize("bad,message", [
+    (np.eye(2), r"Expected R to be a 3x3 rotation matrix, got shape \(2, 2\)"),
+    (np.eye(4), r"got shape \(4, 4\)"),
+    (np.ones(3), r"got shape \(3,\)"),
+    ([[1, 0, 0], [0, 1]], r"Expected R to be a 3x3 rotation matrix"),
+    (sp.eye(2), r"got shape \(2, 2\)"),
+    ("eye", r"Expected R to be a 3x3 rotation matrix, got str"),
+    (np.full((3, 3), "a"), r"Expected R to be a 3x3 matrix of real numbers"),
+    (np.eye(3) * 1j, r"Expected R to have real entries, got complex"),
+    (np.array([[np.nan, 0, 0], [0, 1, 0], [0, 0, 1]]), r"Expected R to have finite entries"),
+    (np.array([[np.inf, 0, 0], [0, 1, 0], [0, 0, 1]]), r"Expected R to have finite entries"),
+    (np.diag([1.0, 1.0, -1.0]), r"Expected det R = \+1 \(a rotation\), got det R = -1 \(a reflection\)"),
+    (-rot_z(0.3), r"got det R = -1 \(a reflection\)"),
+    (2 * np.eye(3), r"Expected R to be orthonormal \(max \|R\^T R - I\| <= 1e-09\), got max \|R\^T R - I\| = 3"),
+    (np.eye(3) + 1e-6, r"Expected R to be orthonormal"),
+    (np.zeros((3, 3)), r"Expected R to be orthonormal"),
+    (sp.Matrix([[sp.Symbol("a"), 0, 0], [0, 1, 0], [0, 0, 1]]), r"Expected R\^T R = I"),
+])
+def test_check_rotation_errors(bad, message):
+    with pytest.raises(ValueError, match=message):
+        check_rotation(bad)
+
+
+def test_inverse_maps_check_their_input():
+    a = sp.Symbol("a")
+    for f in (lambda R: euler_from_rotation(R, "ZXZ"), axis_angle_from_rotation):
+        with pytest.raises(ValueError, match=r"Expected det R = \+1"):
+            f(np.diag([-1.0, 1.0, 1.0]))
+        with pytest.raises(ValueError, match=r"Expected R to be a numeric 3x3 matrix, got a matrix with the free symbols \['a'\]"):
+            f(rot_z(a))
+        with pytest.raises(ValueError, match=r"got shape"):
+            f(np.eye(2))
+    # a loose check tolerance for a matrix copied from a text
+    printed = [[0.8598, 0.4495, 0.2424], [-0.3624, 0.2026, 0.9097], [0.3598, -0.8700, 0.3371]]
+    sol = euler_from_rotation(printed, "YXY", axes="fixed", check_tol=1e-3)
+    assert_printed(sol.solutions[0], [-2.7625, 1.3668, 2.6647], decimals=3)
+
+
+def test_describe():
+    R_if = rotation_from_euler("YXY", (0.3791, -1.3668, -0.4769), axes="fixed")
+    text = euler_from_rotation(R_if, "YXY", axes="fixed").describe()
+    assert text.startswith("YXY (fixed axes): regular, sigma = 0.979") and "(0.3791, -1.3668, -0.4769)" in text
+    text = euler_from_rotation(rot_z(0.7), "ZXZ").describe()
+    assert "singular" in text and "first + third = 0.7000" in text
+    assert "theta = pi" in axis_angle_from_rotation(rot_y(np.pi)).describe()
+    assert axis_angle_from_rotation(rot_y(0.5)).describe().startswith("regular: theta = 0.5000 rad")
