@@ -1,0 +1,70 @@
+"""What nbval does not compare in the stored notebooks: figures and animations.
+
+nbval skips image outputs, so these tests check, for every chapter, that each
+captioned figure cell really stores an image, that each animation cell stores
+an offline player, and that the chapter follows the book's conventions
+(exam-numbered captions, a static stand-in after every widget, the exam's
+numbers asserted with assert_printed).
+"""
+
+import pathlib
+import re
+
+import nbformat
+import pytest
+
+BOOK = pathlib.Path(__file__).resolve().parent.parent / "book"
+CHAPTERS = sorted(BOOK.glob("exercise*.ipynb"))
+CAPTION = re.compile(r"^Fig\. (\d|E\d\.\d+) — \S")
+
+
+def code_cells(path):
+    return [c for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code"]
+
+
+def data_keys(cell):
+    return {k for o in cell.get("outputs", []) for k in o.get("data", {})}
+
+
+def test_there_are_chapters():
+    assert CHAPTERS, "no book/exercise*.ipynb found"
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
+def test_every_captioned_figure_stores_an_image(path):
+    figures = [c for c in code_cells(path) if "figure" in c.metadata.get("mystnb", {})]
+    assert figures, f"{path.name}: no captioned figure"
+    for cell in figures:
+        caption = cell.metadata["mystnb"]["figure"].get("caption", "")
+        assert CAPTION.match(caption), f"{path.name}: caption {caption[:40]!r} is not 'Fig. N — ...'"
+        assert cell.metadata["mystnb"]["figure"].get("name"), f"{path.name}: figure {caption[:20]!r} has no name"
+        assert "image/png" in data_keys(cell), f"{path.name}: figure {caption[:30]!r} stores no image"
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
+def test_every_animation_stores_an_offline_player(path):
+    animations = [c for c in code_cells(path) if "to_html(" in c.source]
+    assert animations, f"{path.name}: no animation"
+    for cell in animations:
+        html = "".join(o["data"].get("text/html", "") for o in cell.outputs if "data" in o)
+        frames = html.count("data:image/png;base64,")
+        assert frames >= 10, f"{path.name}: an animation stores {frames} frames"
+        assert "https://" not in html and "http://" not in html, f"{path.name}: a player links the network"
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
+def test_every_widget_has_a_static_stand_in(path):
+    cells = code_cells(path)
+    widget_cells = [i for i, c in enumerate(cells) if re.search(r"widgets\.(interact|interactive)\b", c.source)]
+    assert widget_cells, f"{path.name}: no widget to play with"
+    for i in widget_cells:
+        tags = set(cells[i].metadata.get("tags", []))
+        assert {"remove-output", "nbval-ignore-output"} <= tags, f"{path.name}: widget cell {i} tags {tags}"
+        later = [c for c in cells[i + 1:] if "figure" in c.metadata.get("mystnb", {})]
+        assert later, f"{path.name}: no figure after the widget cell to stand in for it"
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
+def test_the_exams_numbers_are_asserted_in_the_notebook(path):
+    source = "\n".join(c.source for c in code_cells(path))
+    assert source.count("assert_printed(") >= 3, f"{path.name}: the exam's numbers are not asserted"
