@@ -1,0 +1,585 @@
+r"""Planar workspaces: exact boundaries from straight segments and circular arcs.
+
+The primary workspace of a planar robot whose two prismatic joints translate
+the base of its last link over an axis-aligned rectangle, while its last link
+(length :math:`L`) turns through a range of directions, is the Minkowski sum
+
+.. math::
+
+    W = \{(u, v) + L(\cos\varphi, \sin\varphi) :
+          u \in [x_m, x_M],\ v \in [y_m, y_M],\ \varphi \in [\varphi_m, \varphi_M]\}
+
+of a rectangle and a circular arc. :func:`rectangle_arc_workspace` returns its
+exact boundary as a closed, counter-clockwise list of :class:`Segment` and
+:class:`Arc` pieces, with their corner points and the exact enclosed area
+(Green's theorem over the pieces), numerically or symbolically in the limits
+and :math:`L` (from one definition, :mod:`robotics1._backend`).
+
+How the boundary is found: when the rectangle is larger than the arc's
+bounding box, every translate :math:`R + c` (:math:`c` on the arc) contains a
+common point, the union is star-shaped, and each rectangle corner contributes
+independently. Near a corner, e.g. the bottom-left one, a point is reached iff
+it lies up-and-right of some arc point, so the boundary there is the
+*staircase* through the Pareto-minimal points of the arc: sub-arcs where the
+arc is not dominated, joined by horizontal and vertical steps. The other
+corners are the same problem reflected. The combinatorics (which sub-arcs,
+which steps) depend only on the angular range, so they are decided on the unit
+circle in floating point; the coordinates are then built exactly.
+
+:func:`sample_reachable` draws seeded joint samples through any forward
+kinematics, to check a boundary independently (containment, tightness, area).
+
+Examples
+--------
+>>> import sympy as sp
+>>> W = rectangle_arc_workspace((0, 4), (0, 3), 1, (-sp.pi / 4, sp.pi / 2))
+>>> [p.kind for p in W.pieces]
+['arc', 'segment', 'segment', 'arc', 'segment', 'arc', 'segment', 'segment']
+>>> W.vertices[:3]
+((0, 1), (sqrt(2)/2, sqrt(2)/2), (sqrt(2)/2, -sqrt(2)/2))
+>>> sp.nsimplify(W.area)
+pi/4 + 2*sqrt(2) + 37/2
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+import sympy as sp
+
+from ._backend import as_real, backend
+
+__all__ = ["Segment", "Arc", "WorkspaceBoundary", "rectangle_arc_workspace", "sample_reachable"]
+
+
+# ------------------------------------------------------------------ pieces
+@dataclass(frozen=True)
+class Segment:
+    """A straight boundary piece from ``start`` to ``end`` (2-tuples)."""
+
+    start: tuple
+    end: tuple
+    kind = "segment"
+
+    def reversed(self) -> "Segment":
+        return Segment(self.end, self.start)
+
+    def green(self):
+        r"""Its contribution :math:`\tfrac12\int (x\,dy - y\,dx)` to the enclosed area."""
+        (x0, y0), (x1, y1) = self.start, self.end
+        return (x0 * y1 - x1 * y0) / 2
+
+    def points(self, n: int) -> np.ndarray:
+        t = np.linspace(0.0, 1.0, n)[:, None]
+        a, b = np.asarray(self.start, float), np.asarray(self.end, float)
+        return a + t * (b - a)
+
+    def evalf(self) -> "Segment":
+        return Segment(tuple(float(v) for v in self.start), tuple(float(v) for v in self.end))
+
+    def subs(self, mapping) -> "Segment":
+        return Segment(_subs(self.start, mapping), _subs(self.end, mapping))
+
+
+@dataclass(frozen=True)
+class Arc:
+    """A circular boundary piece: centre, radius, and the directed angle range
+    ``start_angle -> end_angle`` (counter-clockwise when ``end > start``)."""
+
+    center: tuple
+    radius: object
+    start_angle: object
+    end_angle: object
+    kind = "arc"
+
+    @property
+    def start(self):
+        return _on_circle(self.center, self.radius, self.start_angle)
+
+    @property
+    def end(self):
+        return _on_circle(self.center, self.radius, self.end_angle)
+
+    def reversed(self) -> "Arc":
+        return Arc(self.center, self.radius, self.end_angle, self.start_angle)
+
+    def green(self):
+        r"""Its contribution :math:`\tfrac12\int (x\,dy - y\,dx)`:
+
+        .. math:: \tfrac12\left[r c_x(\sin\theta_1 - \sin\theta_0)
+                  - r c_y(\cos\theta_1 - \cos\theta_0) + r^2(\theta_1 - \theta_0)\right]
+        """
+        (cx, cy), r, t0, t1 = self.center, self.radius, self.start_angle, self.end_angle
+        bk = backend(cx, cy, r, t0, t1)
+        return (r * cx * (bk.sin(t1) - bk.sin(t0)) - r * cy * (bk.cos(t1) - bk.cos(t0))
+                + r ** 2 * (t1 - t0)) / 2
+
+    def points(self, n: int) -> np.ndarray:
+        t = np.linspace(float(self.start_angle), float(self.end_angle), n)
+        c, r = np.asarray(self.center, float), float(self.radius)
+        return c + r * np.column_stack([np.cos(t), np.sin(t)])
+
+    def evalf(self) -> "Arc":
+        return Arc(tuple(float(v) for v in self.center), float(self.radius),
+                   float(self.start_angle), float(self.end_angle))
+
+    def subs(self, mapping) -> "Arc":
+        return Arc(_subs(self.center, mapping), _subs((self.radius,), mapping)[0],
+                   self.start_angle, self.end_angle)
+
+
+def _subs(values, mapping):
+    return tuple(v.subs(mapping) if isinstance(v, sp.Basic) else v for v in values)
+
+
+def _on_circle(center, r, angle):
+    bk = backend(*center, r, angle)
+    return (center[0] + r * bk.cos(angle), center[1] + r * bk.sin(angle))
+
+
+# ---------------------------------------------------------------- boundary
+@dataclass(frozen=True)
+class WorkspaceBoundary:
+    """A closed, counter-clockwise boundary made of segments and arcs.
+
+    Attributes
+    ----------
+    pieces : tuple of Segment / Arc
+        In order; each piece ends where the next one starts.
+    radius, angle_range, x_range, y_range
+        The data it was built from (for :meth:`preimage`).
+    critical_angles : tuple
+        The arc angles that generate the boundary's corners and steps.
+    """
+
+    pieces: tuple
+    x_range: tuple
+    y_range: tuple
+    radius: object
+    angle_range: tuple
+    critical_angles: tuple
+
+    @property
+    def vertices(self) -> tuple:
+        """The corner points: the start of every piece, in order."""
+        return tuple(p.start for p in self.pieces)
+
+    @property
+    def area(self):
+        """Exact enclosed area, by Green's theorem summed over the pieces."""
+        total = sum((p.green() for p in self.pieces), 0)
+        return sp.simplify(total) if isinstance(total, sp.Basic) else float(total)
+
+    @property
+    def symbolic(self) -> bool:
+        return isinstance(self.area, sp.Basic) and bool(sp.sympify(self.area).free_symbols)
+
+    def subs(self, mapping) -> "WorkspaceBoundary":
+        """Substitute symbols (limits, radius) and return a float boundary."""
+        pieces = tuple(p.subs(mapping).evalf() for p in self.pieces)
+        return WorkspaceBoundary(pieces, tuple(float(sp.sympify(v).subs(mapping)) for v in self.x_range),
+                                 tuple(float(sp.sympify(v).subs(mapping)) for v in self.y_range),
+                                 float(sp.sympify(self.radius).subs(mapping)),
+                                 tuple(float(v) for v in self.angle_range),
+                                 tuple(float(v) for v in self.critical_angles))
+
+    def evalf(self) -> "WorkspaceBoundary":
+        """A float copy (for drawing and point tests)."""
+        return self.subs({})
+
+    def polyline(self, n_arc: int = 60) -> np.ndarray:
+        """Points along the boundary (closed: last == first), ``n_arc`` per arc."""
+        out = []
+        for p in self.evalf().pieces:
+            pts = p.points(n_arc if p.kind == "arc" else 2)
+            out.append(pts[:-1])
+        out.append(out[0][:1])
+        return np.vstack(out)
+
+    def sample(self, n_per_piece: int = 20) -> np.ndarray:
+        """Points spread along every piece (end points included)."""
+        return np.vstack([p.points(n_per_piece) for p in self.evalf().pieces])
+
+    def distance(self, points) -> np.ndarray:
+        """Euclidean distance of each point (shape (m, 2)) to the boundary."""
+        P = _points(points)
+        best = np.full(len(P), np.inf)
+        for p in self.evalf().pieces:
+            if p.kind == "segment":
+                a, b = np.asarray(p.start), np.asarray(p.end)
+                ab = b - a
+                t = np.clip(((P - a) @ ab) / max(ab @ ab, 1e-300), 0.0, 1.0)
+                d = np.linalg.norm(P - (a + t[:, None] * ab), axis=1)
+            else:
+                c = np.asarray(p.center)
+                ang = np.arctan2(P[:, 1] - c[1], P[:, 0] - c[0])
+                inside = _in_sweep(ang, p.start_angle, p.end_angle)
+                d_circle = np.abs(np.linalg.norm(P - c, axis=1) - p.radius)
+                d_ends = np.minimum(np.linalg.norm(P - np.asarray(p.start), axis=1),
+                                    np.linalg.norm(P - np.asarray(p.end), axis=1))
+                d = np.where(inside, d_circle, d_ends)
+            best = np.minimum(best, d)
+        return best
+
+    def contains(self, points, tol: float = 1e-9) -> np.ndarray:
+        """Whether each point lies inside or on the boundary (within ``tol``,
+        a length: it absorbs rounding for points on the boundary).
+
+        Exact ray casting against the segments and arcs (no polygonal
+        approximation of the arcs)."""
+        P = _points(points)
+        crossings = np.zeros(len(P), dtype=int)
+        for p in self.evalf().pieces:
+            if p.kind == "segment":
+                (x0, y0), (x1, y1) = p.start, p.end
+                if y0 == y1:
+                    continue
+                straddle = (y0 > P[:, 1]) != (y1 > P[:, 1])
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    xi = x0 + (P[:, 1] - y0) * (x1 - x0) / (y1 - y0)
+                crossings += straddle & (xi > P[:, 0])
+            else:
+                (cx, cy), r = p.center, p.radius
+                dy = P[:, 1] - cy
+                ok = np.abs(dy) < r
+                h = np.sqrt(np.where(ok, r * r - dy * dy, 0.0))
+                for sign in (1.0, -1.0):
+                    xi = cx + sign * h
+                    ang = np.arctan2(dy, sign * h)
+                    crossings += ok & (xi > P[:, 0]) & _in_sweep(ang, p.start_angle, p.end_angle,
+                                                                   half_open=True)
+        inside = crossings % 2 == 1
+        return inside | (self.distance(P) <= tol)
+
+    def preimage(self, points, tol: float = 1e-9):
+        """Joint-space pre-images ``(u, v, phi)`` of boundary points: the
+        rectangle point ``(u, v)`` and arc angle ``phi`` with
+        ``(u, v) + L (cos phi, sin phi)`` equal to the point.
+
+        Every boundary point is generated by one of the critical arc angles
+        (segments) or by its own angle about a rectangle corner (arcs); this
+        tries them and returns the first whose ``(u, v)`` lies in the
+        rectangle and ``phi`` in the angular range (within ``tol``).
+
+        Returns
+        -------
+        array, shape (m, 3)
+
+        Raises
+        ------
+        ValueError
+            For a point that no configuration in range reaches.
+        """
+        num = self.evalf()
+        (xm, xM), (ym, yM), L = num.x_range, num.y_range, num.radius
+        a0, a1 = num.angle_range
+        P = _points(points)
+        out = np.empty((len(P), 3))
+        corners = [(xm, ym), (xM, ym), (xM, yM), (xm, yM)]
+        for k, (X, Y) in enumerate(P):
+            cands = list(num.critical_angles)
+            for cx, cy in corners:
+                cands.append(math.atan2(Y - cy, X - cx))
+            for phi in cands:
+                phi_in = _wrap_into(phi, a0, a1, tol)
+                if phi_in is None:
+                    continue
+                u, v = X - L * math.cos(phi_in), Y - L * math.sin(phi_in)
+                if xm - tol <= u <= xM + tol and ym - tol <= v <= yM + tol:
+                    out[k] = (min(max(u, xm), xM), min(max(v, ym), yM), phi_in)
+                    break
+            else:
+                raise ValueError(f"Expected a reachable boundary point, got ({X!r}, {Y!r}).")
+        return out
+
+
+def _points(points) -> np.ndarray:
+    P = np.asarray(points, dtype=float)
+    if P.ndim == 1 and P.shape == (2,):
+        P = P[None, :]
+    if P.ndim != 2 or P.shape[1] != 2:
+        raise ValueError(f"Expected points of shape (m, 2), got shape {P.shape}.")
+    return P
+
+
+def _in_sweep(ang, t0, t1, half_open: bool = False):
+    """Whether angles ``ang`` lie on the directed sweep t0 -> t1."""
+    lo, hi = (t0, t1) if t1 >= t0 else (t1, t0)
+    rel = np.mod(np.asarray(ang) - lo, 2 * np.pi)
+    span = hi - lo
+    if half_open:  # count each shared end point once along the traversal
+        rel_start = np.mod(np.asarray(ang) - t0, 2 * np.pi)
+        rel_start = rel_start if t1 >= t0 else np.mod(t0 - np.asarray(ang), 2 * np.pi)
+        return rel_start < span
+    return rel <= span + 1e-12
+
+
+def _wrap_into(phi, a0, a1, tol):
+    """``phi`` shifted by a multiple of 2 pi into [a0, a1], or None."""
+    k = math.floor((phi - a0) / (2 * math.pi))
+    for shift in (k, k + 1, k - 1):
+        p = phi - shift * 2 * math.pi
+        if a0 - tol <= p <= a1 + tol:
+            return min(max(p, a0), a1)
+    return None
+
+
+# -------------------------------------------------------- the construction
+_UNIT_TOL = 1e-9  # ties on the unit circle (e.g. equal abscissae): rounding of cos/sin
+
+
+def _critical_angles(a0, a1, bk):
+    """Exact angles in [a0, a1]: the ends, the multiples of pi/2, and every
+    angle sharing a cosine or a sine with one of those (where steps land)."""
+    f0, f1 = float(a0), float(a1)
+    base = [a0, a1]
+    for k in range(math.ceil(f0 / (math.pi / 2) - 1e-12), math.floor(f1 / (math.pi / 2) + 1e-12) + 1):
+        base.append(k * bk.pi / 2)
+    found = {}
+    for b in base:
+        for c in (b, -b, bk.pi - b, bk.pi + b):
+            fc = float(c)
+            for k in range(math.floor((f0 - fc) / (2 * math.pi)) - 1, math.ceil((f1 - fc) / (2 * math.pi)) + 2):
+                val = c + 2 * k * bk.pi
+                fv = fc + 2 * k * math.pi
+                if f0 - 1e-12 <= fv <= f1 + 1e-12:
+                    key = round(fv, 9)
+                    if key not in found:
+                        found[key] = val if bk.symbolic else fv
+    keys = sorted(found)
+    return [found[k] for k in keys], keys
+
+
+def _lower_left_staircase(a0, a1, bk):
+    """The lower-left staircase of the unit arc [a0, a1] (normalized corner).
+
+    Returns a list of elements, in order of increasing x: ("arc", psi_start,
+    psi_end) and ("point", psi), each an undominated part of the arc.
+    """
+    angles, floats = _critical_angles(a0, a1, bk)
+    dense = np.concatenate([np.asarray(floats), np.linspace(float(a0), float(a1), 4001)])
+    cx, cy = np.cos(dense), np.sin(dense)
+
+    def undominated(psi):
+        x, y = math.cos(psi), math.sin(psi)
+        dom = (cx <= x + _UNIT_TOL) & (cy <= y + _UNIT_TOL) & (np.hypot(cx - x, cy - y) > _UNIT_TOL)
+        return not dom.any()
+
+    elements = []
+    keep_arc = [undominated(0.5 * (floats[i] + floats[i + 1])) for i in range(len(floats) - 1)]
+    keep_pt = [undominated(f) for f in floats]
+    i = 0
+    n = len(floats)
+    while i < n:
+        if i < n - 1 and keep_arc[i]:
+            j = i
+            while j < n - 1 and keep_arc[j]:
+                j += 1
+            elements.append(("arc", i, j))
+            i = j  # the end point belongs to the arc; it may also start the next element
+            if not (i < n - 1 and keep_arc[i]):
+                i += 1
+        else:
+            touches = (i > 0 and keep_arc[i - 1]) or (i < n - 1 and keep_arc[i])
+            if keep_pt[i] and not touches:
+                elements.append(("point", i))
+            i += 1
+    out = []
+    for e in elements:
+        if e[0] == "arc":
+            ia, ib = e[1], e[2]
+            # start = the end with the smaller x
+            if math.cos(floats[ia]) <= math.cos(floats[ib]):
+                out.append(("arc", angles[ia], angles[ib], floats[ia], floats[ib]))
+            else:
+                out.append(("arc", angles[ib], angles[ia], floats[ib], floats[ia]))
+        else:
+            out.append(("point", angles[e[1]], angles[e[1]], floats[e[1]], floats[e[1]]))
+    out.sort(key=lambda e: (math.cos(e[3]), -math.sin(e[3])))
+    return out, angles
+
+
+def _corner_pieces(corner, L, a0, a1, sx, sy, bk):
+    """World pieces of the staircase at one rectangle corner, ordered from the
+    vertical side's end to the horizontal side's end. ``sx, sy`` are the
+    corner's outward signs (-1, -1 for bottom-left)."""
+    # normalized angle psi <-> world angle phi: reflect x (phi = pi - psi), y (phi = -psi)
+    def to_world(psi):
+        phi = psi
+        if sx > 0:
+            phi = bk.pi - phi
+        if sy > 0:
+            phi = -phi
+        return phi
+
+    def to_norm_range():
+        lo, hi = a0, a1
+        if sy > 0:
+            lo, hi = -hi, -lo
+        if sx > 0:
+            lo, hi = bk.pi - hi, bk.pi - lo
+        return lo, hi
+
+    n0, n1 = to_norm_range()
+    elements, _ = _lower_left_staircase(n0, n1, bk)
+    cx, cy = corner
+
+    def world_point(psi):
+        phi = to_world(psi)
+        return (cx + L * bk.cos(phi), cy + L * bk.sin(phi))
+
+    pieces = []
+    prev_end = None  # (psi exact, psi float)
+    for kind, pa, pb, fa, fb in elements:
+        if prev_end is not None:
+            # horizontal from the previous end to x of this start, then vertical down
+            pe, fe = prev_end
+            xe, ye = world_point(pe)
+            xs, ys = world_point(pa)
+            corner_pt = (xs, ye)
+            if abs(math.cos(fa) - math.cos(fe)) > _UNIT_TOL:
+                pieces.append(Segment((xe, ye), corner_pt))
+            if abs(math.sin(fe) - math.sin(fa)) > _UNIT_TOL:
+                pieces.append(Segment(corner_pt, (xs, ys)))
+        if kind == "arc":
+            pieces.append(Arc((cx, cy), L, to_world(pa), to_world(pb)))
+        prev_end = (pb, fb)
+    first = world_point(elements[0][1])
+    last = world_point(elements[-1][2])
+    return pieces, first, last
+
+
+def rectangle_arc_workspace(x_range: Sequence, y_range: Sequence, radius, angle_range: Sequence,
+                            check_size: bool = True) -> WorkspaceBoundary:
+    r"""Exact boundary of ``[x_m, x_M] x [y_m, y_M]`` swept by the arc
+    ``radius * (cos phi, sin phi)``, ``phi`` in ``angle_range``.
+
+    Parameters
+    ----------
+    x_range, y_range : (low, high)
+        The rectangle reached by the two prismatic joints (numbers or sympy).
+    radius : positive number or sympy symbol
+        Length of the last link.
+    angle_range : (phi_m, phi_M)
+        Directions of the last link [rad], measured from the x axis,
+        ``0 <= phi_M - phi_m <= 2 pi``; numbers or exact sympy values (they fix
+        the shape of the boundary).
+    check_size : bool
+        Require the rectangle to be wider and taller than the arc's bounding
+        box (so the corners do not interact). With symbolic limits the check
+        is done when sympy can decide it; otherwise it is the caller's
+        assumption (as the exam's :math:`q_{i,M} - q_{i,m} > 2L`).
+
+    Returns
+    -------
+    WorkspaceBoundary
+        Counter-clockwise pieces starting at the bottom-left corner's staircase.
+
+    Raises
+    ------
+    ValueError
+        For reversed ranges, a span beyond 2 pi, a non-positive radius, or a
+        rectangle too small for the corner-by-corner construction.
+    """
+    try:
+        (xm, xM), (ym, yM), (a0, a1) = x_range, y_range, angle_range
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"Expected (low, high) pairs for the ranges, got {x_range!r}, {y_range!r}, "
+                         f"{angle_range!r}.") from err
+    xm, xM, ym, yM = (as_real(v, n) for v, n in ((xm, "x_m"), (xM, "x_M"), (ym, "y_m"), (yM, "y_M")))
+    L = as_real(radius, "radius")
+    a0, a1 = as_real(a0, "phi_m"), as_real(a1, "phi_M")
+    if isinstance(a0, sp.Basic) and a0.free_symbols or isinstance(a1, sp.Basic) and a1.free_symbols:
+        raise ValueError(f"Expected numeric (exact or float) angle limits, got ({a0}, {a1}).")
+    bk = backend(xm, xM, ym, yM, L, a0, a1)
+    if bk.symbolic:
+        xm, xM, ym, yM, L, a0, a1 = (_exact(v) for v in (xm, xM, ym, yM, L, a0, a1))
+    f0, f1 = float(a0), float(a1)
+    if not 0 <= f1 - f0 <= 2 * math.pi + 1e-12:
+        raise ValueError(f"Expected 0 <= phi_M - phi_m <= 2*pi, got ({a0}, {a1}).")
+    if (L <= 0) is sp.true or (not isinstance(L, sp.Basic) and L <= 0):
+        raise ValueError(f"Expected a positive radius, got {L}.")
+
+    # the arc's bounding box on the unit circle (float: it fixes the check only)
+    dense = np.linspace(f0, f1, 4001)
+    crit = [float(c) for c in _critical_angles(a0, a1, bk)[0]]
+    allp = np.concatenate([dense, crit])
+    ext_x = float(np.cos(allp).max() - np.cos(allp).min())
+    ext_y = float(np.sin(allp).max() - np.sin(allp).min())
+    if check_size:
+        for lo, hi, ext, name in ((xm, xM, ext_x, "x"), (ym, yM, ext_y, "y")):
+            cond = sp.sympify(hi - lo - L * sp.nsimplify(round(ext, 12)))
+            if cond.is_number and float(cond) <= 0 or cond.is_positive is False:
+                raise ValueError(f"Expected the {name} range to be longer than the arc's extent "
+                                 f"{ext:.4g}*radius, got {lo}..{hi} with radius {L}.")
+
+    bl, fbl, gbl = _corner_pieces((xm, ym), L, a0, a1, -1, -1, bk)
+    br, fbr, gbr = _corner_pieces((xM, ym), L, a0, a1, +1, -1, bk)
+    tr, ftr, gtr = _corner_pieces((xM, yM), L, a0, a1, +1, +1, bk)
+    tl, ftl, gtl = _corner_pieces((xm, yM), L, a0, a1, -1, +1, bk)
+    pieces = (bl + [Segment(gbl, gbr)] + [p.reversed() for p in reversed(br)]
+              + [Segment(fbr, ftr)] + tr + [Segment(gtr, gtl)]
+              + [p.reversed() for p in reversed(tl)] + [Segment(ftl, fbl)])
+    if bk.symbolic:
+        pieces = [_simplified(p) for p in pieces]
+    crit_all = tuple(_critical_angles(a0, a1, bk)[0])
+    return WorkspaceBoundary(tuple(pieces), (xm, xM), (ym, yM), L, (a0, a1), crit_all)
+
+
+def _exact(value):
+    """Sympy value of a range entry: integral floats become Integers."""
+    if isinstance(value, sp.Basic):
+        return value
+    return sp.Integer(int(value)) if float(value).is_integer() else sp.Float(value)
+
+
+def _simplified(p):
+    if p.kind == "segment":
+        return Segment(tuple(sp.simplify(v) for v in p.start), tuple(sp.simplify(v) for v in p.end))
+    return Arc(tuple(sp.simplify(v) for v in p.center), p.radius,
+               sp.simplify(p.start_angle), sp.simplify(p.end_angle))
+
+
+# ---------------------------------------------------------------- sampling
+def sample_reachable(position: Callable, ranges: Sequence, n: int, seed: int = 0):
+    """Seeded uniform samples of the joint ranges, mapped through ``position``.
+
+    Parameters
+    ----------
+    position : callable
+        ``position(q) -> (x, y)`` for one joint vector ``q`` (e.g. the planar
+        part of a DH chain's forward kinematics).
+    ranges : sequence of (low, high)
+        One range per joint.
+    n : int
+        Number of samples.
+    seed : int
+        For ``numpy.random.default_rng``.
+
+    Returns
+    -------
+    q : array, shape (n, len(ranges))
+    points : array, shape (n, 2)
+
+    Examples
+    --------
+    >>> q, p = sample_reachable(lambda q: (q[0], q[1]), [(0, 1), (2, 3)], 5, seed=1)
+    >>> p.shape, bool((p[:, 1] >= 2).all())
+    ((5, 2), True)
+    """
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ValueError(f"Expected n to be a positive integer, got {n!r}.")
+    lo, hi = [], []
+    for i, r in enumerate(ranges, start=1):
+        a, b = float(r[0]), float(r[1])
+        if not a <= b:
+            raise ValueError(f"Expected range {i} as (low, high) with low <= high, got {r!r}.")
+        lo.append(a)
+        hi.append(b)
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(lo, hi, size=(n, len(lo)))
+    pts = np.array([np.asarray(position(qi), dtype=float).ravel()[:2] for qi in q])
+    return q, pts
