@@ -108,7 +108,7 @@ def _limits(limits):
 
 
 def make_3d_axes(ax=None, limits=None, figsize=(5, 4), elev: float = 22.0, azim: float = -50.0,
-                 labels=("$x_w$", "$y_w$", "$z_w$"), ticks: bool = True):
+                 labels=("$x_w$", "$y_w$", "$z_w$"), ticks: bool = True, zoom: float = 1.0):
     """A 3D axes with equal aspect.
 
     Parameters
@@ -125,6 +125,9 @@ def make_3d_axes(ax=None, limits=None, figsize=(5, 4), elev: float = 22.0, azim:
         The axis labels (world axes by default); None leaves them empty.
     ticks : bool
         False hides the tick labels (for small animation frames).
+    zoom : float
+        Enlarge the box within the axes (``Axes3D.set_box_aspect``'s zoom;
+        above 1 trims matplotlib's wide 3D margins).
 
     Returns
     -------
@@ -139,7 +142,7 @@ def make_3d_axes(ax=None, limits=None, figsize=(5, 4), elev: float = 22.0, azim:
     ax.set_xlim(*pairs[0])
     ax.set_ylim(*pairs[1])
     ax.set_zlim(*pairs[2])
-    ax.set_box_aspect([hi - lo for lo, hi in pairs])
+    ax.set_box_aspect([hi - lo for lo, hi in pairs], zoom=_positive(zoom, "zoom"))
     ax.view_init(elev=elev, azim=azim)
     if labels is not None:
         ax.set_xlabel(labels[0])
