@@ -4,7 +4,7 @@ author: "The Robotics 1 book authors"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, "**.ipynb_checkpoints", README.md, CONTRIBUTING.md]
+exclude_patterns: [_build, .venv, node_modules, "**.ipynb_checkpoints", README.md, CONTRIBUTING.md]
 
 execute:
   # The book renders the outputs stored in the notebooks; `./run test` has
@@ -35,11 +35,34 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  extra_extensions:
-    - sphinx_exercise
-    - sphinx.ext.autodoc
-    - sphinx.ext.napoleon
   config:
+    # The full extension list (it replaces Jupyter Book's default list, so add
+    # a new extension HERE, not under `extra_extensions`, which this overrides).
+    # It is Jupyter Book's default list without `sphinx_thebe`: thebe would
+    # load its JavaScript from unpkg.com, and the book must work offline
+    # (there is no kernel in the static HTML anyway).
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_comments
+      - sphinx_external_toc
+      - sphinx.ext.intersphinx
+      - sphinx_design
+      - sphinx_book_theme
+      - sphinx_exercise
+      - sphinx.ext.autodoc
+      - sphinx.ext.napoleon
+    # MathJax 3 is served by the book itself (no CDN): _static/mathjax is a
+    # symlink to node_modules/mathjax, which `./run build` installs with
+    # `npm ci` from package-lock.json; Sphinx copies it to _build/html/_static.
+    mathjax_path: mathjax/es5/tex-mml-chtml.js
+    # The theme's colour mode when the reader has not chosen one (without it,
+    # an empty mode logs a console error on every page). Light: the figures
+    # are drawn for a light background.
+    html_context:
+      default_mode: light
     nb_output_stderr: warn      # stderr in a stored output (e.g. a warning) fails the -W build
     nb_merge_streams: true
     numfig: false               # figures keep the exam's numbering (Fig. 1 ... 7), see CONTRIBUTING.md
