@@ -1,0 +1,393 @@
+r"""Drawing serial robots from their DH model, in 2D (a plane) and in 3D.
+
+Everything is computed by :meth:`robotics1.dh.DHChain.transforms`; nothing
+here knows a particular robot.
+
+* links: segments between consecutive frame origins
+  :math:`O_0, O_1, \dots, O_n` and the tool origin :math:`O_e`;
+* joints: joint *i* sits at :math:`O_{i-1}` with axis :math:`z_{i-1}`; a
+  revolute joint is a circle (2D) or a cylinder about its axis (3D, reusing
+  :class:`robotics1.plotting.frames.CylinderArtist`), a prismatic joint a
+  sleeve (a rectangle / a box) along its axis, through which the next link
+  slides;
+* frames: every DH frame :math:`RF_0 \dots RF_n` and the tool frame
+  :math:`RF_e` (3D: :class:`~robotics1.plotting.frames.FrameArtist`; 2D: the
+  projected axes, an axis normal to the plane drawn as :math:`\odot` when it
+  points out of the sheet and :math:`\otimes` when it points into it);
+* an optional two-jaw gripper at the tool frame (approach :math:`z_e`, jaws
+  sliding along :math:`y_e`).
+
+:class:`RobotArtist2D` / :class:`RobotArtist3D` have ``set_data(q)`` for
+animations; :func:`plot_robot_2d` / :func:`plot_robot_3d` take ``ax=None``
+and return the axes. :func:`plot_boundary` draws a
+:class:`robotics1.workspace.WorkspaceBoundary` with its labelled corners.
+
+Examples
+--------
+>>> import sympy as sp, matplotlib.pyplot as plt
+>>> from robotics1.dh import DHChain
+>>> chain = DHChain([(-sp.pi/2, 0, 0, 0, "P"), (-sp.pi/2, 0, 0, -sp.pi/2, "P"), (0, 0.5, 0, 0, "R")],
+...                 base=[[0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 0], [0, 0, 0, 1]],
+...                 tool=[[0, 0, 1, 0], [0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 0, 1]])
+>>> ax = plot_robot_2d(chain, [1.0, 1.0, -0.5])
+>>> art = RobotArtist2D(ax, chain, [0.5, 0.5, 0.0])
+>>> len(art.set_data([1.0, 0.8, -1.0])) > 10
+True
+>>> art.out_of_plane()
+{'0': 'x', '1': 'x', '2': 'z', '3': 'z', 'e': 'x'}
+>>> plt.close("all")
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Circle, Polygon
+
+from .frames import AXIS_COLORS, CylinderArtist, FrameArtist, make_3d_axes
+
+__all__ = ["PLANES", "RobotArtist2D", "plot_robot_2d", "RobotArtist3D", "plot_robot_3d", "plot_boundary"]
+
+PLANES = {
+    # name: (world direction drawn to the right, world direction drawn up); out of the sheet = right x up
+    "xy": (np.array([1.0, 0, 0]), np.array([0, 1.0, 0])),
+    "xz": (np.array([1.0, 0, 0]), np.array([0, 0, 1.0])),
+    "yz": (np.array([0, 1.0, 0]), np.array([0, 0, 1.0])),
+}
+
+# An axis whose projection on the drawing plane is shorter than this fraction
+# of its length is drawn as normal to the sheet (a dot or a cross).
+NORMAL_TOL = 1e-6
+
+LINK_COLOR = "0.25"
+JOINT_COLOR = "tab:orange"
+GRIPPER_COLOR = "0.15"
+
+
+def _positive(value, name):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not np.isfinite(value) or value <= 0:
+        raise ValueError(f"Expected {name} to be a positive number, got {value!r}.")
+    return float(value)
+
+
+def _numeric_poses(chain, q):
+    if chain.has_free_symbols:
+        raise ValueError(f"Expected a chain with numeric parameters to draw, got free symbols in {chain!r}; "
+                         "substitute them first (chain.subs({...})).")
+    return [np.array(np.asarray(T, dtype=float)) for T in chain.transforms(list(q))]
+
+
+def _labels(chain, labels):
+    if labels is None:
+        return [str(i) for i in range(chain.n + 1)] + ["e"]
+    labels = list(labels)
+    if len(labels) != chain.n + 2:
+        raise ValueError(f"Expected {chain.n + 2} frame labels (RF_0..RF_n, RF_e), got {len(labels)}.")
+    return labels
+
+
+def _gripper_local(width, depth):
+    """Gripper polyline in the tool frame: (y, z) pairs; centre P at the origin,
+    palm behind it along -z_e, jaws either side along y_e, pointing along z_e."""
+    w, h = width / 2, depth / 2
+    jaw = [(-w, h), (-w, -h), (w, -h), (w, h)]
+    wrist = [(0.0, -h), (0.0, -2 * h)]
+    return np.array(jaw), np.array(wrist)
+
+
+# ====================================================================== 2D
+class RobotArtist2D:
+    """A DH chain drawn on a plane, movable with :meth:`set_data`.
+
+    Parameters
+    ----------
+    ax : matplotlib axes (2D)
+    chain : robotics1.dh.DHChain
+        Numeric parameters (``chain.subs`` the symbols first).
+    q : sequence of n joint values
+    plane : {"xy", "xz", "yz"}
+        The world plane drawn (the first name drawn to the right).
+    frames : bool
+        Draw every DH frame and the tool frame.
+    frame_length : float
+        Drawn length of a frame axis.
+    joint_size : float
+        Diameter of a revolute joint, width of a prismatic sleeve.
+    labels : list of n + 2 str, optional
+        Frame names (default ``0, 1, ..., n, e``), used as subscripts.
+    gripper : (width, depth) or None
+        Two-jaw gripper at the tool frame.
+    world : bool
+        Also draw the world frame (the identity) labelled ``w``.
+    fontsize : float
+    """
+
+    def __init__(self, ax, chain, q, plane: str = "xy", frames: bool = True, frame_length: float = 0.25,
+                 joint_size: float = 0.12, labels=None, gripper=None, world: bool = False,
+                 fontsize: float = 9.0, link_color=LINK_COLOR, joint_color=JOINT_COLOR, zorder: float = 3):
+        if plane not in PLANES:
+            raise ValueError(f"Expected plane to be one of {sorted(PLANES)}, got {plane!r}.")
+        self.ax, self.chain, self.plane = ax, chain, plane
+        self.e1, self.e2 = PLANES[plane]
+        self.normal = np.cross(self.e1, self.e2)
+        self.frame_length = _positive(frame_length, "frame_length")
+        self.joint_size = _positive(joint_size, "joint_size")
+        self.labels = _labels(chain, labels)
+        self.show_frames = frames
+        self.fontsize = fontsize
+        z = zorder
+        self.link_line, = ax.plot([], [], "-", color=link_color, lw=3.5, solid_capstyle="round", zorder=z)
+        self.joint_patches = []
+        for kind in chain.joints:
+            if kind == "revolute":
+                patch = Circle((0, 0), self.joint_size / 2, facecolor="white", edgecolor=joint_color,
+                               lw=2, zorder=z + 1)
+            else:
+                patch = Polygon(np.zeros((4, 2)), closed=True, facecolor=joint_color, edgecolor="0.2",
+                                alpha=0.8, lw=1, zorder=z + 1)
+            ax.add_patch(patch)
+            self.joint_patches.append(patch)
+        self.gripper = None
+        if gripper is not None:
+            width, depth = (_positive(v, "gripper size") for v in gripper)
+            self._jaw, self._wrist = _gripper_local(width, depth)
+            self.gripper = (ax.plot([], [], "-", color=GRIPPER_COLOR, lw=2.5, zorder=z + 2)[0],
+                            ax.plot([], [], "-", color=GRIPPER_COLOR, lw=2.5, zorder=z + 2)[0])
+        self.point, = ax.plot([], [], "o", color="k", ms=3.5, zorder=z + 3)
+        self.frame_artists = []
+        names = self.labels + (["w"] if world else [])
+        self._world = world
+        if frames or world:
+            for k, name in enumerate(names):
+                if not frames and name != "w" or (k == len(self.labels) and not world):
+                    continue
+                lines = [ax.plot([], [], "-", color=c, lw=1.6, zorder=z + 4)[0] for c in AXIS_COLORS]
+                texts = [ax.text(0, 0, f"${a}_{{{name}}}$", color=c, fontsize=fontsize, ha="center",
+                                 va="center", zorder=z + 5) for a, c in zip("xyz", AXIS_COLORS)]
+                dots = [ax.plot([], [], "o", mfc="white", mec=c, ms=7, mew=1.4, zorder=z + 4)[0]
+                        for c in AXIS_COLORS]
+                marks = [ax.plot([], [], ".", color=c, ms=4, zorder=z + 5)[0] for c in AXIS_COLORS]
+                self.frame_artists.append((name, lines, texts, dots, marks))
+        ax.set_aspect("equal")
+        self.set_data(q)
+
+    # projection
+    def _p(self, v):
+        return np.array([v @ self.e1, v @ self.e2])
+
+    @property
+    def artists(self):
+        out = [self.link_line, *self.joint_patches, self.point]
+        if self.gripper is not None:
+            out += list(self.gripper)
+        for _, lines, texts, dots, marks in self.frame_artists:
+            out += [*lines, *texts, *dots, *marks]
+        return out
+
+    def set_data(self, q):
+        """Redraw at joint values ``q``; returns :attr:`artists`."""
+        poses = _numeric_poses(self.chain, q)
+        self.poses = poses
+        origins = np.array([self._p(T[:3, 3]) for T in poses])
+        self.link_line.set_data(origins[:, 0], origins[:, 1])
+        for i, patch in enumerate(self.joint_patches):
+            T = poses[i]  # joint i+1 sits at O_i with axis z_i
+            o = self._p(T[:3, 3])
+            if isinstance(patch, Circle):
+                patch.center = tuple(o)
+            else:
+                axis = self._p(T[:3, 2])
+                n = np.linalg.norm(axis)
+                axis = axis / n if n > NORMAL_TOL else np.array([1.0, 0.0])
+                side = np.array([-axis[1], axis[0]])
+                length, width = 1.6 * self.joint_size, self.joint_size
+                c = o + 0.5 * length * axis
+                patch.set_xy([c + sa * 0.5 * length * axis + sb * 0.5 * width * side
+                              for sa, sb in ((-1, -1), (1, -1), (1, 1), (-1, 1))])
+        Te = poses[-1]
+        pe = self._p(Te[:3, 3])
+        self.point.set_data([pe[0]], [pe[1]])
+        if self.gripper is not None:
+            y, zz = self._p(Te[:3, 1]), self._p(Te[:3, 2])
+            for line, local in zip(self.gripper, (self._jaw, self._wrist)):
+                pts = np.array([pe + a * y + b * zz for a, b in local])
+                line.set_data(pts[:, 0], pts[:, 1])
+        world_T = np.eye(4)
+        frame_poses = dict(zip(self.labels, poses))
+        frame_poses["w"] = world_T
+        for name, lines, texts, dots, marks in self.frame_artists:
+            T = frame_poses[name]
+            o = self._p(T[:3, 3])
+            for k in range(3):
+                a3 = T[:3, k]
+                a2 = self._p(a3)
+                if np.linalg.norm(a2) < NORMAL_TOL:
+                    out = float(a3 @ self.normal) > 0
+                    lines[k].set_data([], [])
+                    dots[k].set_data([o[0]], [o[1]])
+                    marks[k].set_data([o[0]], [o[1]])
+                    marks[k].set_marker("." if out else "x")
+                    marks[k].set_markersize(4 if out else 5)
+                    texts[k].set_position(o + self.frame_length * np.array([-0.35, -0.35]))
+                else:
+                    tip = o + self.frame_length * a2
+                    lines[k].set_data([o[0], tip[0]], [o[1], tip[1]])
+                    dots[k].set_data([], [])
+                    marks[k].set_data([], [])
+                    texts[k].set_position(o + 1.3 * self.frame_length * a2)
+        return self.artists
+
+    def out_of_plane(self, tol: float = NORMAL_TOL) -> dict:
+        """For each drawn DH/tool frame, which of its axes is normal to the
+        plane, as ``{label: "x"/"y"/"z"}`` (capitalised, e.g. ``"-z"``, when it
+        points *into* the sheet)."""
+        out = {}
+        for name, T in zip(self.labels, self.poses):
+            for k, a in enumerate("xyz"):
+                if np.linalg.norm(self._p(T[:3, k])) < tol:
+                    out[name] = a if T[:3, k] @ self.normal > 0 else "-" + a
+        return out
+
+
+def plot_robot_2d(chain, q, ax=None, figsize=(5, 4), **kwargs):
+    """Draw ``chain`` at ``q`` on a plane (see :class:`RobotArtist2D`) and return ``ax``."""
+    if ax is None:
+        _, ax = plt.subplots(figsize=figsize)
+    RobotArtist2D(ax, chain, q, **kwargs)
+    ax.autoscale_view()
+    return ax
+
+
+# ====================================================================== 3D
+def _box_faces(length, width):
+    """A box along the local z (0..length), square section ``width``."""
+    w = width / 2
+    c = np.array([[-w, -w], [w, -w], [w, w], [-w, w]])
+    bottom = np.column_stack([c, np.zeros(4)])
+    top = np.column_stack([c, np.full(4, length)])
+    faces = [bottom, top]
+    for k in range(4):
+        j = (k + 1) % 4
+        faces.append(np.array([bottom[k], bottom[j], top[j], top[k]]))
+    return faces
+
+
+class RobotArtist3D:
+    """A DH chain drawn in a 3D axes, movable with :meth:`set_data`.
+
+    Revolute joints are cylinders about :math:`z_{i-1}`
+    (:class:`~robotics1.plotting.frames.CylinderArtist`), prismatic joints
+    boxes along :math:`z_{i-1}`; frames are
+    :class:`~robotics1.plotting.frames.FrameArtist`. Parameters as
+    :class:`RobotArtist2D` (no ``plane``).
+    """
+
+    def __init__(self, ax, chain, q, frames: bool = True, frame_length: float = 0.3,
+                 joint_size: float = 0.12, labels=None, gripper=None, fontsize: float = 9.0,
+                 link_color=LINK_COLOR, joint_color=JOINT_COLOR):
+        from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+        if getattr(ax, "name", None) != "3d":
+            raise ValueError(f"Expected a 3D axes (projection='3d'), got {type(ax).__name__}.")
+        self.ax, self.chain = ax, chain
+        self.joint_size = _positive(joint_size, "joint_size")
+        self.labels = _labels(chain, labels)
+        self.link_line, = ax.plot([], [], [], "-", color=link_color, lw=3.5, solid_capstyle="round")
+        self.joints = []
+        self._box = _box_faces(1.6 * self.joint_size, self.joint_size)
+        for kind in chain.joints:
+            if kind == "revolute":
+                self.joints.append(CylinderArtist(ax, radius=self.joint_size / 2, height=1.4 * self.joint_size,
+                                                  color=joint_color, alpha=0.6, mark_color=None))
+            else:
+                box = Poly3DCollection(self._box, facecolor=joint_color, edgecolor="0.2", alpha=0.5,
+                                       linewidths=0.5)
+                ax.add_collection3d(box, autolim=False)
+                self.joints.append(box)
+        self.gripper = None
+        if gripper is not None:
+            width, depth = (_positive(v, "gripper size") for v in gripper)
+            self._jaw, self._wrist = _gripper_local(width, depth)
+            self.gripper = (ax.plot([], [], [], "-", color=GRIPPER_COLOR, lw=2.5)[0],
+                            ax.plot([], [], [], "-", color=GRIPPER_COLOR, lw=2.5)[0])
+        self.frames = ([FrameArtist(ax, length=frame_length, label=name, fontsize=fontsize, linewidth=1.6)
+                        for name in self.labels] if frames else [])
+        self.set_data(q)
+
+    @property
+    def artists(self):
+        out = [self.link_line]
+        for j in self.joints:
+            out += j.artists if isinstance(j, CylinderArtist) else [j]
+        if self.gripper is not None:
+            out += list(self.gripper)
+        for f in self.frames:
+            out += f.artists
+        return out
+
+    def set_data(self, q):
+        """Redraw at joint values ``q``; returns :attr:`artists`."""
+        poses = _numeric_poses(self.chain, q)
+        self.poses = poses
+        O = np.array([T[:3, 3] for T in poses])
+        self.link_line.set_data_3d(O[:, 0], O[:, 1], O[:, 2])
+        for i, j in enumerate(self.joints):
+            T = poses[i]
+            if isinstance(j, CylinderArtist):
+                j.set_data(T)
+            else:
+                R, o = T[:3, :3], T[:3, 3]
+                j.set_verts([f @ R.T + o for f in self._box])
+        Te = poses[-1]
+        if self.gripper is not None:
+            y, zz, pe = Te[:3, 1], Te[:3, 2], Te[:3, 3]
+            for line, local in zip(self.gripper, (self._jaw, self._wrist)):
+                pts = np.array([pe + a * y + b * zz for a, b in local])
+                line.set_data_3d(pts[:, 0], pts[:, 1], pts[:, 2])
+        for f, T in zip(self.frames, poses):
+            f.set_data(T)
+        return self.artists
+
+
+def plot_robot_3d(chain, q, ax=None, limits=None, **kwargs):
+    """Draw ``chain`` at ``q`` in 3D (see :class:`RobotArtist3D`) and return ``ax``;
+    ``ax=None`` makes one with :func:`~robotics1.plotting.frames.make_3d_axes`."""
+    if ax is None:
+        ax = make_3d_axes(limits=limits)
+    RobotArtist3D(ax, chain, q, **kwargs)
+    return ax
+
+
+# =============================================================== workspace
+def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fill: bool = True,
+                  color="tab:olive", n_arc: int = 80, fontsize: float = 9.0, centers: bool = False):
+    """Draw a :class:`robotics1.workspace.WorkspaceBoundary` (numeric) and
+    return ``ax``: the filled region, segments solid, arcs dashed-free in a
+    second colour, and its corners labelled ``P1, P2, ...`` in order.
+
+    ``centers=True`` also marks the arcs' centres (the rectangle corners)."""
+    if ax is None:
+        _, ax = plt.subplots(figsize=(5, 4))
+    W = boundary.evalf()
+    poly = W.polyline(n_arc)
+    if fill:
+        ax.fill(poly[:, 0], poly[:, 1], color=color, alpha=0.25, lw=0, zorder=1)
+    for p in W.pieces:
+        pts = p.points(n_arc if p.kind == "arc" else 2)
+        ax.plot(pts[:, 0], pts[:, 1], "-", color="tab:brown" if p.kind == "arc" else "k", lw=1.6, zorder=2)
+        if centers and p.kind == "arc":
+            ax.plot(*p.center, "+", color="tab:brown", ms=7, zorder=2)
+    if labels:
+        V = np.array(W.vertices)
+        mid = poly[:-1].mean(axis=0)
+        span = np.ptp(poly, axis=0).max()
+        for k, v in enumerate(V, start=1):
+            d = v - mid
+            d = d / max(np.linalg.norm(d), 1e-12)
+            ax.plot(*v, "o", color="k", ms=3.5, zorder=3)
+            ax.annotate(f"${prefix}_{{{k}}}$", v, xytext=v + 0.05 * span * d, fontsize=fontsize,
+                        ha="center", va="center", zorder=3)
+    ax.set_aspect("equal")
+    return ax
