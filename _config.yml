@@ -63,6 +63,23 @@ sphinx:
     # are drawn for a light background.
     html_context:
       default_mode: light
+    # The API page (book/api.md) is autodoc + napoleon over numpydoc
+    # docstrings. Parameter and return types are shown as text, not links;
+    # nitpicky mode still checks every real cross-reference (:func:, :class:,
+    # :mod: to robotics1), and ignores only what cannot be a link target: the
+    # prose of numpydoc types ("array_like, shape (3, 3)", '{"regular", ...}',
+    # "float array") and classes of external libraries (no intersphinx: the
+    # build is offline).
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    nitpick_ignore_regex:
+      - [py:class, '[a-z_-]+']                         # array, array_like, shape, optional, sequence, lists, ...
+      - [py:class, '[0-9]+']                           # the 3 of "shape (3, 3)"
+      - [py:class, '.*[\s"''{}/()\[\]].*']           # prose: "float array", '{"regular", "singular"}'
+      - [py:class, '.*\.']                             # a sentence ending in a period
+      - ['py:.*', '(numpy|np|sympy|sp|matplotlib|mpl_toolkits|scipy|IPython)(\..*)?']
     nb_output_stderr: warn      # stderr in a stored output (e.g. a warning) fails the -W build
     nb_merge_streams: true
     numfig: false               # figures keep the exam's numbering (Fig. 1 ... 7), see CONTRIBUTING.md

@@ -3,3 +3,4 @@ format: jb-book
 root: book/intro
 chapters:
   - file: book/exercise4
+  - file: book/api
