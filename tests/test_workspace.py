@@ -121,3 +121,14 @@ def test_bad_input():
         sample_reachable(lambda q: q, [(1, 0)], 3)
     with pytest.raises(ValueError, match="Expected n to be a positive integer"):
         sample_reachable(lambda q: q, [(0, 1)], 0)
+
+
+def test_perimeter_and_resample():
+    W = rectangle_arc_workspace((0, 2), (0, 2), 0.5, (0.0, 2 * np.pi))  # a rounded square
+    assert np.isclose(W.perimeter, 8 + np.pi)
+    assert np.isclose(W.area, 4 + 4 * 2 * 0.5 + np.pi * 0.25)
+    P = W.resample(50)
+    assert P.shape == (50, 2)
+    assert W.distance(P).max() < 1e-12
+    steps = np.linalg.norm(np.diff(np.vstack([P, P[:1]]), axis=0), axis=1)
+    assert steps.max() <= W.perimeter / 50 + 1e-12

@@ -203,6 +203,27 @@ class WorkspaceBoundary:
         """Points spread along every piece (end points included)."""
         return np.vstack([p.points(n_per_piece) for p in self.evalf().pieces])
 
+    @property
+    def perimeter(self) -> float:
+        """Length of the boundary (float)."""
+        return float(sum(_length(p) for p in self.evalf().pieces))
+
+    def resample(self, n: int) -> np.ndarray:
+        """``n`` points equally spaced by arc length along the boundary,
+        starting at the first vertex, counter-clockwise (the closing point is
+        not repeated)."""
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+            raise ValueError(f"Expected n to be a positive integer, got {n!r}.")
+        pieces = self.evalf().pieces
+        lengths = np.array([_length(p) for p in pieces])
+        cum = np.concatenate([[0.0], np.cumsum(lengths)])
+        out = []
+        for s in np.arange(n) * cum[-1] / n:
+            k = min(int(np.searchsorted(cum, s, side="right")) - 1, len(pieces) - 1)
+            t = (s - cum[k]) / lengths[k] if lengths[k] > 0 else 0.0
+            out.append(_point_at(pieces[k], t))
+        return np.array(out)
+
     def distance(self, points) -> np.ndarray:
         """Euclidean distance of each point (shape (m, 2)) to the boundary."""
         P = _points(points)
@@ -294,6 +315,20 @@ class WorkspaceBoundary:
             else:
                 raise ValueError(f"Expected a reachable boundary point, got ({X!r}, {Y!r}).")
         return out
+
+
+def _length(p) -> float:
+    if p.kind == "segment":
+        return float(np.hypot(p.end[0] - p.start[0], p.end[1] - p.start[1]))
+    return abs(float(p.radius) * (p.end_angle - p.start_angle))
+
+
+def _point_at(p, t):
+    if p.kind == "segment":
+        a, b = np.asarray(p.start, float), np.asarray(p.end, float)
+        return a + t * (b - a)
+    ang = p.start_angle + t * (p.end_angle - p.start_angle)
+    return np.asarray(p.center, float) + p.radius * np.array([math.cos(ang), math.sin(ang)])
 
 
 def _points(points) -> np.ndarray:
@@ -398,7 +433,11 @@ def _lower_left_staircase(a0, a1, bk):
                 out.append(("arc", angles[ib], angles[ia], floats[ib], floats[ia]))
         else:
             out.append(("point", angles[e[1]], angles[e[1]], floats[e[1]], floats[e[1]]))
-    out.sort(key=lambda e: (math.cos(e[3]), -math.sin(e[3])))
+    # a full circle closes on itself: drop points repeating another element's end
+    ends = [(math.cos(f), math.sin(f)) for e in out if e[0] == "arc" for f in (e[3], e[4])]
+    out = [e for e in out if e[0] == "arc" or all(math.hypot(math.cos(e[3]) - x, math.sin(e[3]) - y) > _UNIT_TOL
+                                                  for x, y in ends)]
+    out.sort(key=lambda e: (round(math.cos(e[3]), 9), -round(math.sin(e[3]), 9)))
     return out, angles
 
 
