@@ -197,6 +197,11 @@ class DHLink:
         object.__setattr__(self, "joint", _JOINT_NAMES[key])
         for name in ("alpha", "a", "d", "theta"):
             object.__setattr__(self, name, as_real(getattr(self, name), name))
+        # float copies of the entries, evaluated once (sympy's evalf is slow in loops)
+        free = any(_has_free_symbols(v) for v in (self.alpha, self.a, self.d, self.theta))
+        object.__setattr__(self, "_free", free)
+        floats = None if free else tuple(float(v) for v in (self.alpha, self.a, self.d, self.theta))
+        object.__setattr__(self, "_floats", floats)
 
     @property
     def is_revolute(self) -> bool:
@@ -204,7 +209,7 @@ class DHLink:
 
     @property
     def has_free_symbols(self) -> bool:
-        return any(_has_free_symbols(v) for v in (self.alpha, self.a, self.d, self.theta))
+        return self._free
 
     def parameters(self, q=0):
         """The total ``(alpha, a, d, theta)`` at joint value ``q`` (added to
@@ -229,7 +234,9 @@ class DHLink:
             raise ValueError(
                 f"Expected numeric link parameters for a numeric transform, got {self!r}; "
                 "substitute the symbols first (DHChain.subs).")
-        return dh_matrix(*(float(v) for v in self.parameters(float(q))))
+        alpha, a, d, theta = self._floats
+        q = float(q)
+        return dh_matrix(alpha, a, d + q, theta) if self.joint == PRISMATIC else dh_matrix(alpha, a, d, theta + q)
 
     def subs(self, mapping) -> "DHLink":
         """A copy with sympy substitutions applied to the entries."""
@@ -274,6 +281,10 @@ class DHChain:
         self.links = tuple(parsed)
         self.base = _as_transform(base, "base")
         self.tool = _as_transform(tool, "tool")
+        self._free = (any(link.has_free_symbols for link in self.links)
+                      or _has_free_symbols(self.base) or _has_free_symbols(self.tool))
+        self._base_f = None if self._free else self._convert(self.base, False)
+        self._tool_f = None if self._free else self._convert(self.tool, False)
 
     # ----------------------------------------------------------------- info
     @property
@@ -288,8 +299,7 @@ class DHChain:
 
     @property
     def has_free_symbols(self) -> bool:
-        return (any(link.has_free_symbols for link in self.links)
-                or _has_free_symbols(self.base) or _has_free_symbols(self.tool))
+        return self._free
 
     def __repr__(self) -> str:
         kinds = "".join("R" if j == REVOLUTE else "P" for j in self.joints)
@@ -365,8 +375,8 @@ class DHChain:
         q = self._check_q(q)
         symbolic = self._symbolic(q)
         bk = SYMBOLIC if symbolic else NUMERIC
-        base = self._convert(self.base, symbolic)
-        tool = self._convert(self.tool, symbolic)
+        base = self._convert(self.base, True) if symbolic else self._base_f
+        tool = self._convert(self.tool, True) if symbolic else self._tool_f
         T = bk.eye(4) if base is None else base
         poses = [T]
         for link, qi in zip(self.links, q):
