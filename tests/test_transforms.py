@@ -140,3 +140,10 @@ def test_exam_exercise2_final_pose():
           @ transform_from(sp.Matrix([[0, 0, 1], [1, 0, 0], [0, 1, 0]]), [hs / 2, 0, rs])
           @ transform_from(rot_z(-ds / rs), [ds, 0, 0]) @ rotation_transform("z", -sp.pi / 2))
     assert_printed(Ts, printed, decimals=4, name="wTc (sympy)")
+
+
+def test_composition_with_at_mixes_numbers_and_symbols():
+    d = sp.Symbol("d", real=True)
+    for T in (translation(1.0, 0.0, 0.0) @ translation(d, 0, 0), translation(d, 0, 0) @ translation(1.0, 0.0, 0.0)):
+        assert isinstance(T, sp.MatrixBase)
+        assert sp.simplify(T[0, 3] - (d + 1)) == 0
