@@ -2,5 +2,6 @@
 format: jb-book
 root: book/intro
 chapters:
+  - file: book/exercise2
   - file: book/exercise4
   - file: book/api

@@ -41,6 +41,12 @@ def refresh(path: pathlib.Path, timeout: int = 600) -> float:
         if cell.cell_type == "code":
             cell.metadata.pop("scrolled", None)
             cell.metadata.pop("collapsed", None)
+            for out in cell.get("outputs", []):
+                # A widget view points at a model by a random id, and the model's
+                # state is not stored (see above): no front end could show it
+                # again, so keep only its text fallback. The widget itself is
+                # rebuilt whenever the cell runs in JupyterLab.
+                out.get("data", {}).pop("application/vnd.jupyter.widget-view+json", None)
     nb.metadata.pop("widgets", None)  # widget state: random model ids, and the HTML uses static stand-ins
     nb.metadata["kernelspec"] = KERNELSPEC
     nbformat.validate(nb)
