@@ -285,7 +285,9 @@ class RPPRInverse:
         q1 = as_real(q1, "q1")
         return np.array([float(q1), self.fixed["q2"], self.fixed["q3"], self.fixed["q4"]])
 
-    def __str__(self) -> str:
+    @property
+    def summary(self) -> str:
+        """The class and the solutions at 4 decimals, in one line (``str`` adds the reason)."""
         fmt = lambda q: "(" + ", ".join(f"{x:.4f}" for x in q) + ")"  # noqa: E731
         if self.kind == "regular":
             body = f"q+ = {fmt(self.solutions[0])}, q- = {fmt(self.solutions[1])}"
@@ -295,7 +297,10 @@ class RPPRInverse:
             body = "q1 free, " + ", ".join(f"{k} = {v:.4f}" for k, v in self.fixed.items())
         else:
             body = "no solution"
-        return f"{self.kind}: {body}  [{self.reason}]"
+        return f"{self.kind}: {body}"
+
+    def __str__(self) -> str:
+        return f"{self.summary}  [{self.reason}]"
 
 
 def _py(x) -> float:
