@@ -183,9 +183,10 @@ def test_q_plus_and_q_minus_are_the_two_branches():
         res = inverse_kinematics(task_vector(q, L_EXAM), L_EXAM)
         assert res.kind == "regular"
         np.testing.assert_allclose(res.q_plus, q, atol=1e-9)
-        # the other solution: q3 -> -q3 and q1 -> q1 + 2 atan2(q3, L cos q4) (mod 2 pi)
+        # the other solution: q3 -> -q3, same q2 and q4, another q1; it reaches the same target
         qm = res.q_minus
-        assert math.isclose(qm[2], -q[2], abs_tol=1e-12)
+        assert math.isclose(qm[2], -q[2], abs_tol=1e-12) and np.allclose(qm[[1, 3]], q[[1, 3]], atol=1e-12)
+        assert fk_error(qm, task_vector(q, L_EXAM), L_EXAM) < 1e-12
 
 
 def test_branch_symbolic_solves_eq_1():
@@ -289,3 +290,23 @@ def test_result_is_frozen_and_prints():
         res.kind = "none"
     assert str(res).startswith("regular: q+ = (1.9718, 5.0607, 2.6220, -0.7854), q- = (-0.4010, 5.0607, -2.6220, -0.7854)")
     assert all(type(x) is float for q in res.solutions for x in q)
+
+
+def test_no_solution_is_missed_scipy_least_squares():
+    """Independent route: a numerical solver started anywhere converges only to q+ or q- (mod 2 pi)."""
+    from scipy.optimize import least_squares
+
+    rng = np.random.default_rng(11)
+    for _ in range(30):
+        q_true = np.r_[rng.uniform(-np.pi, np.pi), rng.uniform(-3, 3), rng.uniform(0.2, 3) * rng.choice([-1, 1]),
+                       rng.uniform(-1.4, 1.4)]
+        r_d = task_vector(q_true, L_EXAM)
+        res = inverse_kinematics(r_d, L_EXAM)
+        assert res.kind == "regular"
+        for q0 in rng.uniform(-3, 3, (4, 4)):
+            fit = least_squares(lambda x: task_vector(x, L_EXAM) - r_d, q0, xtol=1e-14, ftol=1e-14, gtol=1e-14)
+            if np.max(np.abs(fit.fun)) > 1e-9:      # a local minimum that is not a solution
+                continue
+            d = [np.abs(np.r_[math.remainder(fit.x[0] - s[0], 2 * math.pi), fit.x[1:] - np.array(s[1:])]).max()
+                 for s in res.solutions]
+            assert min(d) < 1e-6, (fit.x, res.solutions)
