@@ -88,6 +88,18 @@ def _labels(chain, labels):
     return labels
 
 
+def _shown(labels, frames):
+    if frames is True:
+        return list(labels)
+    if frames is False or frames is None:
+        return []
+    frames = [str(f) for f in frames]
+    unknown = [f for f in frames if f not in labels]
+    if unknown:
+        raise ValueError(f"Expected frame labels among {labels}, got {unknown}.")
+    return frames
+
+
 def _gripper_local(width, depth):
     """Gripper polyline in the tool frame: (y, z) pairs; centre P at the origin,
     palm behind it along -z_e, jaws either side along y_e, pointing along z_e."""
@@ -109,8 +121,9 @@ class RobotArtist2D:
     q : sequence of n joint values
     plane : {"xy", "xz", "yz"}
         The world plane drawn (the first name drawn to the right).
-    frames : bool
-        Draw every DH frame and the tool frame.
+    frames : bool or list of str
+        Draw every DH frame and the tool frame (True), none (False), or
+        those whose labels are listed (e.g. ``["0", "1", "2", "3"]``).
     frame_length : float
         Drawn length of a frame axis.
     joint_size : float
@@ -120,13 +133,16 @@ class RobotArtist2D:
     gripper : (width, depth) or None
         Two-jaw gripper at the tool frame.
     world : bool
-        Also draw the world frame (the identity) labelled ``w``.
+        Also draw the world frame (the identity) labelled ``w``, with axes
+        ``world_length`` long (default 0.7 ``frame_length``, so that it stays
+        apart from a DH frame at the same origin).
     fontsize : float
     """
 
     def __init__(self, ax, chain, q, plane: str = "xy", frames: bool = True, frame_length: float = 0.25,
                  joint_size: float = 0.12, labels=None, gripper=None, world: bool = False,
-                 fontsize: float = 9.0, link_color=LINK_COLOR, joint_color=JOINT_COLOR, zorder: float = 3):
+                 fontsize: float = 9.0, link_color=LINK_COLOR, joint_color=JOINT_COLOR, zorder: float = 3,
+                 world_length: float | None = None):
         if plane not in PLANES:
             raise ValueError(f"Expected plane to be one of {sorted(PLANES)}, got {plane!r}.")
         self.ax, self.chain, self.plane = ax, chain, plane
@@ -157,12 +173,12 @@ class RobotArtist2D:
                             ax.plot([], [], "-", color=GRIPPER_COLOR, lw=2.5, zorder=z + 2)[0])
         self.point, = ax.plot([], [], "o", color="k", ms=3.5, zorder=z + 3)
         self.frame_artists = []
-        names = self.labels + (["w"] if world else [])
+        shown = _shown(self.labels, frames) + (["w"] if world else [])
         self._world = world
-        if frames or world:
-            for k, name in enumerate(names):
-                if not frames and name != "w" or (k == len(self.labels) and not world):
-                    continue
+        self.world_length = self.frame_length * 0.7 if world_length is None else _positive(world_length,
+                                                                                             "world_length")
+        if shown:
+            for name in shown:
                 lines = [ax.plot([], [], "-", color=c, lw=1.6, zorder=z + 4)[0] for c in AXIS_COLORS]
                 texts = [ax.text(0, 0, f"${a}_{{{name}}}$", color=c, fontsize=fontsize, ha="center",
                                  va="center", zorder=z + 5) for a, c in zip("xyz", AXIS_COLORS)]
@@ -219,6 +235,7 @@ class RobotArtist2D:
         frame_poses["w"] = world_T
         for name, lines, texts, dots, marks in self.frame_artists:
             T = frame_poses[name]
+            length = self.world_length if name == "w" else self.frame_length
             o = self._p(T[:3, 3])
             for k in range(3):
                 a3 = T[:3, k]
@@ -230,13 +247,13 @@ class RobotArtist2D:
                     marks[k].set_data([o[0]], [o[1]])
                     marks[k].set_marker("." if out else "x")
                     marks[k].set_markersize(4 if out else 5)
-                    texts[k].set_position(o + self.frame_length * np.array([-0.35, -0.35]))
+                    texts[k].set_position(o + length * np.array([-0.35, -0.35]))
                 else:
-                    tip = o + self.frame_length * a2
+                    tip = o + length * a2
                     lines[k].set_data([o[0], tip[0]], [o[1], tip[1]])
                     dots[k].set_data([], [])
                     marks[k].set_data([], [])
-                    texts[k].set_position(o + 1.3 * self.frame_length * a2)
+                    texts[k].set_position(o + 1.3 * length * a2)
         return self.artists
 
     def out_of_plane(self, tol: float = NORMAL_TOL) -> dict:
@@ -312,8 +329,9 @@ class RobotArtist3D:
             self._jaw, self._wrist = _gripper_local(width, depth)
             self.gripper = (ax.plot([], [], [], "-", color=GRIPPER_COLOR, lw=2.5)[0],
                             ax.plot([], [], [], "-", color=GRIPPER_COLOR, lw=2.5)[0])
-        self.frames = ([FrameArtist(ax, length=frame_length, label=name, fontsize=fontsize, linewidth=1.6)
-                        for name in self.labels] if frames else [])
+        shown = _shown(self.labels, frames)
+        self.frames = [(k, FrameArtist(ax, length=frame_length, label=name, fontsize=fontsize, linewidth=1.6))
+                       for k, name in enumerate(self.labels) if name in shown]
         self.set_data(q)
 
     @property
@@ -323,7 +341,7 @@ class RobotArtist3D:
             out += j.artists if isinstance(j, CylinderArtist) else [j]
         if self.gripper is not None:
             out += list(self.gripper)
-        for f in self.frames:
+        for _, f in self.frames:
             out += f.artists
         return out
 
@@ -346,8 +364,8 @@ class RobotArtist3D:
             for line, local in zip(self.gripper, (self._jaw, self._wrist)):
                 pts = np.array([pe + a * y + b * zz for a, b in local])
                 line.set_data_3d(pts[:, 0], pts[:, 1], pts[:, 2])
-        for f, T in zip(self.frames, poses):
-            f.set_data(T)
+        for k, f in self.frames:
+            f.set_data(poses[k])
         return self.artists
 
 
