@@ -63,6 +63,9 @@ sphinx:
     # are drawn for a light background.
     html_context:
       default_mode: light
+    # Search results without the page excerpts: an excerpt is fetched with
+    # fetch(), which browsers refuse for a book opened from disk (file://).
+    html_show_search_summary: false
     # The API page (book/api.md) is autodoc + napoleon over numpydoc
     # docstrings. Parameter and return types are shown as text, not links;
     # nitpicky mode still checks every real cross-reference (:func:, :class:,

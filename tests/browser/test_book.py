@@ -1,0 +1,347 @@
+"""The built book as its readers meet it: offline, complete, solutions hidden until asked.
+
+Every test runs on a copy of the build opened from disk (``file://``) with the
+network blocked (see ``conftest.py``). Page-by-page tests are parametrized
+over the pages of ``_toc.yml``.
+"""
+
+from __future__ import annotations
+
+import json
+import pathlib
+import re
+
+import pytest
+from bs4 import BeautifulSoup
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+from conftest import PAGES, ROOT, WEIGHTS, is_chapter, local_path, open_page, settle, url_of
+
+MAX_PAGE_BYTES = 3_000_000   # a chapter page with the images and animations it embeds or loads
+EXAM_FIGURES = range(1, 8)   # the exam's own figures are Fig. 1 ... Fig. 7
+# Marks of the PDF conversion that must not reach the book (exam README).
+CONVERSION_MARKS = re.compile(r"oldsymbol|(?<![a-z\\])egin\{")
+RAW_MATH = re.compile(r"\\\(|\\\)|\\\[|\\\]|\$\$|\$[^\s$][^$\n]*\$|\\begin\{|\\frac\{|\\boldsymbol")
+WIDGET_MARKS = ("application/vnd.jupyter.widget-view+json", "application/vnd.jupyter.widget-state+json",
+                "@jupyter-widgets", "jupyter-widgets", "embed-amd", "require.min.js", "requirejs")
+
+
+def soup_of(book: pathlib.Path, page_name: str) -> BeautifulSoup:
+    return BeautifulSoup((book / f"{page_name}.html").read_text(encoding="utf-8"), "html.parser")
+
+
+def chapter_number(page_name: str) -> str | None:
+    m = re.fullmatch(r".*exercise(\d+)", page_name)
+    return m.group(1) if m else None
+
+
+# ---------------------------------------------------------------- the build itself
+
+def test_every_toc_page_is_built(book):
+    missing = [p for p in PAGES if not (book / f"{p}.html").exists()]
+    assert not missing, f"pages of _toc.yml missing from the build: {missing}"
+
+
+def test_build_is_self_contained(book):
+    """No symlink and no machine path in the build: it works wherever it is copied."""
+    links = [str(p.relative_to(book)) for p in book.rglob("*") if p.is_symlink()]
+    assert not links, f"symlinks in the build (they break when it is copied): {links[:5]}"
+    for page in book.rglob("*.html"):
+        text = page.read_text(encoding="utf-8", errors="replace")
+        assert str(ROOT) not in text, f"{page.relative_to(book)} contains the machine path {ROOT}"
+
+
+def test_index_opens_the_book(fresh):
+    """index.html (what the README says to open) leads to the first page."""
+    visit = fresh("index", wait=False)
+    visit.page.wait_for_url(f"**/{PAGES[0]}.html")
+    settle(visit.page)
+    assert visit.page.url.endswith(f"{PAGES[0]}.html")
+    assert not visit.problems(), visit.problems()
+
+
+def test_no_page_links_an_external_resource(book, page_name):
+    """Scripts, stylesheets, images, fonts and frames all come from the book itself."""
+    soup = soup_of(book, page_name)
+    external = []
+    for tag, attr in (("script", "src"), ("link", "href"), ("img", "src"), ("iframe", "src"),
+                      ("source", "src"), ("video", "src"), ("audio", "src"), ("embed", "src")):
+        for el in soup.find_all(tag):
+            value = el.get(attr) or ""
+            if tag == "link" and not set(el.get("rel") or []) & {"stylesheet", "preload", "icon", "modulepreload"}:
+                continue
+            if re.match(r"(https?:)?//", value):
+                external.append(f"<{tag} {attr}={value}>")
+    inline = " ".join(s.get_text() for s in soup.find_all("script"))
+    external += re.findall(r"https?://[^\s\"']*(?:unpkg|jsdelivr|cdnjs|thebe|binder)[^\s\"']*", inline)
+    assert not external, f"{page_name} loads from the internet: {external}"
+
+
+# ---------------------------------------------------------------- each page in the browser
+
+def test_page_loads_cleanly(visits, page_name):
+    """No console error, no failed request, no request to the network."""
+    visit = visits(page_name)
+    assert visit.page.title(), f"{page_name} has no title"
+    assert not visit.problems(), f"{page_name}: " + "; ".join(visit.problems())
+
+
+def test_math_is_typeset(visits, book, page_name):
+    page = visits(page_name).page
+    stats = page.evaluate("""() => {
+        const maths = [...document.querySelectorAll('.bd-article .math')];
+        const article = document.querySelector('.bd-article').cloneNode(true);
+        article.querySelectorAll('pre, code, script, style, textarea, mjx-container, mjx-assistive-mml, .highlight, .sig')
+               .forEach(e => e.remove());
+        return {
+            math: maths.length,
+            typeset: maths.filter(m => m.querySelector('mjx-container')).length,
+            untypeset: maths.filter(m => !m.querySelector('mjx-container')).map(m => m.textContent.slice(0, 80)),
+            errors: [...document.querySelectorAll('mjx-merror')].map(e => e.textContent.slice(0, 80)),
+            text: article.innerText,
+        };
+    }""")
+    assert stats["typeset"] == stats["math"], f"{page_name}: math left untypeset: {stats['untypeset'][:5]}"
+    assert not stats["errors"], f"{page_name}: MathJax errors: {stats['errors'][:5]}"
+    raw = sorted({m.group(0)[:60] for m in RAW_MATH.finditer(stats["text"])})
+    assert not raw, f"{page_name}: raw TeX left in the text: {raw[:5]}"
+    marks = sorted({stats['text'][max(m.start() - 20, 0):m.end() + 20] for m in CONVERSION_MARKS.finditer(stats["text"])})
+    assert not marks, f"{page_name}: PDF-conversion marks in the text: {marks[:5]}"
+    if is_chapter(book, page_name):
+        assert stats["math"] > 0, f"{page_name}: expected typeset math, found none"
+
+
+def test_every_image_loads(visits, page_name):
+    page = visits(page_name).page
+    broken = page.evaluate("""() => [...document.images]
+        .filter(img => !(img.complete && img.naturalWidth > 0))
+        .map(img => img.getAttribute('src') ? img.getAttribute('src').slice(0, 100) : '#' + img.id)""")
+    assert not broken, f"{page_name}: images that did not load: {broken}"
+
+
+def test_page_weight(visits, book, page_name):
+    """Each chapter page with the images and animations it embeds or loads stays under 3 MB.
+
+    Measured as the bytes on disk of every file the browser read to show the
+    page: the page's own (its HTML, with the embedded animation frames, and
+    its images) and, reported alongside, the shared theme, MathJax and fonts.
+    """
+    visit = visits(page_name)
+    files = {p.resolve() for p in (local_path(u) for u in visit.requests) if p is not None and p.is_file()}
+    static = (book / "_static").resolve()
+    own = sum(p.stat().st_size for p in files if static not in p.parents)
+    total = sum(p.stat().st_size for p in files)
+    WEIGHTS[page_name] = {"own": own, "total": total}
+    assert own < MAX_PAGE_BYTES, f"{page_name}: {own / 1e6:.2f} MB with its images and animations (max 3 MB)"
+
+
+def test_animations_play(fresh, book, page_name):
+    """Each embedded animation (matplotlib's JavaScript player) changes frame after Play."""
+    if 'class="animation"' not in (book / f"{page_name}.html").read_text(encoding="utf-8"):
+        pytest.skip("no animation on this page")
+    visit = fresh(page_name)
+    page = visit.page
+    players = page.locator(".animation")
+    for k in range(players.count()):
+        player = players.nth(k)
+        open_enclosing_toggles(page, player)
+        player.scroll_into_view_if_needed()
+        frame = player.locator("img").first
+        before = frame.evaluate("img => img.src")
+        assert before.startswith("data:image/"), f"{page_name}: animation {k} shows no frame"
+        player.locator("button[title='Play']").click()
+        page.wait_for_function("([img, src]) => img.src !== src", arg=[frame.element_handle(), before],
+                               timeout=5_000)
+        player.locator("button[title='Pause']").click()
+        assert frame.evaluate("img => img.complete && img.naturalWidth > 0"), \
+            f"{page_name}: animation {k}: the next frame does not load"
+    assert not visit.problems(), f"{page_name}: " + "; ".join(visit.problems())
+
+
+def open_enclosing_toggles(page, locator) -> None:
+    """Open the hidden solution blocks and collapsed <details> around an element, as a reader would."""
+    ids = locator.evaluate("""el => {
+        const ids = [];
+        for (let a = el.parentElement; a; a = a.parentElement) {
+            if (a.tagName === 'DETAILS') a.open = true;
+            if (a.classList.contains('toggle-hidden') && a.id) ids.push(a.id);
+        }
+        return ids.reverse();
+    }""")
+    for ident in ids:
+        page.locator(f"[id='{ident}'] > .admonition-title .toggle-button").click()
+
+
+def test_solutions_hidden_until_opened(fresh, book, page_name):
+    """Try first, then look: the statement and its figures are visible, each solution step is
+    hidden until the reader opens it, and opens when clicked."""
+    if not is_chapter(book, page_name):
+        pytest.skip("not a chapter")
+    visit = fresh(page_name)
+    page = visit.page
+    statements = page.locator(".bd-article .exercise")
+    assert statements.count() >= 1, f"{page_name}: no exercise statement"
+    for k in range(statements.count()):
+        assert statements.nth(k).is_visible(), f"{page_name}: statement {k} is hidden"
+    hidden_figures = page.evaluate("""() => [...document.querySelectorAll('.bd-article figure')]
+        .filter(f => !f.closest('.solution') && !(f.checkVisibility({checkOpacity: true, checkVisibilityCSS: true})
+                                                   && f.getBoundingClientRect().height > 0))
+        .map(f => f.id || f.textContent.slice(0, 60))""")
+    assert not hidden_figures, f"{page_name}: figures outside the solutions are hidden: {hidden_figures}"
+    state = """() => [...document.querySelectorAll('.bd-article .solution')].map((sol, k) => {
+        const seen = el => el.checkVisibility({checkOpacity: true, checkVisibilityCSS: true})
+                           && el.getBoundingClientRect().height > 0;
+        const title = sol.querySelector(':scope > .admonition-title');
+        const body = [...sol.children].filter(c => c !== title);
+        const button = title && title.querySelector('.toggle-button');
+        return {
+            name: sol.id || `solution ${k}`,
+            dropdown: sol.classList.contains('dropdown'),
+            title: !!title && seen(title),
+            body: body.length,
+            shown: body.filter(seen).length,
+            expanded: button ? button.getAttribute('aria-expanded') : null,
+        };
+    })"""
+    before = page.evaluate(state)
+    assert before, f"{page_name}: no solution block"
+    for sol in before:
+        where = f"{page_name}: {sol['name']}"
+        assert sol["dropdown"], f"{where} is not a dropdown (add ':class: dropdown')"
+        assert sol["body"] >= 1, f"{where} is empty"
+        assert sol["title"], f"{where}: its title is not visible"
+        assert sol["shown"] == 0, f"{where} is visible before the reader opens it"
+    solutions = page.locator(".bd-article .solution")
+    for k in range(solutions.count()):
+        solutions.nth(k).locator(":scope > .admonition-title .toggle-button").click()
+    try:   # the content fades in (a 0.3 s CSS transition)
+        page.wait_for_function(f"() => ({state})().every(s => s.shown === s.body)", timeout=3_000)
+    except PlaywrightTimeout:
+        pass   # reported below, solution by solution
+    after = page.evaluate(state)
+    for sol in after:
+        assert sol["shown"] == sol["body"] and sol["expanded"] == "true", \
+            f"{page_name}: {sol['name']} does not open when clicked"
+    assert not visit.problems(), f"{page_name}: " + "; ".join(visit.problems())
+
+
+def test_figures_numbered_and_captioned(visits, book, page_name):
+    """Every figure has a caption starting "Fig. " with the exam's number (1-7) or the book's
+    own (E<N>.<k> in chapter N), the visible caption shows that number only (Sphinx's
+    sequential one is hidden), every figure is referenced from the text, and every image a
+    code cell outputs is such a figure."""
+    page = visits(page_name).page
+    figures = page.evaluate("""() => [...document.querySelectorAll('.bd-article figure')].map(f => ({
+        id: f.id,
+        caption: f.querySelector('figcaption .caption-text') ? f.querySelector('figcaption .caption-text').textContent.trim() : null,
+        numbered: [...f.querySelectorAll('figcaption .caption-number')]
+                  .some(n => getComputedStyle(n).display !== 'none'),
+    }))""")
+    n = chapter_number(page_name)
+    own = rf"E{n}\.[1-9][0-9]*" if n else r"E[1-9][0-9]*\.[1-9][0-9]*"
+    pattern = re.compile(rf"Fig\. (?:[{EXAM_FIGURES[0]}-{EXAM_FIGURES[-1]}]|{own})(?=[\s—:.,])")
+    for f in figures:
+        where = f"{page_name}#{f['id']}"
+        assert f["caption"], f"{where}: figure without a caption"
+        assert f["caption"].startswith("Fig. "), f"{where}: caption does not start with 'Fig. ': {f['caption'][:60]!r}"
+        assert pattern.match(f["caption"]), \
+            f"{where}: caption number is neither the exam's (Fig. 1-7) nor Fig. E{n or '<N>'}.<k>: {f['caption'][:60]!r}"
+        assert not f["numbered"], f"{where}: Sphinx's own figure number is shown (the rule of _static/book.css is lost)"
+    referenced = all_internal_targets(book)
+    unreferenced = [f["id"] for f in figures if f["id"] and (page_name, f["id"]) not in referenced]
+    assert not unreferenced, f"{page_name}: figures not referenced from the text: {unreferenced}"
+    bare = page.evaluate("""() => [...document.querySelectorAll('.bd-article .cell_output img')]
+        .filter(img => !img.closest('figure') && !img.closest('.animation'))
+        .map(img => (img.getAttribute('src') || '').slice(-40))""")
+    assert not bare, f"{page_name}: output images without a figure caption: {bare}"
+
+
+_TARGETS: set | None = None
+
+
+def all_internal_targets(book: pathlib.Path) -> set[tuple[str, str]]:
+    """(page, anchor) of every internal link in the book's pages."""
+    global _TARGETS
+    if _TARGETS is None:
+        _TARGETS = set()
+        for name in PAGES:
+            base = pathlib.PurePosixPath(name).parent
+            for a in soup_of(book, name).select(".bd-article a[href]"):
+                href = a["href"]
+                if "://" in href or "#" not in href:
+                    continue
+                path, anchor = href.split("#", 1)
+                target = name if not path else str(pathlib.PurePosixPath(
+                    *(base / path).with_suffix("").parts))
+                _TARGETS.add((normalize(target), anchor))
+    return _TARGETS
+
+
+def normalize(name: str) -> str:
+    parts: list[str] = []
+    for part in pathlib.PurePosixPath(name).parts:
+        if part == "..":
+            parts.pop()
+        elif part != ".":
+            parts.append(part)
+    return "/".join(parts)
+
+
+def test_no_widgets_in_the_static_pages(visits, book, page_name):
+    """Widgets have static stand-ins: no widget view is left in a page and no widget JS loads."""
+    html = (book / f"{page_name}.html").read_text(encoding="utf-8")
+    found = [mark for mark in WIDGET_MARKS if mark in html]
+    assert not found, f"{page_name} contains widget output or widget JS: {found}"
+    loaded = [u for u in visits(page_name).requests if any(m in u for m in WIDGET_MARKS)]
+    assert not loaded, f"{page_name} loads widget JS: {loaded}"
+
+
+def test_notebook_downloadable(book, page_name):
+    if not is_chapter(book, page_name):
+        pytest.skip("not a chapter")
+    soup = soup_of(book, page_name)
+    links = [a["href"] for a in soup.select("a.btn-download-source-button[href]")]
+    assert any(h.endswith(".ipynb") for h in links), f"{page_name}: no .ipynb download link ({links})"
+    href = next(h for h in links if h.endswith(".ipynb"))
+    target = (book / f"{page_name}.html").parent / href
+    assert target.is_file(), f"{page_name}: the download link {href} leads to no file"
+    nb = json.loads(target.read_text(encoding="utf-8"))
+    assert nb.get("cells"), f"{page_name}: the downloaded notebook has no cells"
+
+
+# ---------------------------------------------------------------- across pages
+
+def test_navigation_next_and_previous(fresh):
+    """Next links walk the table of contents in order, previous links walk it back."""
+    visit = fresh(PAGES[0])
+    page = visit.page
+    for name in PAGES[1:]:
+        page.locator("a.right-next").click()
+        page.wait_for_url(f"**/{name}.html")
+        page.wait_for_load_state("domcontentloaded")
+    assert page.locator("a.right-next").count() == 0, "the last page has a next link"
+    for name in reversed(PAGES[:-1]):
+        page.locator("a.left-prev").click()
+        page.wait_for_url(f"**/{name}.html")
+        page.wait_for_load_state("domcontentloaded")
+    assert page.locator("a.left-prev").count() == 0, "the first page has a previous link"
+    settle(page)
+    sidebar = page.evaluate("""() => [...document.querySelectorAll('nav.bd-docs-nav a.reference.internal')]
+        .map(a => a.href)""")
+    for name in PAGES[1:]:
+        assert any(h.split("#")[0].endswith(f"{name}.html") for h in sidebar), f"sidebar lacks {name}"
+    assert not visit.problems(), "; ".join(visit.problems())
+
+
+def test_search_finds_denavit(fresh, book):
+    visit = fresh("search", "?q=Denavit")
+    page = visit.page
+    page.wait_for_function("() => document.querySelectorAll('#search-results ul.search li').length > 0 "
+                           "|| /found 0/.test(document.querySelector('#search-results')?.innerText || '')")
+    hits = page.locator("#search-results ul.search li a")
+    assert hits.count() >= 1, "the search page finds nothing for 'Denavit'"
+    hits.first.click()
+    page.wait_for_load_state("load")
+    settle(page)
+    assert "denavit" in page.locator(".bd-article").inner_text().lower()
+    assert not visit.problems(), "; ".join(visit.problems())
