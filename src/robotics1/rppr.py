@@ -255,6 +255,7 @@ class RPPRInverse:
 
     @property
     def is_singular(self) -> bool:
+        """True for ``"singular-infinite"`` and ``"singular-single"`` (``q3 = 0``, ``det J = 0``)."""
         return self.kind.startswith("singular")
 
     @property
