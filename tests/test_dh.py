@@ -153,3 +153,36 @@ def test_bad_input():
         chain.fk([0.0, float("nan"), 0.0])
     with pytest.raises(ValueError, match="substitute the symbols first"):
         DHLink(0, L, 0, 0, "R").transform(0.1, symbolic=False)
+
+
+# --------------------------------------------------- drawing (robotics1.plotting.robots)
+def test_robot_artists_follow_the_chain():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from robotics1.plotting.frames import make_3d_axes
+    from robotics1.plotting.robots import RobotArtist2D, RobotArtist3D
+
+    chain = DHChain(TABLE2, base=W_T_0, tool=T3_E).subs({L: 0.5})
+    q = [1.0, 1.2, -0.5]
+    fig, ax = plt.subplots()
+    art = RobotArtist2D(ax, chain, [0.0, 0.0, 0.0], gripper=(0.1, 0.1), world=True)
+    art.set_data(q)
+    x, y = art.link_line.get_data()
+    np.testing.assert_allclose(np.column_stack([x, y]), chain.origins(q)[:, :2], atol=1e-12)
+    assert art.out_of_plane() == {"0": "x", "1": "x", "2": "z", "3": "z", "e": "x"}
+    # the same frames seen from below the sheet: the out-of-plane axes point into it
+    fig2, ax2 = plt.subplots()
+    flipped = DHChain(TABLE2, base=np.diag([1.0, -1.0, -1.0, 1.0]) @ np.array(W_T_0, dtype=float)).subs({L: 0.5})
+    assert all(v.startswith("-") for v in RobotArtist2D(ax2, flipped, q).out_of_plane().values())
+    ax3 = make_3d_axes()
+    art3 = RobotArtist3D(ax3, chain, q, gripper=(0.1, 0.1))
+    for (k, frame), T in zip(art3.frames, chain.transforms(q)):
+        np.testing.assert_allclose(frame.T, T, atol=1e-12)
+    with pytest.raises(ValueError, match="substitute them first"):
+        RobotArtist2D(ax, DHChain(TABLE2), q)
+    with pytest.raises(ValueError, match="Expected plane to be one of"):
+        RobotArtist2D(ax, chain, q, plane="xw")
+    with pytest.raises(ValueError, match="Expected frame labels among"):
+        RobotArtist2D(ax, chain, q, frames=["7"])
+    plt.close("all")
