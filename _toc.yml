@@ -4,4 +4,5 @@ root: book/intro
 chapters:
   - file: book/exercise2
   - file: book/exercise4
+  - file: book/exercise5
   - file: book/api
