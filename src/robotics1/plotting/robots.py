@@ -195,6 +195,7 @@ class RobotArtist2D:
 
     @property
     def artists(self):
+        """Every matplotlib artist of the drawing (for ``FuncAnimation``)."""
         out = [self.link_line, *self.joint_patches, self.point]
         if self.gripper is not None:
             out += list(self.gripper)
@@ -336,6 +337,7 @@ class RobotArtist3D:
 
     @property
     def artists(self):
+        """Every matplotlib artist of the drawing (for ``FuncAnimation``)."""
         out = [self.link_line]
         for j in self.joints:
             out += j.artists if isinstance(j, CylinderArtist) else [j]
