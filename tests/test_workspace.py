@@ -111,6 +111,10 @@ def test_preimage_rejects_unreachable():
 def test_bad_input():
     with pytest.raises(ValueError, match="Expected 0 <= phi_M - phi_m <= 2\\*pi"):
         rectangle_arc_workspace((0, 3), (0, 3), 1.0, (1.0, 0.0))
+    with pytest.raises(ValueError, match="Expected x_range as \\(low, high\\) with low <= high"):
+        rectangle_arc_workspace((3, 0), (0, 3), 1.0, (0.0, 1.0), check_size=False)
+    with pytest.raises(ValueError, match="Expected the y range to be longer"):
+        rectangle_arc_workspace((Q2m, Q2m + 3 * L), (Q1m, Q1m + L), L, (-sp.pi / 4, sp.pi / 2))
     with pytest.raises(ValueError, match="Expected a positive radius"):
         rectangle_arc_workspace((0, 3), (0, 3), -1.0, (0.0, 1.0))
     with pytest.raises(ValueError, match="Expected the x range to be longer"):

@@ -536,6 +536,9 @@ def rectangle_arc_workspace(x_range: Sequence, y_range: Sequence, radius, angle_
     bk = backend(xm, xM, ym, yM, L, a0, a1)
     if bk.symbolic:
         xm, xM, ym, yM, L, a0, a1 = (_exact(v) for v in (xm, xM, ym, yM, L, a0, a1))
+    for lo, hi, name in ((xm, xM, "x_range"), (ym, yM, "y_range")):
+        if (sp.sympify(hi - lo)).is_negative:
+            raise ValueError(f"Expected {name} as (low, high) with low <= high, got ({lo}, {hi}).")
     f0, f1 = float(a0), float(a1)
     if not 0 <= f1 - f0 <= 2 * math.pi + 1e-12:
         raise ValueError(f"Expected 0 <= phi_M - phi_m <= 2*pi, got ({a0}, {a1}).")
