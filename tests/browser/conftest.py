@@ -1,7 +1,8 @@
 """Browser tests of the built book: headless Chromium (Debian's), network blocked.
 
 The book under test is the build in ``_build/html`` (``./run build``), or the
-folder named by ``ROBOTICS1_BOOK_HTML``. It is first copied to a temporary
+folder named by ``ROBOTICS1_BOOK_HTML`` (with its table of contents in
+``ROBOTICS1_BOOK_TOC``, default ``_toc.yml``). It is first copied to a temporary
 folder, as a reader would copy it to a USB stick, and every page is opened
 from there through ``file://``: nothing may come from anywhere else. Every
 request that is not ``file:``/``data:``/``blob:`` is aborted and recorded, and
@@ -32,6 +33,10 @@ CHROMIUM_ARGS = [
     "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
     "--host-resolver-rules=MAP * ~NOTFOUND",
+    # The read-only tests share pages kept open in tabs: a tab in the background
+    # must not be throttled when a test comes back to it.
+    "--disable-background-timer-throttling", "--disable-renderer-backgrounding",
+    "--disable-backgrounding-occluded-windows",
 ]
 LOCAL_SCHEMES = ("file:", "data:", "blob:", "about:")
 TIMEOUT_MS = 20_000   # generous: a page is typeset in about a second here
@@ -40,7 +45,10 @@ TIMEOUT_MS = 20_000   # generous: a page is typeset in about a second here
 WEIGHTS: dict[str, dict[str, int]] = {}
 
 
-def toc_files(toc_path: pathlib.Path = ROOT / "_toc.yml") -> list[str]:
+TOC = pathlib.Path(os.environ.get("ROBOTICS1_BOOK_TOC", ROOT / "_toc.yml"))
+
+
+def toc_files(toc_path: pathlib.Path = TOC) -> list[str]:
     """The documents of the table of contents, in reading order (no suffix)."""
     toc = yaml.safe_load(toc_path.read_text())
     found: list[str] = []
@@ -184,6 +192,7 @@ def visits(context, book):
     def get(page_name: str) -> Visit:
         if page_name not in cache:
             cache[page_name] = open_page(context, book, page_name)
+        cache[page_name].page.bring_to_front()
         return cache[page_name]
 
     yield get

@@ -57,7 +57,8 @@ def test_index_opens_the_book(fresh):
     visit.page.wait_for_url(f"**/{PAGES[0]}.html")
     settle(visit.page)
     assert visit.page.url.endswith(f"{PAGES[0]}.html")
-    assert not visit.problems(), visit.problems()
+    problems = visit.problems()
+    assert not problems, "; ".join(problems)
 
 
 def test_no_page_links_an_external_resource(book, page_name):
@@ -83,7 +84,8 @@ def test_page_loads_cleanly(visits, page_name):
     """No console error, no failed request, no request to the network."""
     visit = visits(page_name)
     assert visit.page.title(), f"{page_name} has no title"
-    assert not visit.problems(), f"{page_name}: " + "; ".join(visit.problems())
+    problems = visit.problems()
+    assert not problems, f"{page_name}: " + "; ".join(problems)
 
 
 def test_math_is_typeset(visits, book, page_name):
@@ -135,49 +137,83 @@ def test_page_weight(visits, book, page_name):
     assert own < MAX_PAGE_BYTES, f"{page_name}: {own / 1e6:.2f} MB with its images and animations (max 3 MB)"
 
 
-def test_animations_play(fresh, book, page_name):
-    """Each embedded animation (matplotlib's JavaScript player) changes frame after Play."""
-    if 'class="animation"' not in (book / f"{page_name}.html").read_text(encoding="utf-8"):
-        pytest.skip("no animation on this page")
-    visit = fresh(page_name)
-    page = visit.page
-    players = page.locator(".animation")
-    for k in range(players.count()):
-        player = players.nth(k)
-        open_enclosing_toggles(page, player)
-        player.scroll_into_view_if_needed()
-        frame = player.locator("img").first
-        before = frame.evaluate("img => img.src")
-        assert before.startswith("data:image/"), f"{page_name}: animation {k} shows no frame"
-        player.locator("button[title='Play']").click()
-        page.wait_for_function("([img, src]) => img.src !== src", arg=[frame.element_handle(), before],
-                               timeout=5_000)
-        player.locator("button[title='Pause']").click()
-        assert frame.evaluate("img => img.complete && img.naturalWidth > 0"), \
-            f"{page_name}: animation {k}: the next frame does not load"
-    assert not visit.problems(), f"{page_name}: " + "; ".join(visit.problems())
+def test_figures_numbered_and_captioned(visits, book, page_name):
+    """Every figure has a caption starting "Fig. " with the exam's number (1-7) or the book's
+    own (E<N>.<k> in chapter N), the visible caption shows that number only (Sphinx's
+    sequential one is hidden), every figure is referenced from the text, and every image a
+    code cell outputs is such a figure."""
+    page = visits(page_name).page
+    figures = page.evaluate("""() => [...document.querySelectorAll('.bd-article figure')].map(f => ({
+        id: f.id,
+        caption: f.querySelector('figcaption .caption-text') ? f.querySelector('figcaption .caption-text').textContent.trim() : null,
+        numbered: [...f.querySelectorAll('figcaption .caption-number')]
+                  .some(n => getComputedStyle(n).display !== 'none'),
+    }))""")
+    n = chapter_number(page_name)
+    own = rf"E{n}\.[1-9][0-9]*" if n else r"E[1-9][0-9]*\.[1-9][0-9]*"
+    pattern = re.compile(rf"Fig\. (?:[{EXAM_FIGURES[0]}-{EXAM_FIGURES[-1]}]|{own})(?=[\s—:.,])")
+    for f in figures:
+        where = f"{page_name}#{f['id']}"
+        assert f["caption"], f"{where}: figure without a caption"
+        assert f["caption"].startswith("Fig. "), f"{where}: caption does not start with 'Fig. ': {f['caption'][:60]!r}"
+        assert pattern.match(f["caption"]), \
+            f"{where}: caption number is neither the exam's (Fig. 1-7) nor Fig. E{n or '<N>'}.<k>: {f['caption'][:60]!r}"
+        assert not f["numbered"], f"{where}: Sphinx's own figure number is shown (the rule of _static/book.css is lost)"
+    referenced = all_internal_targets(visits, book)
+    unreferenced = [f["id"] for f in figures if f["id"] and (page_name, f["id"]) not in referenced]
+    assert not unreferenced, f"{page_name}: figures not referenced from the text: {unreferenced}"
+    bare = page.evaluate("""() => [...document.querySelectorAll('.bd-article .cell_output img')]
+        .filter(img => !img.closest('figure') && !img.closest('.animation'))
+        .map(img => (img.getAttribute('src') || '').slice(-40))""")
+    assert not bare, f"{page_name}: output images without a figure caption: {bare}"
 
 
-def open_enclosing_toggles(page, locator) -> None:
-    """Open the hidden solution blocks and collapsed <details> around an element, as a reader would."""
-    ids = locator.evaluate("""el => {
-        const ids = [];
-        for (let a = el.parentElement; a; a = a.parentElement) {
-            if (a.tagName === 'DETAILS') a.open = true;
-            if (a.classList.contains('toggle-hidden') && a.id) ids.push(a.id);
-        }
-        return ids.reverse();
-    }""")
-    for ident in ids:
-        page.locator(f"[id='{ident}'] > .admonition-title .toggle-button").click()
+def all_internal_targets(visits, book: pathlib.Path) -> set[tuple[str, str]]:
+    """(page, anchor) of every link in the text of the book's pages."""
+    by_url = {url_of(book, name): name for name in PAGES}
+    targets = set()
+    for name in PAGES:
+        for href in visits(name).page.evaluate(
+                "() => [...document.querySelectorAll('.bd-article a[href]')].map(a => a.href)"):
+            url, _, anchor = href.partition("#")
+            if anchor and url in by_url:
+                targets.add((by_url[url], anchor))
+    return targets
 
 
-def test_solutions_hidden_until_opened(fresh, book, page_name):
+def test_no_widgets_in_the_static_pages(visits, book, page_name):
+    """Widgets have static stand-ins: no widget view is left in a page and no widget JS loads."""
+    html = (book / f"{page_name}.html").read_text(encoding="utf-8")
+    found = [mark for mark in WIDGET_MARKS if mark in html]
+    assert not found, f"{page_name} contains widget output or widget JS: {found}"
+    loaded = [u for u in visits(page_name).requests if any(m in u for m in WIDGET_MARKS)]
+    assert not loaded, f"{page_name} loads widget JS: {loaded}"
+
+
+def test_notebook_downloadable(book, page_name):
+    if not is_chapter(book, page_name):
+        pytest.skip("not a chapter")
+    soup = soup_of(book, page_name)
+    links = [a["href"] for a in soup.select("a.btn-download-source-button[href]")]
+    assert any(h.endswith(".ipynb") for h in links), f"{page_name}: no .ipynb download link ({links})"
+    href = next(h for h in links if h.endswith(".ipynb"))
+    target = (book / f"{page_name}.html").parent / href
+    assert target.is_file(), f"{page_name}: the download link {href} leads to no file"
+    nb = json.loads(target.read_text(encoding="utf-8"))
+    assert nb.get("cells"), f"{page_name}: the downloaded notebook has no cells"
+
+
+# ---------------------------------------------------------------- clicking (after the read-only tests)
+# These two click on the shared pages, so they come after every read-only test
+# (pytest runs a file's tests in order); the solution test, which needs the
+# pages as loaded, comes first. Each also works alone.
+
+def test_solutions_hidden_until_opened(visits, book, page_name):
     """Try first, then look: the statement and its figures are visible, each solution step is
     hidden until the reader opens it, and opens when clicked."""
     if not is_chapter(book, page_name):
         pytest.skip("not a chapter")
-    visit = fresh(page_name)
+    visit = visits(page_name)
     page = visit.page
     statements = page.locator(".bd-article .exercise")
     assert statements.count() >= 1, f"{page_name}: no exercise statement"
@@ -222,115 +258,74 @@ def test_solutions_hidden_until_opened(fresh, book, page_name):
     for sol in after:
         assert sol["shown"] == sol["body"] and sol["expanded"] == "true", \
             f"{page_name}: {sol['name']} does not open when clicked"
-    assert not visit.problems(), f"{page_name}: " + "; ".join(visit.problems())
+    problems = visit.problems()
+    assert not problems, f"{page_name}: " + "; ".join(problems)
 
 
-def test_figures_numbered_and_captioned(visits, book, page_name):
-    """Every figure has a caption starting "Fig. " with the exam's number (1-7) or the book's
-    own (E<N>.<k> in chapter N), the visible caption shows that number only (Sphinx's
-    sequential one is hidden), every figure is referenced from the text, and every image a
-    code cell outputs is such a figure."""
-    page = visits(page_name).page
-    figures = page.evaluate("""() => [...document.querySelectorAll('.bd-article figure')].map(f => ({
-        id: f.id,
-        caption: f.querySelector('figcaption .caption-text') ? f.querySelector('figcaption .caption-text').textContent.trim() : null,
-        numbered: [...f.querySelectorAll('figcaption .caption-number')]
-                  .some(n => getComputedStyle(n).display !== 'none'),
-    }))""")
-    n = chapter_number(page_name)
-    own = rf"E{n}\.[1-9][0-9]*" if n else r"E[1-9][0-9]*\.[1-9][0-9]*"
-    pattern = re.compile(rf"Fig\. (?:[{EXAM_FIGURES[0]}-{EXAM_FIGURES[-1]}]|{own})(?=[\s—:.,])")
-    for f in figures:
-        where = f"{page_name}#{f['id']}"
-        assert f["caption"], f"{where}: figure without a caption"
-        assert f["caption"].startswith("Fig. "), f"{where}: caption does not start with 'Fig. ': {f['caption'][:60]!r}"
-        assert pattern.match(f["caption"]), \
-            f"{where}: caption number is neither the exam's (Fig. 1-7) nor Fig. E{n or '<N>'}.<k>: {f['caption'][:60]!r}"
-        assert not f["numbered"], f"{where}: Sphinx's own figure number is shown (the rule of _static/book.css is lost)"
-    referenced = all_internal_targets(book)
-    unreferenced = [f["id"] for f in figures if f["id"] and (page_name, f["id"]) not in referenced]
-    assert not unreferenced, f"{page_name}: figures not referenced from the text: {unreferenced}"
-    bare = page.evaluate("""() => [...document.querySelectorAll('.bd-article .cell_output img')]
-        .filter(img => !img.closest('figure') && !img.closest('.animation'))
-        .map(img => (img.getAttribute('src') || '').slice(-40))""")
-    assert not bare, f"{page_name}: output images without a figure caption: {bare}"
+def test_animations_play(visits, book, page_name):
+    """Each embedded animation (matplotlib's JavaScript player) changes frame after Play."""
+    if 'class="animation"' not in (book / f"{page_name}.html").read_text(encoding="utf-8"):
+        pytest.skip("no animation on this page")
+    visit = visits(page_name)
+    page = visit.page
+    players = page.locator(".animation")
+    for k in range(players.count()):
+        player = players.nth(k)
+        open_enclosing_toggles(page, player)
+        player.scroll_into_view_if_needed()
+        frame = player.locator("img").first
+        before = frame.evaluate("img => img.src")
+        assert before.startswith("data:image/"), f"{page_name}: animation {k} shows no frame"
+        player.locator("button[title='Play']").click()
+        page.wait_for_function("([img, src]) => img.src !== src", arg=[frame.element_handle(), before],
+                               timeout=5_000)
+        player.locator("button[title='Pause']").click()
+        assert frame.evaluate("img => img.complete && img.naturalWidth > 0"), \
+            f"{page_name}: animation {k}: the next frame does not load"
+    problems = visit.problems()
+    assert not problems, f"{page_name}: " + "; ".join(problems)
 
 
-_TARGETS: set | None = None
-
-
-def all_internal_targets(book: pathlib.Path) -> set[tuple[str, str]]:
-    """(page, anchor) of every internal link in the book's pages."""
-    global _TARGETS
-    if _TARGETS is None:
-        _TARGETS = set()
-        for name in PAGES:
-            base = pathlib.PurePosixPath(name).parent
-            for a in soup_of(book, name).select(".bd-article a[href]"):
-                href = a["href"]
-                if "://" in href or "#" not in href:
-                    continue
-                path, anchor = href.split("#", 1)
-                target = name if not path else str(pathlib.PurePosixPath(
-                    *(base / path).with_suffix("").parts))
-                _TARGETS.add((normalize(target), anchor))
-    return _TARGETS
-
-
-def normalize(name: str) -> str:
-    parts: list[str] = []
-    for part in pathlib.PurePosixPath(name).parts:
-        if part == "..":
-            parts.pop()
-        elif part != ".":
-            parts.append(part)
-    return "/".join(parts)
-
-
-def test_no_widgets_in_the_static_pages(visits, book, page_name):
-    """Widgets have static stand-ins: no widget view is left in a page and no widget JS loads."""
-    html = (book / f"{page_name}.html").read_text(encoding="utf-8")
-    found = [mark for mark in WIDGET_MARKS if mark in html]
-    assert not found, f"{page_name} contains widget output or widget JS: {found}"
-    loaded = [u for u in visits(page_name).requests if any(m in u for m in WIDGET_MARKS)]
-    assert not loaded, f"{page_name} loads widget JS: {loaded}"
-
-
-def test_notebook_downloadable(book, page_name):
-    if not is_chapter(book, page_name):
-        pytest.skip("not a chapter")
-    soup = soup_of(book, page_name)
-    links = [a["href"] for a in soup.select("a.btn-download-source-button[href]")]
-    assert any(h.endswith(".ipynb") for h in links), f"{page_name}: no .ipynb download link ({links})"
-    href = next(h for h in links if h.endswith(".ipynb"))
-    target = (book / f"{page_name}.html").parent / href
-    assert target.is_file(), f"{page_name}: the download link {href} leads to no file"
-    nb = json.loads(target.read_text(encoding="utf-8"))
-    assert nb.get("cells"), f"{page_name}: the downloaded notebook has no cells"
+def open_enclosing_toggles(page, locator) -> None:
+    """Open the hidden solution blocks and collapsed <details> around an element, as a reader would."""
+    ids = locator.evaluate("""el => {
+        const ids = [];
+        for (let a = el.parentElement; a; a = a.parentElement) {
+            if (a.tagName === 'DETAILS') a.open = true;
+            if (a.classList.contains('toggle-hidden') && a.id) ids.push(a.id);
+        }
+        return ids.reverse();
+    }""")
+    for ident in ids:
+        page.locator(f"[id='{ident}'] > .admonition-title .toggle-button").click()
 
 
 # ---------------------------------------------------------------- across pages
 
-def test_navigation_next_and_previous(fresh):
-    """Next links walk the table of contents in order, previous links walk it back."""
+def test_navigation_next_and_previous(visits, fresh, book):
+    """Next links walk the table of contents in order, previous links walk it back, the
+    sidebar lists every page, and following a link (a real click) opens the page."""
+    links = {name: visits(name).page.evaluate("""() => ({
+        next: document.querySelector('a.right-next')?.href || null,
+        prev: document.querySelector('a.left-prev')?.href || null,
+        sidebar: [...document.querySelectorAll('nav.bd-docs-nav a.reference.internal')].map(a => a.href.split('#')[0]),
+    })""") for name in PAGES}
+    for k, name in enumerate(PAGES):
+        want_next = url_of(book, PAGES[k + 1]) if k + 1 < len(PAGES) else None
+        want_prev = url_of(book, PAGES[k - 1]) if k > 0 else None
+        assert links[name]["next"] == want_next, f"{name}: next link {links[name]['next']}, expected {want_next}"
+        assert links[name]["prev"] == want_prev, f"{name}: previous link {links[name]['prev']}, expected {want_prev}"
+        missing = [p for p in PAGES[1:] if url_of(book, p) not in links[name]["sidebar"]]
+        assert not missing, f"{name}: the sidebar lacks {missing}"
     visit = fresh(PAGES[0])
     page = visit.page
-    for name in PAGES[1:]:
-        page.locator("a.right-next").click()
-        page.wait_for_url(f"**/{name}.html")
-        page.wait_for_load_state("domcontentloaded")
-    assert page.locator("a.right-next").count() == 0, "the last page has a next link"
-    for name in reversed(PAGES[:-1]):
-        page.locator("a.left-prev").click()
-        page.wait_for_url(f"**/{name}.html")
-        page.wait_for_load_state("domcontentloaded")
-    assert page.locator("a.left-prev").count() == 0, "the first page has a previous link"
+    page.locator("a.right-next").click()
+    page.wait_for_url(url_of(book, PAGES[1]), wait_until="domcontentloaded")
+    page.locator("a.left-prev").click()
+    page.wait_for_url(url_of(book, PAGES[0]), wait_until="domcontentloaded")
     settle(page)
-    sidebar = page.evaluate("""() => [...document.querySelectorAll('nav.bd-docs-nav a.reference.internal')]
-        .map(a => a.href)""")
-    for name in PAGES[1:]:
-        assert any(h.split("#")[0].endswith(f"{name}.html") for h in sidebar), f"sidebar lacks {name}"
-    assert not visit.problems(), "; ".join(visit.problems())
+    problems = visit.problems()
+    assert not problems, "; ".join(problems)
 
 
 def test_search_finds_denavit(fresh, book):
@@ -341,7 +336,8 @@ def test_search_finds_denavit(fresh, book):
     hits = page.locator("#search-results ul.search li a")
     assert hits.count() >= 1, "the search page finds nothing for 'Denavit'"
     hits.first.click()
-    page.wait_for_load_state("load")
-    settle(page)
-    assert "denavit" in page.locator(".bd-article").inner_text().lower()
-    assert not visit.problems(), "; ".join(visit.problems())
+    page.wait_for_url(re.compile(r".*/book/.*\.html.*"), wait_until="domcontentloaded")
+    assert "denavit" in page.locator(".bd-article").text_content().lower(), \
+        f"the first hit {page.url} does not contain 'Denavit'"
+    problems = visit.problems()
+    assert not problems, "; ".join(problems)
