@@ -3,6 +3,7 @@ format: jb-book
 root: book/intro
 chapters:
   - file: book/exercise2
+  - file: book/exercise3
   - file: book/exercise4
   - file: book/exercise5
   - file: book/api
