@@ -190,6 +190,34 @@ def test_no_widgets_in_the_static_pages(visits, book, page_name):
     assert not loaded, f"{page_name} loads widget JS: {loaded}"
 
 
+WIDGET_CELL = re.compile(r"\bipywidgets\b|\binteract(?:ive)?\s*\(")
+
+
+def test_widgets_have_static_stand_ins(visits, book, page_name):
+    """A widget cell is removed from the page (tag remove-output) and the next code cell
+    draws its stand-in: a captioned figure (a sweep over the slider's range) on the page."""
+    if not is_chapter(book, page_name):
+        pytest.skip("not a chapter")
+    cells = json.loads((book / "_sources" / f"{page_name}.ipynb").read_text(encoding="utf-8"))["cells"]
+    code = [c for c in cells if c["cell_type"] == "code"]
+    figure_ids = set(visits(page_name).page.evaluate(
+        "() => [...document.querySelectorAll('.bd-article figure[id]')].map(f => f.id)"))
+    for k, cell in enumerate(code):
+        source = "".join(cell["source"])
+        if not WIDGET_CELL.search(source):
+            continue
+        where = f"{page_name}, widget cell {source.strip().splitlines()[0][:50]!r}"
+        assert "remove-output" in cell.get("metadata", {}).get("tags", []), f"{where}: not tagged remove-output"
+        assert k + 1 < len(code), f"{where}: no cell after it for the static stand-in"
+        figure = code[k + 1].get("metadata", {}).get("mystnb", {}).get("figure", {})
+        images = [o for o in code[k + 1].get("outputs", []) if "image/png" in o.get("data", {})
+                  or "image/svg+xml" in o.get("data", {})]
+        assert figure.get("caption") and images, f"{where}: the next cell draws no captioned figure (the stand-in)"
+        name = figure.get("name", "")
+        assert not name or name.replace("_", "-").lower() in {i.lower() for i in figure_ids}, \
+            f"{where}: the stand-in figure {name!r} is not on the page"
+
+
 def test_notebook_downloadable(book, page_name):
     if not is_chapter(book, page_name):
         pytest.skip("not a chapter")
