@@ -78,6 +78,21 @@ def test_no_page_links_an_external_resource(book, page_name):
     assert not external, f"{page_name} loads from the internet: {external}"
 
 
+def test_api_page_documents_every_module(book):
+    """book/api.md lists every public module of robotics1 (a new module needs its section)."""
+    import pkgutil
+
+    import robotics1
+
+    modules = {"robotics1"} | {m.name for m in pkgutil.walk_packages(robotics1.__path__, "robotics1.")}
+    public = {m for m in modules if not any(part.startswith("_") for part in m.split(".")[1:])}
+    api = next((p for p in PAGES if p.endswith("api")), None)
+    assert api, "the table of contents has no API page (book/api)"
+    ids = {el.get("id") for el in soup_of(book, api).find_all(id=re.compile(r"^module-robotics1"))}
+    missing = sorted(m for m in public - {"robotics1"} if f"module-{m}" not in ids)
+    assert not missing, f"book/api.md has no automodule for: {missing}"
+
+
 # ---------------------------------------------------------------- each page in the browser
 
 def test_page_loads_cleanly(visits, page_name):
