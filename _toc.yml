@@ -2,6 +2,7 @@
 format: jb-book
 root: book/intro
 chapters:
+  - file: book/exercise1
   - file: book/exercise2
   - file: book/exercise3
   - file: book/exercise4
