@@ -21,7 +21,10 @@ MAX_PAGE_BYTES = 3_000_000   # a chapter page with the images and animations it 
 EXAM_FIGURES = range(1, 8)   # the exam's own figures are Fig. 1 ... Fig. 7
 # Marks of the PDF conversion that must not reach the book (exam README).
 CONVERSION_MARKS = re.compile(r"oldsymbol|(?<![a-z\\])egin\{")
-RAW_MATH = re.compile(r"\\\(|\\\)|\\\[|\\\]|\$\$|\$[^\s$][^$\n]*\$|\\begin\{|\\frac\{|\\boldsymbol")
+# TeX that MathJax did not typeset: \( \) \[ \] $$, a $...$ pair (also across a line
+# break), or a TeX command that only math has.
+RAW_MATH = re.compile(r"\\\(|\\\)|\\\[|\\\]|\$\$|\$(?=\S)[^$]{1,300}?(?<=\S)\$"
+                      r"|\\(?:begin|end|frac|boldsymbol|mathbf|mathrm|theta|alpha|cdot|dot)\b")
 WIDGET_MARKS = ("application/vnd.jupyter.widget-view+json", "application/vnd.jupyter.widget-state+json",
                 "@jupyter-widgets", "jupyter-widgets", "embed-amd", "require.min.js", "requirejs")
 
