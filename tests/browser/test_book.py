@@ -315,6 +315,16 @@ def test_animations_play(visits, book, page_name):
     visit = visits(page_name)
     page = visit.page
     players = page.locator(".animation")
+    # Each button shows its icon (_static/players.css: Font Awesome, shipped by the theme),
+    # not the Unicode glyph of matplotlib's player, which many systems cannot draw.
+    unlabelled = page.evaluate("""async () => {
+        await document.fonts.load('900 14px "Font Awesome 6 Free"', '\\uf04b');
+        const ok = document.fonts.check('900 14px "Font Awesome 6 Free"', '\\uf04b');
+        return [...document.querySelectorAll('.animation .anim-buttons button')]
+            .filter(b => !ok || ['none', 'normal', ''].includes(getComputedStyle(b, '::before').content))
+            .map(b => b.title);
+    }""")
+    assert not unlabelled, f"{page_name}: player buttons without an icon: {sorted(set(unlabelled))}"
     for k in range(players.count()):
         player = players.nth(k)
         open_enclosing_toggles(page, player)
