@@ -230,7 +230,9 @@ def test_widgets_have_static_stand_ins(visits, book, page_name):
         figure = code[k + 1].get("metadata", {}).get("mystnb", {}).get("figure", {})
         images = [o for o in code[k + 1].get("outputs", []) if "image/png" in o.get("data", {})
                   or "image/svg+xml" in o.get("data", {})]
-        assert figure.get("caption") and images, f"{where}: the next cell draws no captioned figure (the stand-in)"
+        captioned, drawn = bool(figure.get("caption")), bool(images)
+        assert captioned and drawn, (f"{where}: the next cell must draw the stand-in, a captioned figure "
+                                     f"(caption: {captioned}, image output: {drawn})")
         name = figure.get("name", "")
         assert not name or name.replace("_", "-").lower() in {i.lower() for i in figure_ids}, \
             f"{where}: the stand-in figure {name!r} is not on the page"
