@@ -7,6 +7,7 @@ over the pages of ``_toc.yml``.
 
 from __future__ import annotations
 
+import functools
 import json
 import pathlib
 import re
@@ -15,7 +16,7 @@ import pytest
 from bs4 import BeautifulSoup
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
-from conftest import PAGES, ROOT, WEIGHTS, is_chapter, local_path, open_page, settle, url_of
+from conftest import PAGES, ROOT, WEIGHTS, is_chapter, local_path, settle, url_of
 
 MAX_PAGE_BYTES = 3_000_000   # a chapter page with the images and animations it embeds or loads
 EXAM_FIGURES = range(1, 8)   # the exam's own figures are Fig. 1 ... Fig. 7
@@ -29,7 +30,9 @@ WIDGET_MARKS = ("application/vnd.jupyter.widget-view+json", "application/vnd.jup
                 "@jupyter-widgets", "jupyter-widgets", "embed-amd", "require.min.js", "requirejs")
 
 
+@functools.lru_cache(maxsize=None)
 def soup_of(book: pathlib.Path, page_name: str) -> BeautifulSoup:
+    """The parsed HTML of a built page (parsed once; the tests only read it)."""
     return BeautifulSoup((book / f"{page_name}.html").read_text(encoding="utf-8"), "html.parser")
 
 
@@ -209,6 +212,30 @@ def test_no_widgets_in_the_static_pages(visits, book, page_name):
 
 
 WIDGET_CELL = re.compile(r"\bipywidgets\b|\binteract(?:ive)?\s*\(")
+
+
+# Where the exam's figures belong (the exam and its solution, /work/shared/exam): Fig. 1 the
+# cylinder (Exercise 2); Fig. 2 the PPR robot, Fig. 5 its DH frames, Fig. 6 its workspace
+# (Exercise 3); Fig. 3 the gear train (Exercise 4); Fig. 4 the RPPR robot, Fig. 7 its DH
+# frames (Exercise 5). Exercise 1 has none.
+EXAM_FIGURES_OF_CHAPTER = {"1": set(), "2": {1}, "3": {2, 5, 6}, "4": {3}, "5": {4, 7}}
+
+
+def test_exam_figures_each_drawn_once_in_their_chapter(book):
+    """Each of the exam's figures is drawn exactly once, in its own chapter (of those in the book)."""
+    seen: dict[int, list[str]] = {}
+    for name in PAGES:
+        for caption in soup_of(book, name).select(".bd-article figure figcaption .caption-text"):
+            m = re.match(r"Fig\. ([1-9])\b", caption.get_text().strip())
+            if m:
+                seen.setdefault(int(m.group(1)), []).append(name)
+    for name in PAGES:
+        n = chapter_number(name)
+        for fig in sorted(EXAM_FIGURES_OF_CHAPTER.get(n, set()) if n else set()):
+            assert seen.get(fig) == [name], f"Fig. {fig} should be drawn once, in {name}; found in {seen.get(fig, [])}"
+    stray = {fig: pages for fig, pages in seen.items()
+             if any(fig not in EXAM_FIGURES_OF_CHAPTER.get(chapter_number(p) or "", set()) for p in pages)}
+    assert not stray, f"exam figures outside their chapter: {stray}"
 
 
 def test_widgets_have_static_stand_ins(visits, book, page_name):
