@@ -16,7 +16,7 @@ import pytest
 from bs4 import BeautifulSoup
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
-from conftest import PAGES, ROOT, WEIGHTS, is_chapter, local_path, settle, url_of
+from book_pages import PAGES, ROOT, WEIGHTS, is_chapter, local_path, settle, url_of
 
 MAX_PAGE_BYTES = 3_000_000   # a chapter page with the images and animations it embeds or loads
 EXAM_FIGURES = range(1, 8)   # the exam's own figures are Fig. 1 ... Fig. 7
