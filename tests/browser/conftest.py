@@ -33,7 +33,8 @@ def book(tmp_path_factory) -> pathlib.Path:
     """A copy of the built book in a fresh folder (the 'USB stick')."""
     if not (BUILD / "index.html").exists():
         pytest.fail(f"Expected a built book in {BUILD} (run ./run build), got no index.html.")
-    dest = tmp_path_factory.mktemp("usb-stick") / "robotics1-book"
+    # a folder name with a space and a non-ASCII letter, as a reader's may have
+    dest = tmp_path_factory.mktemp("usb-stick") / "Robotics 1 — the book"
     shutil.copytree(BUILD, dest, symlinks=True)
     return dest
 

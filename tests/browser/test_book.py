@@ -67,6 +67,15 @@ def test_index_opens_the_book(fresh):
     assert not problems, "; ".join(problems)
 
 
+@pytest.mark.parametrize("name", ["genindex", "py-modindex", "search"])
+def test_generated_pages_load_cleanly(fresh, book, name):
+    """The pages Sphinx adds (index of names, module index, search) load as cleanly."""
+    if not (book / f"{name}.html").exists():
+        pytest.skip(f"no {name}.html in this build")
+    problems = fresh(name).problems()
+    assert not problems, f"{name}: " + "; ".join(problems)
+
+
 def test_no_page_links_an_external_resource(book, page_name):
     """Scripts, stylesheets, images, fonts and frames all come from the book itself."""
     soup = soup_of(book, page_name)
