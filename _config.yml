@@ -4,7 +4,14 @@ author: "The Robotics 1 book authors"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, node_modules, "**.ipynb_checkpoints", README.md, CONTRIBUTING.md]
+exclude_patterns: [_build, .venv, node_modules, "**.ipynb_checkpoints", README.md, CONTRIBUTING.md,
+  # Sphinx also applies these to _static: of MathJax the pages load only
+  # es5/tex-mml-chtml.js and what it loads on demand (fonts, TeX extensions,
+  # menu, accessibility); its other bundles (SVG output, other inputs, the
+  # CDN loader latest.js, node) would only weigh on the copied book.
+  "mathjax/es5/tex-chtml*.js", "mathjax/es5/tex-svg*.js", "mathjax/es5/tex-mml-svg.js",
+  "mathjax/es5/mml-*.js", "mathjax/es5/latest.js", "mathjax/es5/node-main.js",
+  "mathjax/es5/output/svg.js", "mathjax/es5/output/svg/**"]
 
 execute:
   # The book renders the outputs stored in the notebooks; `./run test` has
