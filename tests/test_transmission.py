@@ -54,6 +54,14 @@ def test_link_acceleration_is_maximal_at_the_matched_ratio():
     assert tr.matched_link_inertia(J_m, n_star) == pytest.approx(J_l, rel=1e-12)
 
 
+def test_numpy_integers_name_gears_and_count_pulses():
+    train = tr.GearTrain([1.0, 2.0, 3.0])
+    assert train.reduction(np.int64(0), np.int64(2)) == pytest.approx(3.0)
+    assert tr.disc_lines(np.int64(144000)) == 36000
+    assert tr.disc_lines(144000.0) == 36000
+    assert tr.link_acceleration(10, 1, 0, 2) == pytest.approx(5.0)   # a link with no inertia
+
+
 def test_optimal_reduction_symbolic():
     Jm, Jl = sp.symbols("J_m J_l", positive=True)
     assert tr.optimal_reduction(Jm, Jl) == sp.sqrt(Jl / Jm)
@@ -82,6 +90,17 @@ def test_encoder_counts_exact_and_float_agree():
         (lambda: tr.disc_lines(10.5), "Expected a positive whole number of pulses per turn"),
         (lambda: tr.encoder_pulses_per_turn(0, 0.25), "Expected link_resolution_deg to be positive, got 0.0"),
         (lambda: tr.optimal_reduction(-1, 1), "Expected J_m to be positive"),
+        (lambda: tr.link_acceleration(float("nan"), 1, 1, 1), "Expected tau_m to be a finite real number, got nan"),
+        (lambda: tr.link_acceleration("10", 1, 1, 1), "Expected tau_m to be a finite real number, got '10'"),
+        (lambda: tr.link_acceleration(10, 0, 0, 20), "Expected J_m to be positive, got 0.0"),
+        (lambda: tr.link_acceleration(10, 1, -1, 20), "Expected J_l to be non-negative, got -1.0"),
+        (lambda: tr.link_acceleration(10, 1, 1, 0), "Expected n to be positive, got 0.0"),
+        (lambda: tr.speed_from_pulse_rate(float("inf"), 10), "Expected pulse_rate to be a finite real number"),
+        (lambda: tr.disc_lines("a"), "Expected a positive whole number of pulses per turn, got 'a'"),
+        (lambda: tr.disc_lines(float("nan")), "Expected a positive whole number of pulses per turn, got nan"),
+        (lambda: tr.disc_lines(float("inf")), "Expected a positive whole number of pulses per turn, got inf"),
+        (lambda: tr.encoder_pulses_per_turn(0.01, 0.25, rel_tol=float("nan")), "Expected rel_tol to be a finite"),
+        (lambda: tr.encoder_pulses_per_turn(0.01, 0.25, rel_tol=-1), "Expected rel_tol to be non-negative"),
     ],
 )
 def test_bad_input_is_refused_clearly(call, message):

@@ -29,11 +29,12 @@ Examples
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 
 import sympy as sp
 
-from ._backend import as_real, is_symbolic
+from ._backend import as_real, backend, is_symbolic
 
 __all__ = [
     "GearTrain",
@@ -46,12 +47,15 @@ __all__ = [
 ]
 
 
-def _positive(value, name):
+def _positive(value, name, allow_zero=False):
     value = as_real(value, name)
-    if not is_symbolic(value) and value <= 0:
-        raise ValueError(f"Expected {name} to be positive, got {value!r}.")
-    if is_symbolic(value) and value.is_positive is False:
-        raise ValueError(f"Expected {name} to be positive, got {value!r}.")
+    word = "non-negative" if allow_zero else "positive"
+    if is_symbolic(value):
+        bad = value.is_negative if allow_zero else value.is_positive is False
+    else:
+        bad = value < 0 if allow_zero else value <= 0
+    if bad:
+        raise ValueError(f"Expected {name} to be {word}, got {value!r}.")
     return value
 
 
@@ -86,8 +90,8 @@ class GearTrain:
             if gear not in self.names:
                 raise ValueError(f"Expected a gear name among {list(self.names)}, got {gear!r}.")
             return self.names.index(gear)
-        if isinstance(gear, int) and 0 <= gear < len(self.radii):
-            return gear
+        if isinstance(gear, numbers.Integral) and not isinstance(gear, bool) and 0 <= gear < len(self.radii):
+            return int(gear)
         raise ValueError(f"Expected a gear index 0..{len(self.radii) - 1} or a name, got {gear!r}.")
 
     def reduction(self, a, b):
@@ -116,11 +120,25 @@ def link_acceleration(tau_m, J_m, J_l, n):
 
     .. math:: \ddot\theta_l = \frac{n \, \tau_m}{J_m n^2 + J_l}.
 
+    Parameters
+    ----------
+    tau_m : real
+        Motor torque [Nm] (any sign).
+    J_m : positive
+        Motor inertia [kg m^2].
+    J_l : non-negative
+        Link inertia [kg m^2].
+    n : positive
+        Reduction ratio, motor angle per link angle.
+
     Examples
     --------
     >>> round(link_acceleration(10, 7.1e-4, 0.284, 20), 2)
     352.11
     """
+    tau_m = as_real(tau_m, "tau_m")
+    J_m, J_l = _positive(J_m, "J_m"), _positive(J_l, "J_l", allow_zero=True)
+    n = _positive(n, "n")
     return n * tau_m / (J_m * n**2 + J_l)
 
 
@@ -131,11 +149,11 @@ def optimal_reduction(J_m, J_l):
 
     Examples
     --------
-    >>> round(optimal_reduction(7.1e-4, 0.284), 6)
+    >>> round(float(optimal_reduction(7.1e-4, 0.284)), 6)
     20.0
     """
     J_m, J_l = _positive(J_m, "J_m"), _positive(J_l, "J_l")
-    return sp.sqrt(J_l / J_m) if is_symbolic(J_m, J_l) else math.sqrt(J_l / J_m)
+    return backend(J_m, J_l).sqrt(J_l / J_m)
 
 
 def matched_link_inertia(J_m, n):
@@ -183,6 +201,7 @@ def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9)
     """
     res = _positive(link_resolution_deg, "link_resolution_deg")
     k = _positive(encoder_per_link, "encoder_per_link")
+    rel_tol = _positive(rel_tol, "rel_tol", allow_zero=True)
     counts = 360 / (k * res)
     if is_symbolic(counts):
         return int(sp.ceiling(counts))
@@ -203,7 +222,10 @@ def disc_lines(pulses_per_turn: int, quadrature: int = 4) -> int:
     """
     if quadrature not in (1, 2, 4):
         raise ValueError(f"Expected quadrature 1, 2 or 4, got {quadrature!r}.")
-    if int(pulses_per_turn) != pulses_per_turn or pulses_per_turn <= 0:
+    whole = isinstance(pulses_per_turn, numbers.Integral) and not isinstance(pulses_per_turn, bool)
+    if not whole and isinstance(pulses_per_turn, (numbers.Real, sp.Integer)) and not isinstance(pulses_per_turn, bool):
+        whole = math.isfinite(float(pulses_per_turn)) and float(pulses_per_turn).is_integer()
+    if not whole or pulses_per_turn <= 0:
         raise ValueError(f"Expected a positive whole number of pulses per turn, got {pulses_per_turn!r}.")
     return -(-int(pulses_per_turn) // quadrature)
 
@@ -216,4 +238,4 @@ def speed_from_pulse_rate(pulse_rate, pulses_per_turn):
     >>> round(speed_from_pulse_rate(100, 144000), 8)
     0.00069444
     """
-    return pulse_rate / _positive(pulses_per_turn, "pulses_per_turn")
+    return as_real(pulse_rate, "pulse_rate") / _positive(pulses_per_turn, "pulses_per_turn")

@@ -12,6 +12,8 @@ import numpy as np
 import matplotlib.pyplot as plt
 from matplotlib.patches import Circle, Polygon
 
+from ..rotations import rot_z
+
 __all__ = ["GearTrainArtist", "plot_gear_train"]
 
 
@@ -92,11 +94,9 @@ class GearTrainArtist:
         if angles.shape != (len(self.centers),):
             raise ValueError(f"Expected {len(self.centers)} angles, one per gear, got shape {angles.shape}.")
         for i, a in enumerate(angles):
-            a = a + self._phase[i]
-            c, s = np.cos(a), np.sin(a)
-            rot = np.array([[c, -s], [s, c]])
+            rot = rot_z(a + self._phase[i])[:2, :2]       # a turn in the plane of the sheet
             self.bodies[i].set_xy(self._outlines[i] @ rot.T + self.centers[i])
-            tip = self.centers[i] + 0.8 * self.drawn[i] * np.array([c, s])
+            tip = self.centers[i] + 0.8 * self.drawn[i] * rot[:, 0]
             self.spokes[i].set_data([self.centers[i, 0], tip[0]], [self.centers[i, 1], tip[1]])
         return self.bodies + self.spokes
 
