@@ -186,3 +186,57 @@ def test_robot_artists_follow_the_chain():
     with pytest.raises(ValueError, match="Expected frame labels among"):
         RobotArtist2D(ax, chain, q, frames=["7"])
     plt.close("all")
+
+
+# ------------------------------------------ base/tool and origins() validation (review findings)
+@pytest.mark.parametrize("T, match", [
+    (np.diag([2.0, 1.0, 1.0, 1.0]), "Expected base to be a rigid homogeneous transform.*orthonormal"),
+    (np.diag([1.0, 1.0, -1.0, 1.0]), "Expected base to be a rigid homogeneous transform.*reflection"),
+    (sp.diag(2, 1, 1, 1), "Expected base to be a rigid homogeneous transform.*orthonormal"),
+    (sp.Matrix([[2, 0, 0, L], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
+     "Expected base to be a rigid homogeneous transform.*orthonormal"),
+    (sp.Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, L, 1]]),
+     "Expected base to be a rigid homogeneous transform with last row \\(0, 0, 0, 1\\), got \\(0, 0, L, 1\\)"),
+    ([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 1]], "Expected base to be a rigid.*last row"),
+])
+def test_base_must_be_rigid(T, match):
+    with pytest.raises(ValueError, match=match):
+        DHChain(TABLE2, base=T)
+    with pytest.raises(ValueError, match=match.replace("base", "tool")):
+        DHChain(TABLE2, tool=T)
+
+
+def test_rigid_base_and_tool_still_accepted():
+    a = sp.Symbol("a", real=True)
+    c, s = np.cos(0.3), np.sin(0.3)
+    for T in (W_T_0, T3_E, np.array(W_T_0, dtype=float) + 1e-12,           # float rounding
+              [[c, -s, 0, 1], [s, c, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]],
+              sp.Matrix([[sp.sqrt(2) / 2, -sp.sqrt(2) / 2, 0, L], [sp.sqrt(2) / 2, sp.sqrt(2) / 2, 0, 0],
+                         [0, 0, 1, 0], [0, 0, 0, 1]]),                          # exact, symbolic translation
+              sp.Matrix([[sp.cos(a), -sp.sin(a), 0, 0], [sp.sin(a), sp.cos(a), 0, 0],
+                         [0, 0, 1, 0], [0, 0, 0, 1]])):                         # symbolic rotation: not simplified
+        DHChain(TABLE2, base=T, tool=T)
+    # the symbolic rotation block is checked once its symbol has a value
+    scaled = sp.Matrix([[a, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    chain = DHChain(TABLE2, base=scaled)
+    with pytest.raises(ValueError, match="Expected base to be a rigid homogeneous transform"):
+        chain.subs({a: 2})
+    chain.subs({a: 1})
+    # a looser tolerance is a named argument, passed on by subs
+    loose = DHChain(TABLE2, base=np.diag([1.0 + 1e-6, 1.0, 1.0, 1.0]), tol=1e-5)
+    assert loose.subs({L: 1}).tol == 1e-5
+    with pytest.raises(ValueError, match="Expected tol to be a number >= 0, got -1.0"):
+        DHChain(TABLE2, tol=-1.0)
+
+
+def test_origins_with_free_symbols_says_which():
+    with pytest.raises(ValueError, match="Expected numeric joint values and a numeric table for origins\\(\\), "
+                                         "got free symbols L; substitute them first"):
+        DHChain(TABLE2, base=W_T_0).origins([0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="got free symbols L, q1, q2"):
+        DHChain(TABLE2).origins([Q[0], Q[1], 0.0])
+    num = DHChain(TABLE2, base=W_T_0).subs({L: 0.5})
+    with pytest.raises(ValueError, match="got free symbols q3;"):
+        num.origins([0.0, 0.0, Q[2]])
+    # exact numbers without symbols are fine
+    np.testing.assert_allclose(num.origins([0, 0, sp.pi / 2]), num.origins([0.0, 0.0, np.pi / 2]), atol=1e-15)

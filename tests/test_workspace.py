@@ -136,3 +136,71 @@ def test_perimeter_and_resample():
     assert W.distance(P).max() < 1e-12
     steps = np.linalg.norm(np.diff(np.vstack([P, P[:1]]), axis=0), axis=1)
     assert steps.max() <= W.perimeter / 50 + 1e-12
+
+
+# ------------------------------------------------ input validation (review findings)
+@pytest.mark.parametrize("points", [[[np.nan, 0.0]], [[0.0, np.inf]], [1.0, -np.inf]])
+def test_points_must_be_finite(points):
+    W = rectangle_arc_workspace((0, 3), (0, 3), 1.0, (0.0, 1.0))
+    for method in (W.contains, W.distance, W.preimage):
+        with pytest.raises(ValueError, match="Expected points with finite coordinates, got"):
+            method(points)
+
+
+@pytest.mark.parametrize("points", [[["a", 1.0]], "ab", [None, 1.0], [True, False], [1 + 1j, 2.0],
+                                    [sp.Symbol("x"), 1.0], [sp.I, 1.0]])
+def test_points_must_be_real(points):
+    W = rectangle_arc_workspace((0, 3), (0, 3), 1.0, (0.0, 1.0))
+    with pytest.raises(ValueError, match="Expected points with real coordinates, got"):
+        W.contains(points)
+
+
+def test_points_shape():
+    W = rectangle_arc_workspace((0, 3), (0, 3), 1.0, (0.0, 1.0))
+    with pytest.raises(ValueError, match="Expected points as an array of shape \\(m, 2\\) or \\(2,\\), got"):
+        W.contains([[1.0, 2.0], [3.0]])
+    with pytest.raises(ValueError, match="Expected points of shape \\(m, 2\\) or \\(2,\\), got shape \\(1, 3\\)"):
+        W.distance([[1.0, 2.0, 3.0]])
+    # valid forms are unchanged: one point (2,), exact sympy constants, an empty (0, 2) array
+    assert W.contains([1.0, 1.0]).tolist() == [True]
+    assert W.contains([sp.pi / 2, 1]).tolist() == [True]
+    assert W.contains(np.zeros((0, 2))).shape == (0,)
+
+
+@pytest.mark.parametrize("tol, match", [(-1e-9, "Expected tol to be a number >= 0, got -1e-09"),
+                                        (np.nan, "Expected tol to be a finite real number, got nan"),
+                                        ("1e-9", "Expected tol to be a finite real number"),
+                                        (sp.Symbol("t"), "Expected tol to be a finite real number, got t")])
+def test_tolerances_validated(tol, match):
+    W = rectangle_arc_workspace((0, 3), (0, 3), 1.0, (0.0, 1.0))
+    with pytest.raises(ValueError, match=match):
+        W.contains([[1.0, 1.0]], tol=tol)
+    with pytest.raises(ValueError, match=match):
+        W.preimage([[0.0, 0.0]], tol=tol)
+
+
+def test_sample_reachable_bad_ranges_and_positions():
+    for ranges, match in [([("a", 1)], "Expected range 1 low to be a finite real number, got 'a'"),
+                          ([(0, 1), None], "Expected range 2 as a \\(low, high\\) pair, got None"),
+                          ([(0,)], "Expected range 1 as a \\(low, high\\) pair"),
+                          ([(0, np.inf)], "Expected range 1 high to be a finite real number, got inf"),
+                          ([(np.nan, 1)], "Expected range 1 low to be a finite real number, got nan"),
+                          (5, "Expected a sequence of \\(low, high\\) joint ranges, got 5"),
+                          ([], "Expected at least one joint range")]:
+        with pytest.raises(ValueError, match=match):
+            sample_reachable(lambda q: (q[0], q[0]), ranges, 3)
+    with pytest.raises(ValueError, match="Expected position\\(q\\) to return at least 2 finite coordinates"):
+        sample_reachable(lambda q: (q[0],), [(0, 1)], 3)
+    with pytest.raises(ValueError, match="Expected position\\(q\\) to return real coordinates"):
+        sample_reachable(lambda q: "xy", [(0, 1)], 3)
+    # exact sympy limits are numbers too
+    q, _ = sample_reachable(lambda q: (q[0], q[0]), [(0, sp.pi)], 50, seed=3)
+    assert 0 <= q.min() and q.max() <= np.pi
+
+
+def test_one_exact_helper_shared_with_dh():
+    import robotics1.dh as dh
+    import robotics1.workspace as ws
+    assert ws._exact is dh._exact
+    assert dh._exact(2.0) == sp.Integer(2) and isinstance(dh._exact(2.0), sp.Integer)
+    assert dh._exact(0.5) == sp.Float(0.5) and dh._exact(sp.pi) is sp.pi

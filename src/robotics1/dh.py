@@ -67,6 +67,7 @@ import numpy as np
 import sympy as sp
 
 from ._backend import NUMERIC, SYMBOLIC, as_real, backend, is_symbolic
+from .transforms import DEFAULT_TOL, check_transform
 
 __all__ = ["DHLink", "DHChain", "dh_matrix", "joint_symbols", "REVOLUTE", "PRISMATIC"]
 
@@ -131,7 +132,12 @@ def dh_matrix(alpha, a, d, theta):
 
 
 def _exact(value):
-    """A sympy version of a table entry: integral floats become Integers."""
+    """A sympy version of a real scalar: sympy objects unchanged, integral
+    floats become ``Integer``, other floats ``Float``.
+
+    The package's one definition of this conversion (also used by
+    :mod:`robotics1.workspace`; other modules may import it from here).
+    """
     if isinstance(value, sp.Basic):
         return value
     value = float(value)
@@ -142,21 +148,66 @@ def _has_free_symbols(value) -> bool:
     return isinstance(value, (sp.Basic, sp.MatrixBase)) and bool(value.free_symbols)
 
 
-def _as_transform(T, name: str):
-    """Validate a 4x4 homogeneous transform; keep sympy as sympy."""
+def _free_symbols(*values) -> set:
+    """The free symbols of sympy scalars/matrices among ``values`` (others ignored)."""
+    out = set()
+    for v in values:
+        if isinstance(v, (sp.Basic, sp.MatrixBase)):
+            out |= v.free_symbols
+    return out
+
+
+def _check_rigid(M, name: str, tol: float):
+    """Raise unless ``M`` (4x4, float array or sympy.Matrix) is a rigid transform.
+
+    Numbers (and exact sympy constants such as ``sqrt(2)/2``) get the full
+    :func:`robotics1.transforms.check_transform` (last row, orthonormal
+    rotation block, determinant +1, within ``tol``). With free symbols the
+    check stays cheap (no ``simplify`` of long expressions): the last row must
+    be exactly ``(0, 0, 0, 1)``, and the rotation block is checked numerically
+    when it holds no free symbol (a symbolic translation is fine); a rotation
+    block with free symbols is accepted unchecked.
+    """
+    if isinstance(M, sp.MatrixBase) and M.free_symbols:
+        last = list(M[3, :])
+        if any(_free_symbols(v) or not v.is_real or abs(float(v - w)) > tol for v, w in zip(last, (0, 0, 0, 1))):
+            raise ValueError(f"Expected {name} to be a rigid homogeneous transform with last row "
+                             f"(0, 0, 0, 1), got ({', '.join(str(v) for v in last)}).")
+        R = M[:3, :3]
+        if R.free_symbols:
+            return
+        M = sp.Matrix.vstack(sp.Matrix.hstack(R, sp.zeros(3, 1)), sp.Matrix([[0, 0, 0, 1]]))
+    if isinstance(M, sp.MatrixBase):
+        try:
+            M = np.array(M.evalf(), dtype=float)
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"Expected {name} to be a real 4x4 homogeneous transform, got {M.tolist()!r}.") from err
+    try:
+        check_transform(M, tol=tol)
+    except ValueError as err:
+        raise ValueError(f"Expected {name} to be a rigid homogeneous transform, got a matrix that is not one: "
+                         f"{err}") from err
+
+
+def _as_transform(T, name: str, tol: float = DEFAULT_TOL):
+    """Validate a 4x4 rigid homogeneous transform (see :func:`_check_rigid`);
+    keep sympy as sympy."""
     if T is None:
         return None
     if isinstance(T, sp.MatrixBase) or is_symbolic(T):
         M = sp.Matrix(T)
         if M.shape != (4, 4):
             raise ValueError(f"Expected {name} to be a 4x4 homogeneous transform, got shape {M.shape}.")
-        return M
-    try:
-        M = np.asarray(T, dtype=float)
-    except (TypeError, ValueError) as err:
-        raise ValueError(f"Expected {name} to be a 4x4 homogeneous transform, got {T!r}.") from err
-    if M.shape != (4, 4) or not np.all(np.isfinite(M)):
-        raise ValueError(f"Expected {name} to be a finite 4x4 homogeneous transform, got shape {M.shape}.")
+        if M.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+            raise ValueError(f"Expected {name} to be a finite 4x4 homogeneous transform, got {M.tolist()!r}.")
+    else:
+        try:
+            M = np.asarray(T, dtype=float)
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"Expected {name} to be a 4x4 homogeneous transform, got {T!r}.") from err
+        if M.shape != (4, 4) or not np.all(np.isfinite(M)):
+            raise ValueError(f"Expected {name} to be a finite 4x4 homogeneous transform, got shape {M.shape}.")
+    _check_rigid(M, name, tol)
     return M
 
 
@@ -257,6 +308,13 @@ class DHChain:
     tool : array_like (4, 4) or sympy.Matrix, optional
         Pose of the end-effector frame in the last DH frame, :math:`{}^nT_e`
         (identity when omitted).
+    tol : float, optional
+        Largest accepted deviation of ``base``/``tool`` from a rigid transform
+        (orthonormal rotation block with determinant +1, last row
+        ``(0, 0, 0, 1)``); default 1e-9 (``transforms.DEFAULT_TOL``: accepts
+        any transform computed in floats, rejects e.g. a scaling). With free
+        symbols in a rotation block only its shape and the last row are
+        checked (an exact symbolic check may be slow).
 
     Notes
     -----
@@ -265,7 +323,7 @@ class DHChain:
     returns all of them in the world frame.
     """
 
-    def __init__(self, links: Sequence, base=None, tool=None):
+    def __init__(self, links: Sequence, base=None, tool=None, tol: float = DEFAULT_TOL):
         links = list(links)
         if not links:
             raise ValueError("Expected at least one DH link, got an empty table.")
@@ -279,8 +337,12 @@ class DHChain:
                 raise ValueError(
                     f"Expected link {i} to be a DHLink or an (alpha, a, d, theta, joint) tuple, got {link!r}.")
         self.links = tuple(parsed)
-        self.base = _as_transform(base, "base")
-        self.tool = _as_transform(tool, "tool")
+        tol = as_real(tol, "tol")
+        if isinstance(tol, sp.Basic) or tol < 0:
+            raise ValueError(f"Expected tol to be a number >= 0, got {tol!r}.")
+        self.tol = tol
+        self.base = _as_transform(base, "base", tol)
+        self.tool = _as_transform(tool, "tool", tol)
         self._free = (any(link.has_free_symbols for link in self.links)
                       or _has_free_symbols(self.base) or _has_free_symbols(self.tool))
         self._base_f = None if self._free else self._convert(self.base, False)
@@ -330,7 +392,7 @@ class DHChain:
         def sub_T(T):
             return T.subs(mapping) if isinstance(T, sp.MatrixBase) else T
         return DHChain([link.subs(mapping) for link in self.links],
-                       base=sub_T(self.base), tool=sub_T(self.tool))
+                       base=sub_T(self.base), tool=sub_T(self.tool), tol=self.tol)
 
     # ----------------------------------------------------------- kinematics
     def _check_q(self, q):
@@ -400,6 +462,31 @@ class DHChain:
 
     def origins(self, q):
         """Origins of ``RF_0, RF_1, ..., RF_n, RF_e`` in the world frame:
-        float array of shape (n + 2, 3) (numeric ``q`` and table only)."""
+        float array of shape (n + 2, 3) (numeric ``q`` and table only).
+
+        Raises
+        ------
+        ValueError
+            When ``q``, the table, the base or the tool holds a free symbol
+            (substitute it first, :meth:`subs`).
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> chain = DHChain([(0, sp.Symbol("L"), 0, 0, "R")])
+        >>> chain.subs({sp.Symbol("L"): 2}).origins([0.0])[-1]
+        array([2., 0., 0.])
+        >>> chain.origins([0.0])
+        Traceback (most recent call last):
+        ...
+        ValueError: Expected numeric joint values and a numeric table for origins(), got free symbols L; substitute them first (DHChain.subs).
+        """
+        q = self._check_q(q)
+        free = _free_symbols(*q, self.base, self.tool,
+                             *(v for link in self.links for v in (link.alpha, link.a, link.d, link.theta)))
+        if free:
+            names = ", ".join(sorted(str(s) for s in free))
+            raise ValueError(f"Expected numeric joint values and a numeric table for origins(), got free symbols "
+                             f"{names}; substitute them first (DHChain.subs).")
         poses = self.transforms(q)
         return np.array([np.asarray(np.array(T, dtype=float))[:3, 3] for T in poses])

@@ -51,6 +51,7 @@ import numpy as np
 import sympy as sp
 
 from ._backend import as_real, backend
+from .dh import _exact
 
 __all__ = ["Segment", "Arc", "WorkspaceBoundary", "rectangle_arc_workspace", "sample_reachable"]
 
@@ -225,7 +226,8 @@ class WorkspaceBoundary:
         return np.array(out)
 
     def distance(self, points) -> np.ndarray:
-        """Euclidean distance of each point (shape (m, 2)) to the boundary."""
+        """Euclidean distance of each point (shape (m, 2), or (2,) for one) to
+        the boundary; ``ValueError`` unless they are finite reals."""
         P = _points(points)
         best = np.full(len(P), np.inf)
         for p in self.evalf().pieces:
@@ -250,7 +252,15 @@ class WorkspaceBoundary:
         a length: it absorbs rounding for points on the boundary).
 
         Exact ray casting against the segments and arcs (no polygonal
-        approximation of the arcs)."""
+        approximation of the arcs).
+
+        Raises
+        ------
+        ValueError
+            For points that are not finite reals of shape (m, 2) or (2,), or
+            a negative or non-finite ``tol``.
+        """
+        tol = _tol(tol)
         P = _points(points)
         crossings = np.zeros(len(P), dtype=int)
         for p in self.evalf().pieces:
@@ -292,8 +302,11 @@ class WorkspaceBoundary:
         Raises
         ------
         ValueError
-            For a point that no configuration in range reaches.
+            For a point that no configuration in range reaches, for points
+            that are not finite reals of shape (m, 2) or (2,), or a negative
+            or non-finite ``tol``.
         """
+        tol = _tol(tol)
         num = self.evalf()
         (xm, xM), (ym, yM), L = num.x_range, num.y_range, num.radius
         a0, a1 = num.angle_range
@@ -332,12 +345,51 @@ def _point_at(p, t):
 
 
 def _points(points) -> np.ndarray:
-    P = np.asarray(points, dtype=float)
+    """The points as a float array of shape (m, 2) (one point of shape (2,)
+    becomes (1, 2)); finite real coordinates only."""
+    try:
+        A = np.asarray(points)
+    except (TypeError, ValueError) as err:  # ragged nesting
+        raise ValueError(f"Expected points as an array of shape (m, 2) or (2,), got {_short(points)}.") from err
+    if A.dtype.kind not in "iufO" or A.dtype.kind == "O" and any(
+            v is None or isinstance(v, (bool, np.bool_, str, bytes)) for v in A.ravel()):
+        raise ValueError(f"Expected points with real coordinates, got {_short(points)} (dtype {A.dtype}).")
+    try:
+        P = A.astype(float)
+    except (TypeError, ValueError) as err:  # e.g. a free symbol, a complex sympy number
+        raise ValueError(f"Expected points with real coordinates, got {_short(points)}.") from err
     if P.ndim == 1 and P.shape == (2,):
         P = P[None, :]
     if P.ndim != 2 or P.shape[1] != 2:
-        raise ValueError(f"Expected points of shape (m, 2), got shape {P.shape}.")
+        raise ValueError(f"Expected points of shape (m, 2) or (2,), got shape {P.shape}.")
+    if not np.isfinite(P).all():
+        bad = P[~np.isfinite(P).all(axis=1)][0]
+        raise ValueError(f"Expected points with finite coordinates, got ({float(bad[0])!r}, {float(bad[1])!r}).")
     return P
+
+
+def _short(value, width: int = 80) -> str:
+    """``repr(value)``, cut to ``width`` characters (a message stays readable)."""
+    text = repr(value)
+    return text if len(text) <= width else text[:width - 3] + "..."
+
+
+def _number(value, name: str) -> float:
+    """A finite real number (sympy constants allowed, no free symbols), as a float."""
+    value = as_real(value, name)
+    if isinstance(value, sp.Basic):
+        if value.free_symbols:
+            raise ValueError(f"Expected {name} to be a finite real number, got {value!r}.")
+        value = float(value)
+    return value
+
+
+def _tol(tol, name: str = "tol") -> float:
+    """A tolerance: a finite real number >= 0, as a float."""
+    tol = _number(tol, name)
+    if tol < 0:
+        raise ValueError(f"Expected {name} to be a number >= 0, got {tol!r}.")
+    return tol
 
 
 def _in_sweep(ang, t0, t1, half_open: bool = False):
@@ -571,13 +623,6 @@ def rectangle_arc_workspace(x_range: Sequence, y_range: Sequence, radius, angle_
     return WorkspaceBoundary(tuple(pieces), (xm, xM), (ym, yM), L, (a0, a1), crit_all)
 
 
-def _exact(value):
-    """Sympy value of a range entry: integral floats become Integers."""
-    if isinstance(value, sp.Basic):
-        return value
-    return sp.Integer(int(value)) if float(value).is_integer() else sp.Float(value)
-
-
 def _simplified(p):
     if p.kind == "segment":
         return Segment(tuple(sp.simplify(v) for v in p.start), tuple(sp.simplify(v) for v in p.end))
@@ -615,13 +660,32 @@ def sample_reachable(position: Callable, ranges: Sequence, n: int, seed: int = 0
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
         raise ValueError(f"Expected n to be a positive integer, got {n!r}.")
     lo, hi = [], []
+    try:
+        ranges = list(ranges)
+    except TypeError as err:
+        raise ValueError(f"Expected a sequence of (low, high) joint ranges, got {ranges!r}.") from err
+    if not ranges:
+        raise ValueError("Expected at least one joint range, got none.")
     for i, r in enumerate(ranges, start=1):
-        a, b = float(r[0]), float(r[1])
+        try:
+            a, b = r
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"Expected range {i} as a (low, high) pair, got {r!r}.") from err
+        a, b = _number(a, f"range {i} low"), _number(b, f"range {i} high")
         if not a <= b:
             raise ValueError(f"Expected range {i} as (low, high) with low <= high, got {r!r}.")
         lo.append(a)
         hi.append(b)
     rng = np.random.default_rng(seed)
     q = rng.uniform(lo, hi, size=(n, len(lo)))
-    pts = np.array([np.asarray(position(qi), dtype=float).ravel()[:2] for qi in q])
-    return q, pts
+    pts = []
+    for qi in q:
+        out = position(qi)
+        try:
+            xy = np.asarray(out, dtype=float).ravel()[:2]
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"Expected position(q) to return real coordinates (x, y, ...), got {out!r}.") from err
+        if xy.shape != (2,) or not np.isfinite(xy).all():
+            raise ValueError(f"Expected position(q) to return at least 2 finite coordinates, got {out!r}.")
+        pts.append(xy)
+    return q, np.array(pts)
