@@ -115,9 +115,14 @@ def test_transforms_lists_every_frame():
 def test_link_transform_is_A_i():
     chain = DHChain(TABLE2)
     q1, q2, q3 = Q
-    assert chain.link_transform(3, q3) == dh_matrix(0, L, 0, q3)
-    A2 = chain.link_transform(2, 0.3)
-    assert sp.simplify(A2 - dh_matrix(-sp.pi / 2, 0, sp.Float(0.3), -sp.pi / 2)) == sp.zeros(4, 4)
+    # against the product of the four elementary factors (not dh_matrix, which link_transform calls)
+    A3 = chain.link_transform(3, q3)
+    assert sp.simplify(A3 - dh_product(0, L, 0, q3, symbolic=True)) == sp.zeros(4, 4)
+    assert sp.simplify(A3 - dh_product(0, L, 0, q3 + 1, symbolic=True)) != sp.zeros(4, 4)
+    A2 = chain.link_transform(2, 0.3)  # prismatic: the joint value is the offset d
+    assert sp.simplify(A2 - dh_product(-sp.pi / 2, 0, sp.Float(0.3), -sp.pi / 2, symbolic=True)) == sp.zeros(4, 4)
+    np.testing.assert_allclose(np.array(A2, dtype=float),
+                               [[0, 0, 1, 0], [-1, 0, 0, 0], [0, -1, 0, 0.3], [0, 0, 0, 1]], atol=1e-15)
     with pytest.raises(ValueError, match="Expected a link index i in 1..3, got 0"):
         chain.link_transform(0, q1)
 

@@ -448,7 +448,8 @@ def test_axis_angle_round_trips():
         assert isinstance(sol, AxisAngleSolution) and sol.kind == "regular" and sol.case == "regular"
         assert 0 < sol.theta < np.pi
         (r1, t1), (r2, t2) = sol.solutions
-        np.testing.assert_allclose(r2, -r1) and (t2 == -t1)
+        np.testing.assert_allclose(r2, -r1)
+        assert t2 == -t1
         for axis, angle in sol.solutions:
             np.testing.assert_allclose(rotation_from_axis_angle(axis, angle), R, rtol=RTOL, atol=ATOL)
         assert any(np.allclose(axis * angle, r * th, atol=1e-9) for axis, angle in sol.solutions)
@@ -511,7 +512,12 @@ def test_check_rotation_accepts_rotations():
     np.testing.assert_allclose(check_rotation(exact), rotation_from_euler("ZXY", (np.pi / 2, np.pi / 4, -np.pi / 4)),
                                atol=1e-15)
     a = sp.Symbol("a", real=True)
-    assert check_rotation(rot_z(a) * rot_x(a)) == rot_z(a) * rot_x(a)
+    ca, sa = sp.cos(a), sp.sin(a)
+    by_hand = sp.Matrix([[ca, -sa * ca, sa**2], [sa, ca**2, -sa * ca], [0, sa, ca]])  # Rz(a) Rx(a) multiplied out
+    checked = check_rotation(by_hand)  # a symbolic rotation passes, returned as given
+    assert isinstance(checked, sp.MatrixBase) and sp.simplify(checked - rot_z(a) * rot_x(a)) == sp.zeros(3, 3)
+    with pytest.raises(ValueError, match=r"Expected R\^T R = I"):  # one entry off: refused
+        check_rotation(by_hand + sp.Matrix([[0, 0, 0], [0, 0, 0], [0, 0, sa / 10]]))
     # 4-decimal matrices need an explicit tolerance
     printed = [[0.8598, 0.4495, 0.2424], [-0.3624, 0.2026, 0.9097], [0.3598, -0.8700, 0.3371]]
     with pytest.raises(ValueError, match="orthonormal"):
@@ -566,3 +572,81 @@ def test_describe():
     assert "singular" in text and "first + third = 0.7000" in text
     assert "theta = pi" in axis_angle_from_rotation(rot_y(np.pi)).describe()
     assert axis_angle_from_rotation(rot_y(0.5)).describe().startswith("regular: theta = 0.5000 rad")
+
+
+# --------------------------------------------------------------------------
+# tolerances and skew: bad values say what was expected
+# --------------------------------------------------------------------------
+
+TOL_TAKERS = {
+    "check_rotation(tol)": lambda t: check_rotation(np.eye(3), tol=t),
+    "euler_from_rotation(tol)": lambda t: euler_from_rotation(rot_z(0.7), "ZXZ", tol=t),
+    "euler_from_rotation(check_tol)": lambda t: euler_from_rotation(np.eye(3), "ZXZ", check_tol=t),
+    "axis_angle_from_rotation(tol)": lambda t: axis_angle_from_rotation(np.eye(3), tol=t),
+    "axis_angle_from_rotation(check_tol)": lambda t: axis_angle_from_rotation(np.eye(3), check_tol=t),
+    "rotation_from_axis_angle(unit_tol)": lambda t: rotation_from_axis_angle((1.0, 0.0, 0.0), 0.3, unit_tol=t),
+}
+
+
+@pytest.mark.parametrize("taker", TOL_TAKERS, ids=list(TOL_TAKERS))
+@pytest.mark.parametrize("bad", [-1, -1e-12, float("nan"), float("inf"), "1e-9", None, True, 1j, sp.Symbol("t")],
+                         ids=repr)
+def test_every_tolerance_must_be_a_finite_real_at_least_zero(taker, bad):
+    name = taker.split("(")[1].rstrip(")")
+    with pytest.raises(ValueError, match=rf"Expected {name} >= 0 \(a finite real number\), got "):
+        TOL_TAKERS[taker](bad)
+
+
+@pytest.mark.parametrize("taker", TOL_TAKERS, ids=list(TOL_TAKERS))
+@pytest.mark.parametrize("good", [0, 0.0, 1e-3, np.float32(1e-3), np.array(1e-6), sp.Rational(1, 1000)], ids=repr)
+def test_valid_tolerances_are_accepted(taker, good):
+    TOL_TAKERS[taker](good)
+
+
+def test_bad_tolerances_no_longer_give_wrong_results():
+    # a negative tol made every "sigma <= tol" false: "regular" with a NaN axis / sigma = 0
+    with pytest.raises(ValueError, match=r"Expected tol >= 0 \(a finite real number\), got -1"):
+        axis_angle_from_rotation(np.eye(3), tol=-1)
+    with pytest.raises(ValueError, match=r"Expected tol >= 0 \(a finite real number\), got -1"):
+        euler_from_rotation(rot_z(0.7), "ZXZ", tol=-1)
+    # a NaN tolerance turned the checks off
+    with pytest.raises(ValueError, match=r"Expected check_tol >= 0 \(a finite real number\), got nan"):
+        euler_from_rotation(2 * np.eye(3), "ZXZ", check_tol=float("nan"))
+    with pytest.raises(ValueError, match=r"Expected tol >= 0 \(a finite real number\), got nan"):
+        check_rotation(np.ones((3, 3)), tol=float("nan"))
+    with pytest.raises(ValueError, match=r"Expected unit_tol >= 0 \(a finite real number\), got nan"):
+        rotation_from_axis_angle((2.0, 0.0, 0.0), 0.3, unit_tol=float("nan"))
+    # the boundary tol = 0 is valid: exactly singular data stays singular
+    assert euler_from_rotation(rot_z(0.7), "ZXZ", tol=0).kind == "singular"
+    assert axis_angle_from_rotation(np.eye(3), tol=0).case == "theta=0"
+
+
+def test_symbolic_check_compares_constant_entries_with_tol():
+    # a block typed at 4 decimals next to a symbolic entry: R^T R - I simplifies to
+    # constants of size 8e-5, accepted with tol=1e-3 (as for a numeric matrix), refused by default
+    a = sp.Symbol("a", real=True)
+    c, s = 0.9553, 0.2955  # cos 0.3, sin 0.3 at 4 decimals
+    R = sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, sp.sin(a)**2 + sp.cos(a)**2]])
+    assert check_rotation(R, tol=1e-3) is R
+    with pytest.raises(ValueError, match=r"Expected R\^T R = I"):
+        check_rotation(R)
+    assert check_rotation(np.array(R.subs(a, 0.4), dtype=float), tol=1e-3).shape == (3, 3)
+
+
+@pytest.mark.parametrize("bad", [3.0, None, "abc", (1.0, 2.0), [1, 2, 3, 4], np.zeros((2, 2)), (1.0, float("nan"), 0.0)],
+                         ids=repr)
+def test_skew_bad_input(bad):
+    with pytest.raises(ValueError, match=r"Expected v to hold 3 real numbers|Expected v\[1\] to be a finite real"):
+        skew(bad)
+
+
+def test_skew_is_the_cross_product():
+    rng = np.random.default_rng(37)
+    for v, w in zip(rng.normal(size=(50, 3)), rng.normal(size=(50, 3))):
+        S = skew(v)
+        np.testing.assert_allclose(S @ w, np.cross(v, w), atol=1e-14)
+        np.testing.assert_array_equal(S, -S.T)
+        np.testing.assert_array_equal(skew(v.reshape(3, 1)), S)
+        np.testing.assert_array_equal(skew(tuple(v)), S)
+    x, y, z = sp.symbols("x y z", real=True)
+    assert skew(sp.Matrix([x, y, z])) == sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])

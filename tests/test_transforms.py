@@ -6,9 +6,10 @@ import sympy as sp
 from scipy.spatial.transform import Rotation
 
 from robotics1.checks import assert_printed
-from robotics1.rotations import rot_x, rot_y, rot_z
+from robotics1.rotations import CHECK_TOL, check_rotation, rot_x, rot_y, rot_z
 from robotics1.transforms import (
-    check_transform, invert_transform, position_of, rotation_of, rotation_transform, transform_from, translation)
+    DEFAULT_TOL, check_transform, invert_transform, position_of, rotation_of, rotation_transform, transform_from,
+    translation)
 
 
 def _random_transforms(seed, n):
@@ -72,7 +73,15 @@ def test_symbolic_identities():
                        - translation(0, 0, d) @ rotation_transform("z", q)) == sp.zeros(4, 4)
     # Exact values stay exact.
     assert rotation_transform("x", sp.pi) == sp.diag(1, -1, -1, 1)
-    assert check_transform(T) == T
+    # check_transform accepts T and returns it; against the four factors typed out
+    cq, sq, ct, st = sp.cos(q), sp.sin(q), sp.cos(t), sp.sin(t)
+    by_hand = (sp.Matrix([[cq, -sq, 0, 0], [sq, cq, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+               * sp.Matrix([[1, 0, 0, d], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+               * sp.Matrix([[1, 0, 0, 0], [0, ct, -st, 0], [0, st, ct, 0], [0, 0, 0, 1]])
+               * sp.Matrix([[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, z], [0, 0, 0, 1]]))
+    assert sp.simplify(check_transform(T) - by_hand) == sp.zeros(4, 4)
+    with pytest.raises(ValueError, match=r"Expected R\^T R = I"):  # a scaled block is refused
+        check_transform(by_hand * sp.diag(1, 1, 2, 1))
 
 
 def test_mixed_inputs_give_symbolic_exact_matrices():
@@ -87,10 +96,10 @@ def test_mixed_inputs_give_symbolic_exact_matrices():
     (np.eye(3), r"Expected a 4x4 homogeneous transform, got shape \(3, 3\)"),
     ([[1, 0, 0, 0]], r"Expected a 4x4 homogeneous transform, got shape \(1, 4\)"),
     (np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 1]]), r"last row .* \(0, 0, 0, 1\), got \(1, 0, 0, 1\)"),
-    (np.diag([1.0, 2.0, 1.0, 1.0]), r"Expected an orthonormal rotation block"),
-    (np.diag([-1.0, 1.0, 1.0, 1.0]), r"determinant \+1, got -1"),
+    (np.diag([1.0, 2.0, 1.0, 1.0]), r"Expected R to be orthonormal \(max \|R\^T R - I\| <= 1e-09\), got .* = 3"),
+    (np.diag([-1.0, 1.0, 1.0, 1.0]), r"Expected det R = \+1 \(a rotation\), got det R = -1 \(a reflection\)"),
     (np.full((4, 4), np.nan), r"finite real number"),
-    (sp.diag(1, 1, sp.Symbol("a"), 1), r"orthonormal rotation block"),
+    (sp.diag(1, 1, sp.Symbol("a"), 1), r"Expected R\^T R = I \(orthonormal\)"),
 ])
 def test_check_transform_errors(bad, match):
     with pytest.raises(ValueError, match=match):
@@ -102,8 +111,40 @@ def test_check_transform_tolerance_is_a_keyword():
     with pytest.raises(ValueError, match="orthonormal"):
         check_transform(T)
     check_transform(T, tol=1e-3)
-    with pytest.raises(ValueError, match="Expected tol >= 0"):
-        check_transform(T, tol=-1)
+    for bad in (-1, float("nan"), float("inf"), "1e-3", None, sp.Symbol("t")):
+        with pytest.raises(ValueError, match=r"Expected tol >= 0 \(a finite real number\), got "):
+            check_transform(T, tol=bad)
+    check_transform(np.eye(4), tol=0)
+
+
+def _error(check, *args, **kwargs):
+    try:
+        check(*args, **kwargs)
+    except ValueError as err:
+        return str(err)
+    return None
+
+
+@pytest.mark.parametrize("tol", [1e-9, 1e-3])
+def test_check_transform_checks_the_block_with_check_rotation(tol):
+    """Accepts exactly the blocks check_rotation accepts, with its message."""
+    rng = np.random.default_rng(41)
+    a = sp.Symbol("a", real=True)
+    blocks = [R for R in Rotation.random(20, random_state=41).as_matrix()]
+    blocks += [np.round(R, 4) for R in blocks[:5]]  # typed at 4 decimals
+    blocks += [R + rng.normal(scale=s, size=(3, 3)) for R, s in zip(blocks[:6], (1e-12, 1e-8, 1e-5, 1e-4, 1e-2, 1))]
+    blocks += [-blocks[0], np.diag([1.0, 1.0, -1.0]), 2 * np.eye(3), np.zeros((3, 3)), np.eye(3) * (1 + 1e-10)]
+    blocks += [rot_z(a) * rot_x(a), sp.diag(1, 1, a), sp.Matrix(rot_z(sp.pi / 3)), sp.Matrix(np.round(rot_z(0.3), 4))]
+    seen = set()
+    for R in blocks:
+        T = transform_from(R, [1.0, -2.0, a] if isinstance(R, sp.MatrixBase) else [1.0, -2.0, 0.5])
+        expected = _error(check_rotation, R, tol=tol)
+        assert _error(check_transform, T, tol=tol) == expected
+        seen.add(expected is None)
+        if expected is None:
+            assert check_transform(T, tol=tol) is not None
+    assert seen == {True, False}
+    assert DEFAULT_TOL == CHECK_TOL
 
 
 def test_inverse_refuses_a_non_transform():

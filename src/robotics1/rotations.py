@@ -159,7 +159,8 @@ def skew(v):
 
     Parameters
     ----------
-    v : array_like, shape (3,), or sympy.Matrix
+    v : list, tuple, array of 3 entries (shape (3,), (3, 1) or (1, 3)), or sympy.Matrix
+        Real numbers or sympy expressions.
 
     Examples
     --------
@@ -167,13 +168,12 @@ def skew(v):
     array([[ 0., -3.,  2.],
            [ 3.,  0., -1.],
            [-2.,  1.,  0.]])
+    >>> skew(3.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected v to hold 3 real numbers, got 3.0.
     """
-    items = list(v) if not isinstance(v, sp.MatrixBase) else list(v)
-    if isinstance(v, np.ndarray):
-        items = list(v.ravel()) if v.size == 3 else items
-    if len(items) != 3:
-        raise ValueError(f"Expected a 3-vector, got {len(items)} components.")
-    x, y, z = (as_real(c, "vector component") for c in items)
+    x, y, z = _three(v, "v")
     bk = backend(x, y, z)
     return bk.matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
 
@@ -206,6 +206,18 @@ def _parse_axes(axes) -> str:
         "Expected axes to be 'moving' (Euler angles, about the current axes) or "
         f"'fixed' (RPY angles, about the axes of the initial frame), got {axes!r}."
     )
+
+
+def _tolerance(value, name: str = "tol") -> float:
+    """A tolerance as a float: a finite real number >= 0, or ``ValueError``
+    (NaN would silently turn a check off, a negative value would make every
+    ``<= tol`` test false)."""
+    if isinstance(value, np.ndarray) and value.shape == ():
+        value = value.item()
+    if (isinstance(value, bool) or not isinstance(value, numbers.Real)
+            or not math.isfinite(float(value)) or float(value) < 0):
+        raise ValueError(f"Expected {name} >= 0 (a finite real number), got {value!r}.")
+    return float(value)
 
 
 def _three(values, name: str, symbolic: bool = False) -> list:
@@ -280,6 +292,18 @@ def _numeric_matrix(R, name: str = "R") -> np.ndarray:
     raise ValueError(f"Expected {name} to be a 3x3 rotation matrix, got {type(R).__name__} {R!r}.")
 
 
+def _vanishes(value, tol: float) -> bool:
+    """A simplified sympy entry is zero: exactly when it has free symbols,
+    within ``tol`` when it is a constant (float rounding of numeric entries)."""
+    if value.free_symbols:
+        return value == 0
+    try:
+        number = complex(sp.N(value, 30))
+    except TypeError:  # zoo, or a value sympy cannot evaluate
+        return False
+    return abs(number.imag) <= tol and abs(number.real) <= tol
+
+
 def check_rotation(R, tol: float = CHECK_TOL):
     r"""Check that ``R`` is a rotation matrix and return it.
 
@@ -293,8 +317,10 @@ def check_rotation(R, tol: float = CHECK_TOL):
         Largest accepted entry of :math:`|R^T R - I|` and of
         :math:`|\det R - 1|` for numbers (default ``CHECK_TOL = 1e-9``: any
         matrix computed in floats passes; a matrix typed at 4 decimals needs
-        ``tol=1e-3``). A sympy matrix with free symbols is checked exactly
-        (``sympy.simplify``).
+        ``tol=1e-3``); a finite real number >= 0. A sympy matrix with free
+        symbols is checked exactly (``sympy.simplify``); an entry of
+        :math:`R^T R - I` (or :math:`\det R - 1`) that simplifies to a
+        constant, e.g. from float entries, is compared with ``tol``.
 
     Returns
     -------
@@ -304,7 +330,8 @@ def check_rotation(R, tol: float = CHECK_TOL):
     ------
     ValueError
         Wrong shape, non-real or non-finite entries, not orthonormal within
-        ``tol``, or a reflection (``det R = -1``).
+        ``tol``, or a reflection (``det R = -1``); ``tol`` not a finite real
+        number >= 0.
 
     Examples
     --------
@@ -319,12 +346,13 @@ def check_rotation(R, tol: float = CHECK_TOL):
     ...
     ValueError: Expected R to be a 3x3 rotation matrix, got shape (2, 2).
     """
+    tol = _tolerance(tol, "tol")
     if isinstance(R, sp.MatrixBase) and R.free_symbols:
         if R.shape != (3, 3):
             raise ValueError(f"Expected R to be a 3x3 rotation matrix, got shape {tuple(R.shape)}.")
-        if sp.simplify(R.T * R - sp.eye(3)) != sp.zeros(3, 3):
+        if not all(_vanishes(v, tol) for v in sp.simplify(R.T * R - sp.eye(3))):
             raise ValueError("Expected R^T R = I (orthonormal), got a matrix for which sympy cannot show it.")
-        if sp.simplify(R.det() - 1) != 0:
+        if not _vanishes(sp.simplify(R.det() - 1), tol):
             raise ValueError("Expected det R = +1 (a rotation), got a matrix for which sympy cannot show it.")
         return R
     A = _numeric_matrix(R)
@@ -571,10 +599,11 @@ def euler_from_rotation(R, sequence, axes="moving", tol: float = SINGULAR_TOL,
         in which the rotations are performed.
     tol : float
         The case is singular when ``sigma <= tol`` (default
-        ``SINGULAR_TOL = 1e-10``). In the singular case any member of the
-        family reproduces ``R`` to within about ``sigma``.
+        ``SINGULAR_TOL = 1e-10``); a finite real number >= 0. In the singular
+        case any member of the family reproduces ``R`` to within about ``sigma``.
     check_tol : float
-        Tolerance of the rotation check (default ``CHECK_TOL = 1e-9``).
+        Tolerance of the rotation check (default ``CHECK_TOL = 1e-9``), a
+        finite real number >= 0.
 
     Returns
     -------
@@ -636,7 +665,8 @@ def euler_from_rotation(R, sequence, axes="moving", tol: float = SINGULAR_TOL,
     """
     seq = _parse_sequence(sequence)
     order = _parse_axes(axes)
-    tol = as_real(tol, "tol")
+    tol = _tolerance(tol, "tol")
+    check_tol = _tolerance(check_tol, "check_tol")
     A = check_rotation(_numeric_matrix(R), tol=check_tol)
     if order == "moving":
         kind, sigma, sols, middle, fixed, value = _solve_moving(A, seq, tol)
@@ -670,7 +700,8 @@ def rotation_from_axis_angle(r, theta, unit_tol: float = CHECK_TOL):
         taken to be unit (this cannot be checked).
     theta : number or sympy expression [rad]
     unit_tol : float
-        Tolerance on the norm of a numeric axis (default ``CHECK_TOL = 1e-9``).
+        Tolerance on the norm of a numeric axis (default ``CHECK_TOL = 1e-9``),
+        a finite real number >= 0.
 
     Returns
     -------
@@ -694,6 +725,7 @@ def rotation_from_axis_angle(r, theta, unit_tol: float = CHECK_TOL):
     ...
     ValueError: Expected r to be a unit vector (| |r| - 1 | <= 1e-09), got |r| = 1.41421; pass r / |r|.
     """
+    unit_tol = _tolerance(unit_tol, "unit_tol")
     theta = as_real(theta, "theta")
     axis = _three(r, "r", symbolic=is_symbolic(theta))
     bk = backend(*axis, theta)
@@ -782,9 +814,11 @@ def axis_angle_from_rotation(R, tol: float = SINGULAR_TOL, check_tol: float = CH
     ----------
     R : array_like, shape (3, 3), or sympy.Matrix without free symbols
     tol : float
-        Singular when :math:`\sin\theta \le` ``tol`` (default ``SINGULAR_TOL = 1e-10``).
+        Singular when :math:`\sin\theta \le` ``tol`` (default ``SINGULAR_TOL = 1e-10``);
+        a finite real number >= 0.
     check_tol : float
-        Tolerance of the rotation check.
+        Tolerance of the rotation check (default ``CHECK_TOL = 1e-9``), a
+        finite real number >= 0.
 
     Returns
     -------
@@ -805,7 +839,8 @@ def axis_angle_from_rotation(R, tol: float = SINGULAR_TOL, check_tol: float = CH
     >>> sol.case, [(r + 0.0).tolist() for r, _ in sol.solutions]
     ('theta=pi', [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])
     """
-    tol = as_real(tol, "tol")
+    tol = _tolerance(tol, "tol")
+    check_tol = _tolerance(check_tol, "check_tol")
     A = check_rotation(_numeric_matrix(R), tol=check_tol)
     v = np.array([A[2, 1] - A[1, 2], A[0, 2] - A[2, 0], A[1, 0] - A[0, 1]])
     s = 0.5 * float(np.linalg.norm(v))

@@ -38,7 +38,7 @@ import numpy as np
 import sympy as sp
 
 from ._backend import as_real, backend
-from .rotations import rot_axis
+from .rotations import CHECK_TOL, _tolerance, check_rotation, rot_axis
 
 __all__ = [
     "transform_from",
@@ -50,10 +50,10 @@ __all__ = [
     "check_transform",
 ]
 
-# Default tolerance of the numeric checks: products of a few float rotations
-# stay orthonormal to ~1e-15; 1e-9 accepts any matrix computed in floats (or
-# typed with 9+ significant digits) and rejects a genuinely wrong one.
-DEFAULT_TOL = 1e-9
+# Default tolerance of the numeric checks: the one of rotations.check_rotation
+# (CHECK_TOL = 1e-9, which accepts any matrix computed in floats and rejects a
+# genuinely wrong one), used for the rotation block and for the last row.
+DEFAULT_TOL = CHECK_TOL
 
 
 def _shape_of(M):
@@ -214,17 +214,20 @@ def _is_zero(value, tol):
 def check_transform(T, tol: float = DEFAULT_TOL):
     r"""Check that ``T`` is a homogeneous transform and return it.
 
-    Checked: shape 4x4, last row exactly ``(0, 0, 0, 1)`` (within ``tol``),
-    rotation block orthonormal (:math:`\boldsymbol{R}^T\boldsymbol{R} = \boldsymbol{I}`)
-    with :math:`\det\boldsymbol{R} = +1`. With free symbols the checks are exact
-    (``sympy.simplify``), which may take a moment on long expressions.
+    Checked: shape 4x4 with finite real (or sympy) entries; last row
+    ``(0, 0, 0, 1)``: each numeric entry within ``tol`` of it, each entry with
+    free symbols exactly (``sympy.simplify``); rotation block ``T[:3, :3]`` a
+    rotation, by :func:`robotics1.rotations.check_rotation` with the same
+    ``tol`` (orthonormal, :math:`\boldsymbol{R}^T\boldsymbol{R} = \boldsymbol{I}`,
+    with :math:`\det\boldsymbol{R} = +1`; exact when the block has free
+    symbols, which may take a moment on long expressions).
 
     Parameters
     ----------
     T : array_like, shape (4, 4), or sympy.Matrix
     tol : float, optional
         Largest accepted deviation of a numeric entry (default 1e-9, see
-        ``DEFAULT_TOL``).
+        ``DEFAULT_TOL``); a finite real number >= 0.
 
     Returns
     -------
@@ -233,7 +236,8 @@ def check_transform(T, tol: float = DEFAULT_TOL):
     Raises
     ------
     ValueError
-        Saying what was expected and what was found.
+        Saying what was expected and what was found (for the rotation block,
+        the message of :func:`~robotics1.rotations.check_rotation`).
 
     Examples
     --------
@@ -245,11 +249,9 @@ def check_transform(T, tol: float = DEFAULT_TOL):
     >>> check_transform(np.diag([1.0, 1.0, -1.0, 1.0]))
     Traceback (most recent call last):
     ...
-    ValueError: Expected a rotation block with determinant +1, got -1 (a reflection).
+    ValueError: Expected det R = +1 (a rotation), got det R = -1 (a reflection).
     """
-    tol = as_real(tol, "tol")
-    if tol < 0:
-        raise ValueError(f"Expected tol >= 0, got {tol!r}.")
+    tol = _tolerance(tol, "tol")
     rows = _rows(_check_4x4(T), (4, 4), "T")
     bk = backend(rows)
     M = bk.matrix(rows)
@@ -257,18 +259,7 @@ def check_transform(T, tol: float = DEFAULT_TOL):
     if not all(_is_zero(v - w, tol) for v, w in zip(last, (0, 0, 0, 1))):
         shown = ", ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in last)
         raise ValueError(f"Expected the last row of a homogeneous transform to be (0, 0, 0, 1), got ({shown}).")
-    R = M[:3, :3]
-    gram = R.T @ R - bk.eye(3)
-    bad = [gram[i, j] for i in range(3) for j in range(3) if not _is_zero(gram[i, j], tol)]
-    if bad:
-        numeric = [abs(float(v)) for v in bad if not getattr(v, "free_symbols", None)]
-        found = f"an entry of size {max(numeric):.3g}" if numeric else f"the entry {bad[0]}"
-        raise ValueError(f"Expected an orthonormal rotation block (R^T R = I within tol={tol:g}), "
-                         f"got R^T R - I with {found}.")
-    det = R.det() if bk.symbolic else np.linalg.det(R)
-    if not _is_zero(det - 1, tol):
-        shown = f"{float(det):g}" if not getattr(det, "free_symbols", None) else str(det)
-        raise ValueError(f"Expected a rotation block with determinant +1, got {shown} (a reflection).")
+    check_rotation(M[:3, :3], tol=tol)
     return M
 
 
