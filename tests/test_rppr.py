@@ -162,17 +162,35 @@ def test_fk_of_every_solution_reproduces_the_target(L):
                 assert np.all(np.isfinite(q))
                 assert fk_error(q, r_d, L) < 1e-9 * max(1.0, rho)
         elif res.kind == "singular-single":
-            assert abs(m) <= tol and rho > tol
+            assert abs(m) <= tol and rho + L * abs(math.cos(r_d[3])) > tol
             (q,) = res.solutions
             assert q[2] == 0.0 and np.all(np.isfinite(q))
             assert fk_error(q, r_d, L) <= tol + 1e-12
         elif res.kind == "singular-infinite":
-            assert abs(m) <= tol and rho <= tol and res.free == ("q1",)
+            assert abs(m) <= tol and rho + L * abs(math.cos(r_d[3])) <= tol and res.free == ("q1",)
             for a in rng.uniform(-np.pi, np.pi, 3):
-                assert fk_error(res.with_free(a), r_d, L) <= 3 * tol + 1e-12
+                assert fk_error(res.with_free(a), r_d, L) <= tol + 1e-12
         else:
             assert m < -tol and res.solutions == ()
     assert all(v > 100 for v in seen.values()), seen
+
+
+@pytest.mark.parametrize("rho, dalpha", [(1e-9, 1e-9), (1e-9, -1e-9), (0.6e-9, 0.4e-9), (0.0, 0.6e-9),
+                                         (0.9e-9, 0.0), (0.3e-9, -0.2e-9)])
+def test_singular_targets_are_reproduced_within_tol(rho, dalpha):
+    """The documented bound: FK of every returned solution (every q1 of a singular-infinite
+    family) lands within tol of the target. rho ~ 1e-9 with alpha = pi/2 + 1e-9 used to be
+    called singular-infinite although q1 = pi misses it by rho + L|cos(alpha)| = 2.5e-9."""
+    tol = 1e-9
+    for t in np.linspace(-np.pi, np.pi, 9):
+        r_d = (rho * math.cos(t), rho * math.sin(t), 3.0, math.pi / 2 + dalpha)
+        res = inverse_kinematics(r_d, L_EXAM, tol=tol)
+        assert res.is_singular, res
+        qs = ([res.with_free(a) for a in np.linspace(-np.pi, np.pi, 73)] if res.kind == "singular-infinite"
+              else [np.array(q) for q in res.solutions])
+        assert max(fk_error(q, r_d, L_EXAM) for q in qs) <= tol, res
+    c = L_EXAM * abs(math.cos(math.pi / 2 + dalpha))
+    assert res.kind == ("singular-infinite" if rho + c <= tol else "singular-single")
 
 
 def test_q_plus_and_q_minus_are_the_two_branches():
@@ -187,6 +205,67 @@ def test_q_plus_and_q_minus_are_the_two_branches():
         qm = res.q_minus
         assert math.isclose(qm[2], -q[2], abs_tol=1e-12) and np.allclose(qm[[1, 3]], q[[1, 3]], atol=1e-12)
         assert fk_error(qm, task_vector(q, L_EXAM), L_EXAM) < 1e-12
+
+
+@pytest.mark.parametrize("r_d, L, match", [
+    ([0, 0, 3, np.pi / 2], L_EXAM, "p_x\\^2 \\+ p_y\\^2 - L\\^2 cos\\^2\\(alpha\\) = -8.4"),   # r_d2: -2e-32 radicand
+    ([0, 0, 3, sp.pi / 2], sp.Rational(3, 2), "atan2\\(0, 0\\)"),                            # exact r_d2
+    ([1, 1, 2, 0], L_EXAM, "p_x\\^2 \\+ p_y\\^2 - L\\^2 cos\\^2\\(alpha\\) = -0.25 < 0"),   # r_d3, inside
+    ([1, 1, 2, 0], sp.Rational(3, 2), "= -1/4 < 0"),
+])
+def test_branch_refuses_targets_where_it_has_no_value(r_d, L, match):
+    for sign in (1, -1):
+        with pytest.raises(ValueError, match=match) as err:
+            branch(r_d, L, sign)
+        assert "use inverse_kinematics" in str(err.value)
+
+
+def test_branch_on_the_cylinder_and_regular_is_finite():
+    q = branch([0, 1.5, 4, 0], L_EXAM, 1)                                   # r_d4: q3 = 0, q1 defined
+    np.testing.assert_allclose(q, [math.pi / 2, 4, 0, 0], atol=1e-15)
+    for r_d in ([2, 2, 4, -np.pi / 4], [2.5, -0.2, 1, 1.2], [0.1, 0.1, 3, 0.05 + np.pi / 2]):
+        for sign in (1, -1):
+            q = branch(r_d, L_EXAM, sign)
+            assert np.all(np.isfinite(q)) and fk_error(q, r_d, L_EXAM) < 1e-12
+
+
+def test_exact_inputs_stay_exact():
+    """Integers and Rationals next to symbols stay exact (no 1.50000000000000)."""
+    L = sp.Rational(3, 2)
+    q = branch([2, 2, 4, -sp.pi / 4], L, +1)
+    assert not q.has(sp.Float)
+    assert q[1] == 4 + 3 * sp.sqrt(2) / 4 and q[2] == sp.sqrt(110) / 4
+    q = branch([0, 3, 4, sp.Integer(0)], 3, +1)
+    assert q == sp.Matrix([sp.pi / 2, 4, 0, 0]) and not q.has(sp.Float)
+    r = task_vector([sp.pi / 2, 1, 2, 0], 2)
+    assert r == sp.Matrix([2, 2, 1, 0]) and not r.has(sp.Float)
+    J = jacobian([sp.Integer(0), 1, 0, 0], 2)
+    assert not J.has(sp.Float) and J[1, 0] == 2 and J[2, 3] == 2
+    assert isinstance(ws1_radius(sp.pi / 3, 2), sp.Integer) and ws1_radius(sp.pi / 3, 2) == 1
+    assert isinstance(jacobian_determinant([q1, 1, 2, 0], 2), sp.Integer)
+    # a float stays a float, as given
+    assert task_vector(Q, 1.5).has(sp.Float) and isinstance(ws1_radius(0.3, 1.5), float)
+
+
+def test_task_vector_and_jacobian_follow_the_dh_chain(monkeypatch):
+    """r and J come from dh_chain (one definition): a changed table changes both."""
+    from robotics1.dh import DHChain, DHLink
+
+    def other_chain(L):   # the same robot with the last joint twisted: a different r(q)
+        return DHChain([DHLink(0, 0, 0, 0, "R"), DHLink(sp.pi / 2, 0, 0, 0, "P"),
+                        DHLink(0, 0, 0, 0, "P"), DHLink(sp.pi / 2, L, 0, 0, "R")])
+
+    rppr._model.cache_clear()
+    monkeypatch.setattr(rppr, "dh_chain", other_chain)
+    try:
+        T = other_chain(Ls).fk(Q)
+        expected = sp.Matrix([*T[:3, 3], q4])
+        assert sp.simplify(task_vector(Q, Ls) - expected) == sp.zeros(4, 1)
+        assert sp.simplify(jacobian(Q, Ls) - expected.jacobian(sp.Matrix(Q))) == sp.zeros(4, 4)
+        q = np.array([0.3, 1.0, -2.0, 0.5])
+        np.testing.assert_allclose(task_vector(q, 1.5), np.r_[other_chain(1.5).fk(q)[:3, 3], q[3]], atol=1e-12)
+    finally:
+        rppr._model.cache_clear()
 
 
 def test_branch_symbolic_solves_eq_1():
@@ -260,6 +339,12 @@ def test_workspace():
     ([1, 2, 3, 0], float("nan"), "Expected L to be a finite real number"),
     ("abcd", 1.5, "Expected r_d to be a sequence"),
     (3.0, 1.5, "Expected r_d to be a sequence"),
+    ({0.0, 1.5, 4.0, 0.1}, 1.5, "Expected r_d to be a sequence"),        # a set has no order
+    ({"px": 0, "py": 1.5, "pz": 4, "alpha": 0}, 1.5, "Expected r_d to be a sequence"),  # nor do dict keys
+    (range(4), 1.5, "Expected r_d to be a sequence"),
+    (np.zeros((2, 2)), 1.5, "Expected r_d to be a sequence"),
+    (sp.zeros(2, 2), 1.5, "Expected r_d to be a sequence"),
+    ([1, 2, 3, 0], 1.5 + 0j, "Expected L to be a finite real number"),
 ])
 def test_bad_input(r_d, L, match):
     with pytest.raises(ValueError, match=match):
@@ -284,6 +369,39 @@ def test_bad_input_other_functions():
         res.with_free(0.0)
 
 
+def test_vectors_of_every_accepted_kind():
+    for r_d in ([0, 1.5, 4, 0], (0, 1.5, 4, 0), np.array([0, 1.5, 4, 0]), sp.Matrix([0, 1.5, 4, 0]),
+                sp.Matrix([[0, 1.5, 4, 0]])):
+        assert inverse_kinematics(r_d, L_EXAM).kind == "singular-single"
+    with pytest.raises(ValueError, match="Expected q to be a sequence"):
+        task_vector({0.0, 1.0, 2.0, 3.0}, 1.5)
+    with pytest.raises(ValueError, match="Expected r_d to be a sequence"):
+        branch({0.0, 1.0, 2.0, 3.0}, 1.5)
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: in_ws1(["a", 1, 2], 0.0, L_EXAM), r"Expected p\[0\] to be a finite real number, got 'a'"),
+    (lambda: in_ws1([1, None, 2], 0.0, L_EXAM), r"Expected p\[1\] to be a finite real number"),
+    (lambda: in_ws1([1, 1], 0.0, L_EXAM), "Expected p to have 3 components"),
+    (lambda: in_ws1({1.0, 2.0, 3.0}, 0.0, L_EXAM), "Expected p to be a sequence"),
+    (lambda: in_ws1([1, 1, 2], "a", L_EXAM), "Expected alpha to be a finite real number"),
+    (lambda: in_ws1([1, 1, 2], 0.0, L_EXAM, tol=float("nan")), "Expected tol to be a finite real number, got nan"),
+    (lambda: in_ws1([1, 1, 2], 0.0, L_EXAM, tol=float("inf")), "Expected tol to be a finite real number"),
+    (lambda: in_ws1([1, 1, 2], 0.0, L_EXAM, tol=-1e-9), "Expected tol >= 0"),
+    (lambda: in_ws1([sp.Symbol("x"), 1, 2], 0.0, L_EXAM), r"Expected p\[0\] to be a number"),
+    (lambda: in_secondary_workspace([1, 1, 2], L_EXAM, tol=float("nan")), "Expected tol to be a finite real number"),
+    (lambda: in_secondary_workspace([1, 1, 2], -1.0), "Expected L to be a positive length"),
+    (lambda: reachable_alpha(["a", 1, 2], L_EXAM), r"Expected p\[0\] to be a finite real number, got 'a'"),
+    (lambda: reachable_alpha([1, 1, float("nan")], L_EXAM), r"Expected p\[2\] to be a finite real number"),
+    (lambda: reachable_alpha([1, 1, 2, 3], L_EXAM), "Expected p to have 3 components"),
+    (lambda: reachable_alpha([1, 1, 2], sp.Symbol("L", positive=True)), "Expected L to be a number"),
+    (lambda: inverse_kinematics([1, 2, 3, 0], L_EXAM, tol=float("nan")), "Expected tol to be a finite real number"),
+])
+def test_bad_input_workspace(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
 def test_result_is_frozen_and_prints():
     res = inverse_kinematics([2, 2, 4, -np.pi / 4], L_EXAM)
     with pytest.raises(AttributeError):
@@ -297,6 +415,7 @@ def test_no_solution_is_missed_scipy_least_squares():
     from scipy.optimize import least_squares
 
     rng = np.random.default_rng(11)
+    converged = total = 0
     for _ in range(30):
         q_true = np.r_[rng.uniform(-np.pi, np.pi), rng.uniform(-3, 3), rng.uniform(0.2, 3) * rng.choice([-1, 1]),
                        rng.uniform(-1.4, 1.4)]
@@ -305,8 +424,12 @@ def test_no_solution_is_missed_scipy_least_squares():
         assert res.kind == "regular"
         for q0 in rng.uniform(-3, 3, (4, 4)):
             fit = least_squares(lambda x: task_vector(x, L_EXAM) - r_d, q0, xtol=1e-14, ftol=1e-14, gtol=1e-14)
+            total += 1
             if np.max(np.abs(fit.fun)) > 1e-9:      # a local minimum that is not a solution
                 continue
+            converged += 1
             d = [np.abs(np.r_[math.remainder(fit.x[0] - s[0], 2 * math.pi), fit.x[1:] - np.array(s[1:])]).max()
                  for s in res.solutions]
             assert min(d) < 1e-6, (fit.x, res.solutions)
+    # the check above must have run: most starts converge (all 120 do with this seed)
+    assert total == 120 and converged >= 0.9 * total, (converged, total)

@@ -49,11 +49,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 import sympy as sp
 
-from ._backend import as_real, backend
+from ._backend import NUMERIC, as_real, backend
+from .dh import _exact
 
 __all__ = [
     "KINDS",
@@ -77,7 +79,8 @@ KINDS = ("regular", "singular-infinite", "none", "singular-single")
 # singular cylinder sqrt(px^2+py^2) = L|cos(alpha)|. Well above the rounding
 # of double-precision trigonometry at metre scale (~1e-16 m, e.g. L*cos(pi/2)
 # = 9.2e-17), well below any physical resolution; a target classified
-# singular within it is reproduced by forward kinematics to within it.
+# singular within it is reproduced by forward kinematics to within it (the
+# singular-infinite class asks rho + L|cos(alpha)| <= tol for that).
 DEFAULT_TOL = 1e-9
 
 
@@ -93,15 +96,44 @@ def _check_L(L):
     return L
 
 
-def _check_vector(v, name: str, what: str):
-    if isinstance(v, sp.MatrixBase):
-        v = list(v)
-    if isinstance(v, (str, bytes)) or not hasattr(v, "__len__"):
-        raise ValueError(f"Expected {name} to be a sequence of 4 numbers {what}, got {v!r}.")
-    items = list(np.asarray(v, dtype=object).ravel()) if isinstance(v, np.ndarray) else list(v)
-    if len(items) != 4:
-        raise ValueError(f"Expected {name} to have 4 components {what}, got {len(items)}: {v!r}.")
+def _check_vector(v, name: str, what: str, n: int = 4):
+    """The ``n`` components of a list, tuple, 1-D ndarray or sympy vector, each
+    checked by ``as_real`` (anything else, e.g. a set or a dict, is refused:
+    its order is not the components' order)."""
+    if isinstance(v, sp.MatrixBase) and 1 in v.shape:
+        items = list(v)
+    elif isinstance(v, np.ndarray) and v.ndim == 1:
+        items = list(v)
+    elif isinstance(v, (list, tuple)):
+        items = list(v)
+    else:
+        raise ValueError(f"Expected {name} to be a sequence (list, tuple, 1-D array or sympy vector) "
+                         f"of {n} numbers {what}, got {v!r}.")
+    if len(items) != n:
+        raise ValueError(f"Expected {name} to have {n} components {what}, got {len(items)}: {v!r}.")
     return [as_real(x, f"{name}[{i}]") for i, x in enumerate(items)]
+
+
+def _number(value, name: str, what: str = "a number (not a free symbol)") -> float:
+    """``as_real`` and then a float: for the functions that only compute with numbers."""
+    value = as_real(value, name)
+    try:
+        return float(value)
+    except TypeError as err:
+        raise ValueError(f"Expected {name} to be {what}, got {value!r}.") from err
+
+
+def _check_tol(tol) -> float:
+    tol = _number(tol, "tol")
+    if tol < 0:
+        raise ValueError(f"Expected tol >= 0, got {tol!r}.")
+    return tol
+
+
+def _exact_if_symbolic(bk, *values):
+    """The inputs as they enter a formula: exact sympy numbers (integral floats
+    back to Integers, as in :mod:`robotics1.dh`) when symbolic, as given otherwise."""
+    return tuple(_exact(v) for v in values) if bk.symbolic else values
 
 
 # --------------------------------------------------------------------------- #
@@ -134,8 +166,51 @@ def dh_chain(L):
     ])
 
 
+class _Model:
+    """``r(q)`` and ``J(q)`` derived once from :func:`dh_chain`, in template symbols
+    (replaced all at once by :func:`_evaluate`, so a caller's own ``q1``... or
+    ``L`` cannot clash with them)."""
+
+    def __init__(self):
+        self.q = tuple(sp.Symbol(f"q{i}", real=True) for i in range(1, 5))
+        self.L = sp.Symbol("L", positive=True)
+        T = dh_chain(self.L).fk(list(self.q))
+        r = sp.Matrix([*T[:3, 3], self.q[3]])          # origin of RF_4 in RF_0, and alpha = q4
+        self.r = (r, _lambdify(self, r))
+        J = r.jacobian(sp.Matrix(self.q))               # J = dr/dq
+        self.J = (J, _lambdify(self, J))
+
+
+def _lambdify(model, M):
+    f = sp.lambdify((*model.q, model.L), M.tolist(), "numpy")
+    return lambda *args: np.array(f(*args), dtype=float)
+
+
+@lru_cache(maxsize=None)
+def _model() -> _Model:
+    return _Model()
+
+
+def _evaluate(formula, q, L):
+    """A formula of :class:`_Model` at ``(q, L)``: float array (numbers) or sympy Matrix (symbols)."""
+    expr, numeric = formula
+    q = _check_vector(q, "q", "(q1, q2, q3, q4)")
+    L = _check_L(L)
+    bk = backend(*q, L)
+    if not bk.symbolic:
+        out = numeric(*q, L)
+        return out.ravel() if out.shape[1] == 1 else out
+    q, L = _exact_if_symbolic(bk, *q), _exact(L)
+    model = _model()
+    return expr.xreplace({**dict(zip(model.q, q)), model.L: L})
+
+
 def task_vector(q, L):
     r"""The task vector ``r(q) = (p_x, p_y, p_z, alpha)`` of eq. (1).
+
+    The position of the origin of ``RF_4`` given by :func:`dh_chain` (its
+    forward kinematics, derived once symbolically and reused, compiled, for
+    numbers), followed by ``q4``.
 
     Parameters
     ----------
@@ -157,16 +232,7 @@ def task_vector(q, L):
     >>> task_vector([0.0, 1.0, 0.0, 0.0], 1.5)
     array([1.5, 0. , 1. , 0. ])
     """
-    q1, q2, q3, q4 = _check_vector(q, "q", "(q1, q2, q3, q4)")
-    L = _check_L(L)
-    bk = backend(q1, q2, q3, q4, L)
-    r = bk.matrix([
-        [q3 * bk.sin(q1) + L * bk.cos(q1) * bk.cos(q4)],
-        [-q3 * bk.cos(q1) + L * bk.sin(q1) * bk.cos(q4)],
-        [q2 + L * bk.sin(q4)],
-        [q4],
-    ])
-    return r if bk.symbolic else r.ravel()
+    return _evaluate(_model().r, q, L)
 
 
 def branch(r_d, L, sign: int = +1):
@@ -181,7 +247,9 @@ def branch(r_d, L, sign: int = +1):
 
     The bare formula, for symbols and for numbers: it is valid only where the
     problem is regular (``p_x^2 + p_y^2 > L^2\cos^2\alpha``). For numbers
-    use :func:`inverse_kinematics`, which classifies first.
+    use :func:`inverse_kinematics`, which classifies first; here a target
+    where the formula has no value (a negative radicand, or ``atan2(0, 0)``)
+    raises instead of returning NaN.
 
     Parameters
     ----------
@@ -194,25 +262,62 @@ def branch(r_d, L, sign: int = +1):
     -------
     q : array, shape (4,) or sympy.Matrix, shape (4, 1)
 
+    Raises
+    ------
+    ValueError
+        Bad ``r_d``, ``L`` or ``sign``; a target off the regular region where
+        the formula has no value: ``p_x^2 + p_y^2 - L^2\cos^2\alpha < 0``
+        (for numbers, or exact sympy numbers), or both ``atan2`` arguments 0.
+
     Examples
     --------
     >>> import sympy as sp
     >>> px, py, pz, a = sp.symbols("p_x p_y p_z alpha", real=True)
     >>> branch([px, py, pz, a], sp.Symbol("L", positive=True), -1)[2]
     -sqrt(-L**2*cos(alpha)**2 + p_x**2 + p_y**2)
+    >>> branch([0, 0, 3, sp.pi / 2], sp.Rational(3, 2), +1)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected a target where the regular branch is defined (atan2 arguments not both 0), got r_d = [0, 0, 3, pi/2] with q3 = 0, atan2(0, 0): q1 is undefined; use inverse_kinematics, which classifies the target.
     """
     if sign not in (1, -1):
         raise ValueError(f"Expected sign +1 or -1, got {sign!r}.")
     px, py, pz, alpha = _check_vector(r_d, "r_d", "(p_x, p_y, p_z, alpha)")
     L = _check_L(L)
     bk = backend(px, py, pz, alpha, L)
-    c = L * bk.cos(alpha)
-    q4 = alpha
-    q2 = pz - L * bk.sin(alpha)
-    q3 = sign * bk.sqrt(px**2 + py**2 - c**2)
-    q1 = bk.atan2(py * c + px * q3, px * c - py * q3)
-    q = bk.matrix([[q1], [q2], [q3], [q4]])
+    px, py, pz, alpha, L = _exact_if_symbolic(bk, px, py, pz, alpha, L)
+    shown = [px, py, pz, alpha]
+    c, q2, q4 = _c_q2_q4(pz, alpha, L, bk)
+    radicand = _q3_squared(px, py, c)
+    if (radicand.is_negative if bk.symbolic else radicand < 0):
+        raise ValueError(
+            "Expected a target in the regular region p_x^2 + p_y^2 >= L^2 cos^2(alpha), "
+            f"got r_d = {shown} with p_x^2 + p_y^2 - L^2 cos^2(alpha) = {radicand} < 0; "
+            "use inverse_kinematics, which classifies the target.")
+    q3 = sign * bk.sqrt(radicand)
+    y, x = _atan2_args(px, py, c, q3)
+    if (y.is_zero and x.is_zero) if bk.symbolic else (y == 0 and x == 0):
+        raise ValueError(
+            "Expected a target where the regular branch is defined (atan2 arguments not both 0), "
+            f"got r_d = {shown} with q3 = {q3}, atan2(0, 0): q1 is undefined; "
+            "use inverse_kinematics, which classifies the target.")
+    q = bk.matrix([[bk.atan2(y, x)], [q2], [q3], [q4]])
     return q if bk.symbolic else q.ravel()
+
+
+def _c_q2_q4(pz, alpha, L, bk):
+    """``c = L cos(alpha)``, and eqs. (2), (3): ``q2 = p_z - L sin(alpha)``, ``q4 = alpha``."""
+    return L * bk.cos(alpha), pz - L * bk.sin(alpha), alpha
+
+
+def _q3_squared(px, py, c):
+    """``q3^2 = p_x^2 + p_y^2 - c^2`` (eq. (5))."""
+    return px**2 + py**2 - c**2
+
+
+def _atan2_args(px, py, c, q3):
+    """``(y, x)`` of eq. (6), ``q1 = atan2(y, x)``."""
+    return py * c + px * q3, px * c - py * q3
 
 
 # --------------------------------------------------------------------------- #
@@ -318,13 +423,14 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
 
     * :math:`m < -\mathrm{tol}`: ``"none"`` (inside the cylinder, eq. (5)
       would give an imaginary ``q3``);
-    * :math:`|m| \le \mathrm{tol}` and :math:`\rho \le \mathrm{tol}`:
-      ``"singular-infinite"``, ``q3 = 0`` and the target on ``z_0`` (so
-      :math:`\cos\alpha \approx 0`): ``q1`` is free;
-    * :math:`|m| \le \mathrm{tol}`, :math:`\rho > \mathrm{tol}`:
+    * :math:`\rho + |c| \le \mathrm{tol}` (so :math:`|m| \le \mathrm{tol}`):
+      ``"singular-infinite"``, ``q3 = 0``, the target on ``z_0`` and
+      :math:`\cos\alpha \approx 0`: ``q1`` is free;
+    * :math:`|m| \le \mathrm{tol}`, :math:`\rho + |c| > \mathrm{tol}`:
       ``"singular-single"``, ``q3 = 0`` and
-      :math:`q_1 = \mathrm{atan2}(p_y c, p_x c)`;
-    * :math:`m > \mathrm{tol}`: ``"regular"``, :func:`branch` with both signs.
+      :math:`q_1 = \mathrm{atan2}(p_y c, p_x c)` (here :math:`\rho > 0`
+      and :math:`c \ne 0`);
+    * :math:`m > \mathrm{tol}`: ``"regular"``, the formulas of :func:`branch` with both signs.
 
     Always ``q4 = alpha`` and ``q2 = p_z - L sin(alpha)``. Deciding on ``m``
     with a tolerance keeps rounding (``L cos(pi/2) = 9e-17``, so
@@ -338,8 +444,9 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
         Length of the last link [m].
     tol : float >= 0, optional
         Tolerance [m] on ``m``; default 1e-9. Forward kinematics of a returned
-        solution reproduces ``r_d`` to within ``tol`` (singular-single), within
-        ``3 tol`` for every ``q1`` (singular-infinite), to rounding (regular).
+        solution reproduces ``r_d`` to within ``tol`` (singular-single: the
+        error is ``|m|``; singular-infinite, for every ``q1``: at most
+        ``rho + |c|``), to rounding (regular).
 
     Returns
     -------
@@ -348,7 +455,7 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     Raises
     ------
     ValueError
-        ``r_d`` not 4 finite real numbers, ``L <= 0``, ``tol < 0``.
+        ``r_d`` not 4 finite real numbers, ``L <= 0``, ``tol`` not a finite number ``>= 0``.
 
     Examples
     --------
@@ -372,15 +479,13 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
         L = float(L)
     except TypeError as err:
         raise ValueError(f"Expected L to be a number, got {L!r}.") from err
-    tol = as_real(tol, "tol")
-    if tol < 0:
-        raise ValueError(f"Expected tol >= 0, got {tol!r}.")
+    tol = _check_tol(tol)
 
-    c = L * math.cos(alpha)
+    c, q2, q4 = _c_q2_q4(pz, alpha, L, NUMERIC)
+    c = float(c)
     rho = math.hypot(px, py)
     margin = rho - abs(c)
-    q2 = _py(pz - L * math.sin(alpha))
-    q4 = _py(alpha)
+    q2, q4 = _py(q2), _py(q4)
     common = dict(margin=_py(margin), r_d=(px, py, pz, alpha), L=L, tol=tol)
     radius = f"{abs(c):.4g}"
 
@@ -388,17 +493,19 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
         return RPPRInverse(
             kind="none", solutions=(), free=(), fixed={},
             reason=(f"out of the workspace WS1(alpha): sqrt(px^2 + py^2) = {rho:.4g} < L|cos(alpha)| = {radius}, "
-                    f"q3^2 = px^2 + py^2 - L^2 cos^2(alpha) = {rho**2 - c**2:.4g} < 0"),
+                    f"q3^2 = px^2 + py^2 - L^2 cos^2(alpha) = {_q3_squared(px, py, c):.4g} < 0"),
             **common)
     if margin <= tol:
-        if rho <= tol:
+        # q1 free only where every q1 reproduces the target to within tol:
+        # |(c cos q1, c sin q1) - (px, py)| <= |c| + rho
+        if rho + abs(c) <= tol:
             return RPPRInverse(
                 kind="singular-infinite", solutions=(), free=("q1",),
                 fixed={"q2": q2, "q3": 0.0, "q4": q4},
                 reason=(f"q3 = 0 and px^2 + py^2 = 0 (target on z0, L cos(alpha) = {c:.2g}): "
                         "q1 is undefined, any value solves"),
                 **common)
-        q1 = _py(math.atan2(py * c, px * c))  # c != 0 here: |c| >= rho - tol > 0
+        q1 = _py(math.atan2(py * c, px * c))  # eq. (6) with q3 = 0; rho > 0 and c != 0 here
         q = (q1, q2, 0.0, q4)
         return RPPRInverse(
             kind="singular-single", solutions=(q,), free=(),
@@ -406,7 +513,11 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
             reason=(f"q3 = 0: the target is on the cylinder px^2 + py^2 = L^2 cos^2(alpha) "
                     f"of radius {radius} (margin {margin:.2g})"),
             **common)
-    sols = tuple(tuple(_py(x) for x in branch((px, py, pz, alpha), L, s)) for s in (+1, -1))
+    # regular: eqs. (5), (6) for both signs; q3^2 > 0 here up to rounding (m > tol),
+    # max() keeps the ulp-level tol = 0 edge from a NaN
+    q3_abs = NUMERIC.sqrt(max(_q3_squared(px, py, c), 0.0))
+    sols = tuple((_py(NUMERIC.atan2(*_atan2_args(px, py, c, s * q3_abs))), q2, _py(s * q3_abs), q4)
+                 for s in (+1, -1))
     return RPPRInverse(
         kind="regular", solutions=sols, free=(), fixed={},
         reason=f"sqrt(px^2 + py^2) = {rho:.4g} > L|cos(alpha)| = {radius}: two solutions, q3 = +-{sols[0][2]:.4g}",
@@ -418,6 +529,8 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
 # --------------------------------------------------------------------------- #
 def jacobian(q, L):
     r"""The analytic Jacobian :math:`J(q) = \partial r / \partial q` of eq. (1), shape (4, 4).
+
+    Differentiated symbolically, once, from the task vector of :func:`task_vector`.
 
     .. math::
 
@@ -434,16 +547,7 @@ def jacobian(q, L):
     >>> sp.simplify(jacobian(q, L) - task_vector(q, L).jacobian(sp.Matrix(q))) == sp.zeros(4, 4)
     True
     """
-    q1, q2, q3, q4 = _check_vector(q, "q", "(q1, q2, q3, q4)")
-    L = _check_L(L)
-    bk = backend(q1, q2, q3, q4, L)
-    s1, c1, s4, c4 = bk.sin(q1), bk.cos(q1), bk.sin(q4), bk.cos(q4)
-    return bk.matrix([
-        [q3 * c1 - L * s1 * c4, 0, s1, -L * c1 * s4],
-        [q3 * s1 + L * c1 * c4, 0, -c1, -L * s1 * s4],
-        [0, 1, 0, L * c4],
-        [0, 0, 0, 1],
-    ])
+    return _evaluate(_model().J, q, L)
 
 
 def _det(M):
@@ -497,16 +601,26 @@ def ws1_radius(alpha, L):
     alpha = as_real(alpha, "alpha")
     L = _check_L(L)
     bk = backend(alpha, L)
-    c = L * bk.cos(alpha)
-    return sp.Abs(c) if bk.symbolic else float(abs(c))
+    alpha, L = _exact_if_symbolic(bk, alpha, L)
+    radius = abs(L * bk.cos(alpha))         # abs: sympy Abs or numpy absolute
+    return radius if bk.symbolic else float(radius)
 
 
 def in_ws1(p, alpha, L, tol: float = DEFAULT_TOL) -> bool:
-    """Whether the position ``p`` (3 numbers) is in ``WS1(alpha)``, within ``tol`` [m]."""
-    p = np.asarray(p, dtype=float)
-    if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise ValueError(f"Expected p to be 3 finite numbers, got {p!r}.")
-    return bool(math.hypot(p[0], p[1]) >= float(ws1_radius(alpha, L)) - tol)
+    """Whether the position ``p`` (3 numbers) is in ``WS1(alpha)``, within ``tol`` [m] (finite, >= 0).
+
+    Examples
+    --------
+    >>> in_ws1([0, 1.5, 4], 0.0, 1.5), in_ws1([1, 1, 2], 0.0, 1.5)
+    (True, False)
+    """
+    p = _check_point(p)
+    radius = ws1_radius(_number(alpha, "alpha"), _number(_check_L(L), "L"))
+    return bool(math.hypot(p[0], p[1]) >= radius - _check_tol(tol))
+
+
+def _check_point(p):
+    return [_number(x, f"p[{i}]") for i, x in enumerate(_check_vector(p, "p", "(p_x, p_y, p_z)", n=3))]
 
 
 def in_secondary_workspace(p, L, tol: float = DEFAULT_TOL) -> bool:
@@ -531,10 +645,8 @@ def reachable_alpha(p, L):
     >>> [tuple(round(x, 4) for x in iv) for iv in reachable_alpha([1, 1, 2], 1.5)]
     [(-2.8018, -0.3398), (0.3398, 2.8018)]
     """
-    p = np.asarray(p, dtype=float)
-    if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise ValueError(f"Expected p to be 3 finite numbers, got {p!r}.")
-    L = float(_check_L(L))
+    p = _check_point(p)
+    L = _number(_check_L(L), "L")
     rho = math.hypot(p[0], p[1])
     if rho >= L:
         return [(-math.pi, math.pi)]
