@@ -270,7 +270,11 @@ class CylinderArtist:
         side = [[[r * c[k], r * s[k], -h2], [r * c[k + 1], r * s[k + 1], -h2],
                  [r * c[k + 1], r * s[k + 1], h2], [r * c[k], r * s[k], h2]] for k in range(n_sides)]
         caps = [[[r * c[k], r * s[k], z] for k in range(n_sides)] for z in (-h2, h2)]
-        self._faces = [np.array(f) for f in side + caps]
+        # Every face gets the same number of vertices (a face's last vertex
+        # repeated): matplotlib pads faces of unequal length with uninitialised
+        # memory, on which numpy can warn at random while projecting.
+        m = max(4, n_sides)
+        self._faces = [np.array(f + [f[-1]] * (m - len(f))) for f in side + caps]
         mid = (a[:-1] + a[1:]) / 2.0
         self._normals = np.vstack([np.column_stack([np.cos(mid), np.sin(mid), np.zeros(n_sides)]),
                                    [[0, 0, -1], [0, 0, 1]]])
