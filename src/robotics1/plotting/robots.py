@@ -40,13 +40,11 @@ True
 
 from __future__ import annotations
 
-import numbers
-
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle, Polygon
 
-from .frames import AXIS_COLORS, CylinderArtist, FrameArtist, make_3d_axes
+from .frames import AXIS_COLORS, CylinderArtist, FrameArtist, _positive, make_3d_axes
 
 __all__ = ["PLANES", "RobotArtist2D", "plot_robot_2d", "RobotArtist3D", "plot_robot_3d", "plot_boundary"]
 
@@ -64,12 +62,6 @@ NORMAL_TOL = 1e-6
 LINK_COLOR = "0.25"
 JOINT_COLOR = "tab:orange"
 GRIPPER_COLOR = "0.15"
-
-
-def _positive(value, name):
-    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not np.isfinite(value) or value <= 0:
-        raise ValueError(f"Expected {name} to be a positive number, got {value!r}.")
-    return float(value)
 
 
 def _numeric_poses(chain, q):
