@@ -1,10 +1,12 @@
 """What nbval does not compare in the stored notebooks: figures and animations.
 
-nbval skips image outputs, so these tests check, for every chapter, that each
-captioned figure cell really stores an image, that each animation cell stores
-an offline player, and that the chapter follows the book's conventions
-(exam-numbered captions, a static stand-in after every widget, the exam's
-numbers asserted with assert_printed).
+nbval skips image outputs, and tools/nbval_sanitize.cfg replaces animation
+frames, so these tests check, for every chapter, that each captioned figure
+cell really stores an image, that each animation cell stores an offline
+player with all its frames, that nothing nbval compares holds image bytes
+(pins are results, not pixels), and that the chapter follows the book's
+conventions (exam-numbered captions, a static stand-in after every widget,
+the exam's numbers asserted with assert_printed).
 """
 
 import pathlib
@@ -12,10 +14,14 @@ import re
 
 import nbformat
 import pytest
+from nbval.plugin import get_sanitize_patterns
 
-BOOK = pathlib.Path(__file__).resolve().parent.parent / "book"
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+BOOK = ROOT / "book"
 CHAPTERS = sorted(BOOK.glob("exercise*.ipynb"))
 CAPTION = re.compile(r"^Fig\. (\d|E\d\.\d+) — \S")
+SANITIZERS = get_sanitize_patterns((ROOT / "tools" / "nbval_sanitize.cfg").read_text())
+NOT_COMPARED = {"image/png", "image/jpeg", "application/vnd.jupyter.widget-view+json"}  # nbval skips these
 
 
 def code_cells(path):
@@ -50,6 +56,26 @@ def test_every_animation_stores_an_offline_player(path):
         frames = html.count("data:image/png;base64,")
         assert frames >= 10, f"{path.name}: an animation stores {frames} frames"
         assert "https://" not in html and "http://" not in html, f"{path.name}: a player links the network"
+        text = "".join(o["data"].get("text/plain", "") for o in cell.outputs if "data" in o)
+        assert text.startswith(f"Animation: {frames} frames"), \
+            f"{path.name}: the animation's text/plain {text[:40]!r} does not state its {frames} frames"
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
+def test_nothing_nbval_compares_holds_image_bytes(path):
+    """Pins are results, not pixels: after the sanitizers, no compared output embeds an image."""
+    for i, cell in enumerate(code_cells(path)):
+        if "nbval-ignore-output" in cell.metadata.get("tags", []):
+            continue
+        for out in cell.get("outputs", []):
+            for mime, value in out.get("data", {}).items():
+                if mime in NOT_COMPARED:
+                    continue
+                assert not mime.startswith("image/"), f"{path.name}: code cell {i} stores {mime}, which nbval compares"
+                for regex, replace in SANITIZERS:
+                    value = re.sub(regex, replace, value)
+                images = re.findall(r"base64,(?!FRAME\b)|<svg\b", value)
+                assert not images, f"{path.name}: code cell {i} {mime} compares image bytes ({images[0]!r}...)"
 
 
 @pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)

@@ -91,6 +91,24 @@ def fresh(context, book):
         visit.page.close()
 
 
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_makereport(item, call):
+    """Carry the page weights a test measured in its report (pytest-xdist: to the controller)."""
+    report = yield
+    if call.when == "call":
+        page_name = getattr(item, "callspec", None) and item.callspec.params.get("page_name")
+        if page_name in WEIGHTS:
+            report.user_properties.append(("page weight", (page_name, WEIGHTS[page_name])))
+    return report
+
+
+def pytest_runtest_logreport(report):
+    for key, value in report.user_properties:
+        if key == "page weight":
+            page_name, weight = value
+            WEIGHTS[page_name] = dict(weight)
+
+
 def pytest_terminal_summary(terminalreporter):
     if not WEIGHTS:
         return
@@ -98,5 +116,5 @@ def pytest_terminal_summary(terminalreporter):
     tr.section("page weight (bytes read from disk to show each page)")
     width = max(len(name) for name in WEIGHTS)
     tr.write_line(f"{'page':<{width}}  {'page+images+animations':>22}  {'with shared css/js/fonts':>24}")
-    for name, w in WEIGHTS.items():
+    for name, w in sorted(WEIGHTS.items(), key=lambda kv: PAGES.index(kv[0]) if kv[0] in PAGES else len(PAGES)):
         tr.write_line(f"{name:<{width}}  {w['own'] / 1e6:>19.2f} MB  {w['total'] / 1e6:>21.2f} MB")

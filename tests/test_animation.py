@@ -1,0 +1,100 @@
+"""Animation pins are results, not pixels (robotics1.plotting.animation + tools/nbval_sanitize.cfg).
+
+An animation rendered under matplotlib's defaults and under the deliberately
+different rasterisation of tools/perturbed/matplotlibrc has other frame
+bytes, but what nbval compares (text/plain, and text/html after the
+project's sanitizers) is the same.
+"""
+
+import pathlib
+import re
+
+import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from matplotlib.animation import FuncAnimation
+from nbval.plugin import get_sanitize_patterns
+
+from robotics1.plotting.animation import EmbeddedAnimation, set_player_id, to_html
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+PERTURBED_RC = ROOT / "tools" / "perturbed" / "matplotlibrc"
+SANITIZERS = get_sanitize_patterns((ROOT / "tools" / "nbval_sanitize.cfg").read_text())
+FRAME = re.compile(r'frames\[\d+\] = "data:image/png;base64,([^"]*)"')
+
+
+def sanitized(text):
+    """What nbval compares: the text after every rule of tools/nbval_sanitize.cfg."""
+    for regex, replace in SANITIZERS:
+        text = re.sub(regex, replace, text)
+    return text
+
+
+def animation(n=6, caption=lambda k: f"$\\theta = {10 * k}°$ about $z$", dpi=40, interval=100):
+    fig, ax = plt.subplots(figsize=(2, 2), dpi=dpi)
+    ax.set_xlim(-1, 1)
+    ax.set_ylim(-1, 1)
+    ax.set_xlabel("$x$")
+    (line,) = ax.plot([], [], lw=2)
+    text = fig.text(0.05, 0.9, "")
+
+    def update(k):
+        a = np.radians(10 * k)
+        line.set_data([0, np.cos(a)], [0, np.sin(a)])
+        text.set_text(caption(k))
+        return line, text
+
+    return FuncAnimation(fig, update, frames=n, interval=interval, blit=False)
+
+
+def test_result_is_in_text_plain():
+    out = to_html(animation(n=3))
+    assert isinstance(out, EmbeddedAnimation)
+    assert out.n_frames == 3 and out.captions == ("$\\theta = 0°$ about $z$", "$\\theta = 10°$ about $z$",
+                                                  "$\\theta = 20°$ about $z$")
+    lines = repr(out).splitlines()
+    assert lines[0] == f"Animation: 3 frames, 100 ms each, plays once (player {out.player_id})"
+    assert lines[1:] == ["  frame 0: $\\theta = 0°$ about $z$", "  frame 1: $\\theta = 10°$ about $z$",
+                         "  frame 2: $\\theta = 20°$ about $z$"]
+    assert out._repr_html_() is out.data and len(plt.get_fignums()) == 0
+
+
+def test_pins_do_not_depend_on_the_rasteriser():
+    """The frames differ under another rasterisation; nothing that nbval compares does."""
+    default = to_html(animation())
+    with matplotlib.rc_context(fname=str(PERTURBED_RC)):
+        perturbed = to_html(animation())
+    frames_default, frames_perturbed = FRAME.findall(default.data), FRAME.findall(perturbed.data)
+    assert len(frames_default) == len(frames_perturbed) == 6
+    assert all(a != b for a, b in zip(frames_default, frames_perturbed))   # every frame's pixels differ
+    assert default.data != perturbed.data
+    assert sanitized(default.data) == sanitized(perturbed.data)            # what nbval compares does not
+    assert repr(default) == repr(perturbed)
+    assert "base64" not in sanitized(default.data).replace("base64,FRAME", "")  # no image byte is left
+    assert sanitized(default.data).count('"data:image/png;base64,FRAME"') == 6  # the frame count is
+
+
+def test_player_ids_follow_the_animations_data_not_its_pixels():
+    a, b = to_html(animation()), to_html(animation(dpi=30))            # other pixels, same animation
+    assert a.player_id == b.player_id and f"_anim_img{a.player_id}" in a.data
+    others = [to_html(animation(caption=lambda k: f"step {k}")), to_html(animation(n=5)),
+              to_html(animation(interval=50))]
+    ids = {a.player_id} | {o.player_id for o in others}
+    assert len(ids) == 4                                              # another animation, another id
+
+
+def test_truncated_animation_is_an_error():
+    with pytest.raises(ValueError, match=r"Expected all 6 frames under embed_limit_mb=0.001, got only 0"):
+        to_html(animation(), embed_limit_mb=0.001)
+    anim = animation()
+    with pytest.raises(ValueError, match="Expected default_mode"):
+        to_html(anim, default_mode="bounce")
+    assert to_html(anim).n_frames == 6
+
+
+def test_player_id_is_checked():
+    with pytest.raises(ValueError, match="Expected a player id of letters"):
+        set_player_id('<img id="_anim_img' + "a" * 32 + '">', "a-b")
+    with pytest.raises(ValueError, match="Expected matplotlib's jshtml player"):
+        set_player_id("<div></div>", "ab")
