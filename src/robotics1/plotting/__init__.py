@@ -4,7 +4,8 @@ the package that imports matplotlib).
 Modules: :mod:`~robotics1.plotting.animation` (embed a ``FuncAnimation`` in a
 static page), :mod:`~robotics1.plotting.frames` (3D axes, frames, cylinders),
 :mod:`~robotics1.plotting.robots` (DH chains in 2D and 3D, planar
-workspaces), :mod:`~robotics1.plotting.gears` (gear trains). Every drawing
-function takes ``ax=None`` and returns the axes; every artist has a
+workspaces), :mod:`~robotics1.plotting.gears` (gear trains),
+:mod:`~robotics1.plotting.live` (one figure redrawn in place for a widget).
+Every drawing function takes ``ax=None`` and returns the axes; every artist has a
 ``set_data`` (or ``set_angles``) method that a ``FuncAnimation`` can drive.
 """
