@@ -30,12 +30,20 @@ def pytest_generate_tests(metafunc):
         metafunc.parametrize("chapter", lab.CHAPTERS)
 
 
+def _snapshot(folder: pathlib.Path) -> dict:
+    return {str(p.relative_to(folder)): p.stat().st_mtime_ns for p in sorted(folder.rglob("*"))}
+
+
 @pytest.fixture(scope="session")
 def server():
+    before = _snapshot(lab.BOOK)
     start = time.perf_counter()
     with lab.serve() as running:
         TIMES["server start [s]"] = time.perf_counter() - start
         yield running
+    after = _snapshot(lab.BOOK)
+    changed = sorted(set(before.items()) ^ set(after.items()))
+    assert not changed, f"the JupyterLab tests wrote into book/: {changed[:5]}"
 
 
 @pytest.fixture(scope="session")

@@ -150,26 +150,31 @@ def stop(proc: subprocess.Popen, grace_s: float = 5.0) -> None:
     """End the server and every process it started.
 
     Kernels run in sessions of their own (jupyter_client starts them so), not
-    in the server's process group: they are listed first (psutil), then the
-    server is asked to stop (SIGTERM: it shuts its kernels down), and whatever
-    of them is still alive after ``grace_s`` is killed.
+    in the server's process group: the whole family is listed first (psutil),
+    then every member is sent SIGTERM at once (a kernel exits on it at once;
+    the server's own polite shutdown would ask each kernel in turn), and
+    whatever is still alive after ``grace_s`` is killed. Raises if anything
+    survives that.
     """
     import psutil
 
     try:
-        family = [psutil.Process(proc.pid), *psutil.Process(proc.pid).children(recursive=True)]
+        root = psutil.Process(proc.pid)
+        family = [root, *root.children(recursive=True)]
     except psutil.NoSuchProcess:
         family = []
-    if proc.poll() is None:
-        with contextlib.suppress(ProcessLookupError):
-            proc.terminate()
+    for p in family:
+        with contextlib.suppress(psutil.NoSuchProcess):
+            p.terminate()
     _, alive = psutil.wait_procs(family, timeout=grace_s)
     for p in alive:
         with contextlib.suppress(psutil.NoSuchProcess):
             p.kill()
-    psutil.wait_procs(alive, timeout=grace_s)
+    _, alive = psutil.wait_procs(alive, timeout=grace_s)
     with contextlib.suppress(subprocess.TimeoutExpired):
         proc.wait(grace_s)
+    if alive:
+        raise RuntimeError(f"Expected JupyterLab and its kernels to stop, still running: {alive}")
 
 
 # ----------------------------------------------------------------- the page
