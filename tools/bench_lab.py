@@ -11,6 +11,9 @@ ten times with the keyboard) and writes .bench/lab.json, flat
   the keydown to the redrawn output on screen (kernel idle after the change,
   the widget's image replaced and decoded, or its printed text changed, and
   one frame painted); the target is 150 ms;
+* ``lab kernel idle exerciseN [ms]``: the part of it until the kernel went
+  idle after the change (the callback ran and its output was sent); the
+  rest is the page's (receiving, decoding, painting);
 * ``lab server start [s]``, ``lab JupyterLab loaded [s]``,
   ``lab run all chapters [s]``: the phases of the test session;
 * ``lab tests wall [s]``: the whole pytest run, start to exit.

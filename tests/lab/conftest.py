@@ -19,10 +19,7 @@ import time
 import pytest
 
 import lab
-
-#: per widget (chapter): the redraw times of its slider moves, filled by the widget test
-REDRAWS: dict[str, list[float]] = {}
-TIMES: dict[str, float] = {}
+from lab import REDRAWS, TIMES
 
 
 def pytest_generate_tests(metafunc):
@@ -91,9 +88,7 @@ def reports(page, runs):
 
 
 def pytest_terminal_summary(terminalreporter):
-    from lab import summary
-
-    lines = summary(REDRAWS, TIMES)
+    lines = lab.summary(REDRAWS, TIMES)
     if lines:
         terminalreporter.section("JupyterLab: redraw after a slider move (median of the moves), times")
         for line in lines:

@@ -1,7 +1,7 @@
 """JupyterLab as its users run it: the server, the browser, and what a test does in it.
 
-Shared by the tests in this folder (``conftest.py``, ``test_lab.py``) and by
-``tools/bench_lab.py``, under this module's own name.
+Shared by the tests in this folder (``conftest.py``, ``test_lab.py``), under
+this module's own name (so that another ``conftest.py`` cannot shadow it).
 
 :func:`serve` starts the project's JupyterLab (``.venv``'s ``jupyter lab``) on
 127.0.0.1 at a free port with a random token, on a temporary copy of
@@ -211,12 +211,9 @@ RUN_ALL_JS = """
 async (paths) => {
   const app = window.jupyterapp;
   const r1 = window.__r1 = window.__r1 || {panels: {}};
-  const panels = [];
-  for (const path of paths) {
-    const panel = await app.commands.execute('docmanager:open', {path, factory: 'Notebook'});
-    r1.panels[path] = panel;
-    panels.push(panel);
-  }
+  const panels = await Promise.all(paths.map(path =>
+      app.commands.execute('docmanager:open', {path, factory: 'Notebook'})));
+  paths.forEach((path, k) => { r1.panels[path] = panels[k]; });
   await Promise.all(panels.map(async p => { await p.context.ready; await p.sessionContext.ready; }));
   const runs = panels.map(async (panel, k) => {
     const t0 = performance.now();
@@ -265,6 +262,9 @@ async ({path, timeoutMs}) => {
     if (cell.model.type === 'markdown') {
       report.markdown.push({cell: i, rendered: cell.rendered, math: /\\$/.test(source),
         typeset: cell.node.querySelectorAll('.katex, mjx-container').length,
+        // plain Markdown shows a directive as a code block of language "{name}"
+        fences: [...cell.node.querySelectorAll('.jp-Cell-inputWrapper code[class*="language-{"]')]
+                  .map(n => n.className),
         text: cell.rendered ? text(cell.node.querySelector('.jp-Cell-inputWrapper')) : ''});
       return;
     }
@@ -284,7 +284,8 @@ async ({path, timeoutMs}) => {
         report.latex.push({cell: i, typeset: n.querySelectorAll('mjx-container, .katex').length,
                            text: text(n).slice(0, 200)}));
     cell.node.querySelectorAll('.jp-OutputArea-output[data-mime-type="text/markdown"]').forEach(n =>
-        report.markdown.push({cell: i, rendered: true, math: false, typeset: 0, text: text(n)}));
+        report.markdown.push({cell: i, rendered: true, math: false, typeset: 0, text: text(n),
+                              fences: [...n.querySelectorAll('code[class*="language-{"]')].map(c => c.className)}));
     if (outputs.some(o => o.data && o.data[widgetMime])) {
       const sliders = [...cell.node.querySelectorAll('.widget-slider')];
       report.widgets.push({cell: i, sliders: sliders.length,
@@ -302,9 +303,9 @@ async ({path, timeoutMs}) => {
 # its first slider (scrolled into view), remember what the widget shows, and
 # start waiting for the redraw. The clock starts at the keydown (a capture
 # listener on the document) and stops when the kernel has gone idle after the
-# change, every image of the widget shows a new picture (decoded) and, for a
-# widget without images, its printed text changed; then one more frame is
-# painted. Python presses the key and awaits window.__r1.move.
+# change (its 'idle' status in answer to the slider's comm message), every
+# image of the widget shows a new picture (decoded) and, for a widget without
+# images, its printed text changed; then one more frame is painted. Python presses the key and awaits window.__r1.move.
 ARM_MOVE_JS = """
 ({path, cell, timeoutMs}) => {
   const app = window.jupyterapp;
@@ -321,13 +322,21 @@ ARM_MOVE_JS = """
   const images = () => [...node.querySelectorAll('.widget-image')];
   const printed = () => [...node.querySelectorAll('.widget-output')].map(n => n.textContent).join('\\n');
   const before = {src: images().map(i => i.src), text: printed()};
-  let t0 = null, idle = false;
+  let t0 = null, sent = null, idle = false, idleMs = null;
   const onKey = () => { if (t0 === null) t0 = performance.now(); };
   document.addEventListener('keydown', onKey, true);
-  const onMsg = (_, msg) => {
-    if (t0 !== null && msg.header.msg_type === 'status' && msg.content.execution_state === 'idle') idle = true;
+  // the slider's change goes to the kernel as a comm message: the redraw is
+  // the kernel's answer to that message, ended by its 'idle' status
+  const onAny = (_, {msg, direction}) => {
+    if (t0 === null) return;
+    if (direction === 'send' && sent === null && msg.header.msg_type === 'comm_msg') sent = msg.header.msg_id;
+    if (direction === 'recv' && sent !== null && !idle && msg.header.msg_type === 'status'
+        && msg.content.execution_state === 'idle' && msg.parent_header.msg_id === sent) {
+      idle = true;
+      idleMs = performance.now() - t0;
+    }
   };
-  kernel.iopubMessage.connect(onMsg);
+  kernel.anyMessage.connect(onAny);
   const frame = () => new Promise(r => requestAnimationFrame(() => r()));
   window.__r1.move = (async () => {
     const start = performance.now();
@@ -341,14 +350,14 @@ ARM_MOVE_JS = """
           await Promise.all(imgs.map(img => img.decode().catch(() => null)));
           await frame();
           const ms = performance.now() - t0;
-          return {ms, redrawn: true, text: printed().slice(0, 300), value: readout()};
+          return {ms, idleMs, redrawn: true, text: printed().slice(0, 300), value: readout()};
         }
         await frame();
       }
-      return {ms: null, redrawn: false, keydown: t0 !== null, idle, text: printed().slice(0, 300)};
+      return {ms: null, redrawn: false, keydown: t0 !== null, sent, idle, text: printed().slice(0, 300)};
     } finally {
       document.removeEventListener('keydown', onKey, true);
-      kernel.iopubMessage.disconnect(onMsg);
+      kernel.anyMessage.disconnect(onAny);
     }
   })();
   return readout();
@@ -371,6 +380,12 @@ def measure_widget(page, path: str, cell: int, moves: int = 10) -> list[dict]:
 
 
 # ----------------------------------------------------------------- results
+#: per measured quantity ("redraw exercise1", ...): one time per slider move, in ms
+REDRAWS: dict[str, list[float]] = {}
+#: the session's phases ("run all chapters [s]", ...)
+TIMES: dict[str, float] = {}
+
+
 def medians(redraws: dict[str, list[float]]) -> dict[str, float]:
     import statistics
 
@@ -378,10 +393,11 @@ def medians(redraws: dict[str, list[float]]) -> dict[str, float]:
 
 
 def summary(redraws: dict[str, list[float]], times: dict[str, float]) -> list[str]:
-    lines = [f"{name:<22} {m:7.1f} ms  (median of {len(redraws[name])}, "
+    """The report's lines: per widget the median redraw (and its spread), then the phase times."""
+    lines = [f"{name:<26} {m:7.1f} ms  (median of {len(redraws[name])}, "
              f"min {min(redraws[name]):.0f}, max {max(redraws[name]):.0f})"
              for name, m in medians(redraws).items()]
-    lines += [f"{name:<22} {value:7.1f}" for name, value in times.items()]
+    lines += [f"{name:<26} {value:7.1f}" for name, value in times.items()]
     return lines
 
 
@@ -390,7 +406,7 @@ def write_bench(redraws: dict[str, list[float]], times: dict[str, float]) -> Non
     target = os.environ.get("ROBOTICS1_LAB_BENCH")
     if not target or not redraws:
         return
-    data = {f"lab redraw {name} [ms]": round(m, 1) for name, m in medians(redraws).items()}
+    data = {f"lab {name} [ms]": round(m, 1) for name, m in medians(redraws).items()}
     data.update({f"lab {name}": round(v, 2) for name, v in times.items()})
     path = pathlib.Path(target)
     path.parent.mkdir(parents=True, exist_ok=True)

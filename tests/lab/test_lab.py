@@ -16,7 +16,7 @@ import re
 import pytest
 
 import lab
-from conftest import REDRAWS
+from lab import REDRAWS
 
 # What a Markdown source shows when it is not rendered: a directive fence
 # (```{exercise}, :::{note}), a role ({ref}`...`), TeX delimiters.
@@ -57,6 +57,7 @@ def test_markdown_reads_as_in_the_book(chapter, reports):
     unrendered = [c["cell"] for c in cells if not c["rendered"]]
     assert not unrendered, f"{chapter}: Markdown cells {unrendered} not rendered"
     raw = [(c["cell"], m.group(0)) for c in cells for m in [RAW_MYST.search(c["text"])] if m]
+    raw += [(c["cell"], fence) for c in cells for fence in c["fences"]]
     assert not raw, f"{chapter}: raw MyST shows in cells {raw[:5]}"
     untypeset = [c["cell"] for c in cells if c["math"] and (c["typeset"] == 0 or "$" in c["text"])]
     assert not untypeset, f"{chapter}: math not typeset in Markdown cells {untypeset}"
@@ -75,7 +76,10 @@ def test_widgets_show_their_sliders_and_redraw(chapter, page, reports):
         assert not stale, f"{chapter}: slider moves {stale} did not redraw the output: {moves[stale[0]]}"
         values = {m["value"] for m in moves}
         assert len(values) == 2, f"{chapter}: the slider did not move back and forth: {values}"
-        REDRAWS[chapter.removesuffix(".ipynb")] = [m["ms"] for m in moves]
+        name = chapter.removesuffix(".ipynb")
+        REDRAWS[f"redraw {name}"] = [m["ms"] for m in moves]
+        # of which: until the kernel went idle after the change (the rest is the page's)
+        REDRAWS[f"kernel idle {name}"] = [m["idleMs"] for m in moves]
     # the moves raised nothing in the widget's output
     after = page.evaluate(lab.REPORT_JS, {"path": chapter, "timeoutMs": lab.TIMEOUT_MS})
     assert after["errors"] == [] and after["stderr"] == [], f"{chapter}: {after['errors']} {after['stderr'][:2]}"

@@ -41,6 +41,8 @@ from __future__ import annotations
 import io
 import struct
 
+import numpy as np
+import PIL.Image
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
@@ -74,7 +76,6 @@ class LiveFigure:
     def __init__(self, figsize=(5.0, 4.0), dpi: float = 100.0, pad_inches: float = 0.05):
         self.fig = Figure(figsize=figsize, dpi=dpi)
         FigureCanvasAgg(self.fig)
-        self.dpi = float(dpi)
         self.pad_inches = float(pad_inches)
         self._crop = None
         self._widget = None
@@ -94,20 +95,39 @@ class LiveFigure:
     def redraw(self) -> bytes:
         """Draw the figure as it is now; send it to the widget (if made); return the PNG.
 
-        The crop is the tight bounding box of the first draw (plus
-        ``pad_inches``), kept for every later draw: the image keeps its size
-        and position while the artists move, and each redraw draws once.
+        One draw on the Agg canvas, cropped to the tight bounding box of the
+        first draw (plus ``pad_inches``), kept for every later draw: the image
+        keeps its size and place while the artists move. The PNG is written
+        by Pillow at its fastest compression, without the alpha channel when
+        the figure is opaque (matplotlib's ``savefig`` writes RGBA at level 6:
+        several times slower for the same bytes).
         """
+        canvas = self.fig.canvas
+        canvas.draw()
+        rgba = np.asarray(canvas.buffer_rgba())
         if self._crop is None:
-            renderer = self.fig.canvas.get_renderer()
-            self._crop = self.fig.get_tightbbox(renderer).padded(self.pad_inches)
+            self._crop = self._tight_crop(rgba.shape[0], rgba.shape[1])
+        left, top, right, bottom = self._crop
+        pixels = rgba[top:bottom, left:right]
+        if self.fig.patch.get_alpha() in (None, 1.0):
+            pixels = pixels[..., :3]
         buf = io.BytesIO()
-        self.fig.savefig(buf, format="png", dpi=self.dpi, bbox_inches=self._crop)
+        PIL.Image.fromarray(np.ascontiguousarray(pixels)).save(buf, format="png", compress_level=1)
         png = self.png = buf.getvalue()
-        self.size = self.png_size(png)
+        self.size = (right - left, bottom - top)
         if self._widget is not None:
             self._widget.value = png
         return png
+
+    def _tight_crop(self, height: int, width: int) -> tuple[int, int, int, int]:
+        """(left, top, right, bottom) in pixels of the drawn figure's tight box."""
+        box = self.fig.get_tightbbox(self.fig.canvas.get_renderer()).padded(self.pad_inches)
+        dpi = self.fig.dpi
+        left, right = max(0, int(np.floor(box.x0 * dpi))), min(width, int(np.ceil(box.x1 * dpi)))
+        top, bottom = max(0, int(np.floor(height - box.y1 * dpi))), min(height, int(np.ceil(height - box.y0 * dpi)))
+        if right <= left or bottom <= top:
+            return 0, 0, width, height
+        return left, top, right, bottom
 
     def recrop(self) -> None:
         """Measure the crop again at the next :meth:`redraw` (after the layout changed)."""
