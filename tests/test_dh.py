@@ -144,9 +144,9 @@ def test_bad_input():
     with pytest.raises(ValueError, match="Expected joint to be 'revolute'/'R' or 'prismatic'/'P', got 'X'"):
         DHLink(0, 0, 0, 0, "X")
     chain = DHChain(TABLE2)
-    with pytest.raises(ValueError, match="Expected q with 3 joint values, got 2"):
+    with pytest.raises(ValueError, match="Expected q to hold 3 real numbers"):
         chain.fk([0.0, 1.0])
-    with pytest.raises(ValueError, match="Expected q to be a sequence"):
+    with pytest.raises(ValueError, match="Expected q to hold 3 real numbers"):
         chain.fk(1.0)
     with pytest.raises(ValueError, match="Expected base to be a finite 4x4"):
         DHChain(TABLE2, base=np.eye(3))
@@ -154,7 +154,7 @@ def test_bad_input():
         DHChain([])
     with pytest.raises(ValueError, match="Expected link 1 to be a DHLink"):
         DHChain([(0, 1, 0)])
-    with pytest.raises(ValueError, match="Expected q2 to be a finite real number"):
+    with pytest.raises(ValueError, match=r"Expected q\[1\] to be a finite real number"):
         chain.fk([0.0, float("nan"), 0.0])
     with pytest.raises(ValueError, match="substitute the symbols first"):
         DHLink(0, L, 0, 0, "R").transform(0.1, symbolic=False)
@@ -182,7 +182,8 @@ def test_robot_artists_follow_the_chain():
     assert all(v.startswith("-") for v in RobotArtist2D(ax2, flipped, q).out_of_plane().values())
     ax3 = make_3d_axes()
     art3 = RobotArtist3D(ax3, chain, q, gripper=(0.1, 0.1))
-    for (k, frame), T in zip(art3.frames, chain.transforms(q)):
+    assert list(art3.frames) == ["0", "1", "2", "3", "e"]
+    for frame, T in zip(art3.frames.values(), chain.transforms(q)):
         np.testing.assert_allclose(frame.T, T, atol=1e-12)
     with pytest.raises(ValueError, match="substitute them first"):
         RobotArtist2D(ax, DHChain(TABLE2), q)
@@ -230,7 +231,7 @@ def test_rigid_base_and_tool_still_accepted():
     # a looser tolerance is a named argument, passed on by subs
     loose = DHChain(TABLE2, base=np.diag([1.0 + 1e-6, 1.0, 1.0, 1.0]), tol=1e-5)
     assert loose.subs({L: 1}).tol == 1e-5
-    with pytest.raises(ValueError, match="Expected tol to be a number >= 0, got -1.0"):
+    with pytest.raises(ValueError, match="Expected tol to be a finite real number >= 0, got -1"):
         DHChain(TABLE2, tol=-1.0)
 
 

@@ -99,7 +99,7 @@ def test_bad_poses(bad, match):
 
 
 def test_bad_length():
-    with pytest.raises(ValueError, match="Expected length to be a positive number"):
+    with pytest.raises(ValueError, match="Expected length to be positive"):
         FrameArtist(make_3d_axes(), length=0)
 
 
@@ -133,7 +133,7 @@ def test_cylinder_set_data_turns_the_mark():
 
 def test_cylinder_bad_input_and_plot_helpers():
     ax = make_3d_axes()
-    with pytest.raises(ValueError, match="Expected radius to be a positive number"):
+    with pytest.raises(ValueError, match="Expected radius to be positive"):
         CylinderArtist(ax, -1, 1)
     with pytest.raises(ValueError, match="n_sides"):
         CylinderArtist(ax, 1, 1, n_sides=2)

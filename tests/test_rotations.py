@@ -208,7 +208,7 @@ def test_random_round_trips(seq, axes):
         first, second = sol.solutions[0][1], sol.solutions[1][1]
         f = math.sin if proper(seq) else math.cos
         assert f(first) > 0 > f(second)
-        assert sol.sigma == pytest.approx(abs(f(a[1])), abs=1e-12)
+        assert sol.measure == pytest.approx(abs(f(a[1])), abs=1e-12)
 
 
 @pytest.mark.parametrize("seq,axes", CONVENTIONS)
@@ -238,7 +238,7 @@ def test_solution_is_frozen():
     assert isinstance(sol, EulerSolution)
     with pytest.raises(dataclasses.FrozenInstanceError):
         sol.kind = "singular"
-    with pytest.raises(ValueError, match="Expected a singular solution"):
+    with pytest.raises(ValueError, match="Expected a result with a free parameter"):
         sol.family(0.0)
 
 
@@ -259,16 +259,16 @@ def test_exactly_singular(seq, axes):
             R = rotation_from_euler(seq, (a, middle, c), axes)
             sol = euler_from_rotation(R, seq, axes)
             assert sol.kind == "singular" and sol.solutions == ()
-            assert sol.sigma <= SINGULAR_TOL
+            assert sol.measure <= SINGULAR_TOL
             assert sol.middle == pytest.approx(middle)
-            combo = a + c if sol.fixed == "sum" else a - c
+            combo = a + c if sol.combination == "sum" else a - c
             assert same_angles(sol.value, combo)
             for t in (-3.0, -1.0, 0.0, 0.5, a, 2.5):
                 member = sol.family(t)
                 assert member[0] == t
                 np.testing.assert_allclose(rotation_from_euler(seq, member, axes), R, rtol=RTOL, atol=ATOL)
-            np.testing.assert_allclose(rotation_from_euler(seq, sol.representative, axes), R, atol=ATOL)
-            assert sol.representative[0] == 0.0
+            np.testing.assert_allclose(rotation_from_euler(seq, sol.family(0.0), axes), R, atol=ATOL)
+            assert sol.family(0.0)[0] == 0.0
             # scipy warns and chooses; its choice is one member of our family
             with pytest.warns(UserWarning, match="Gimbal lock"):
                 theirs = Rotation.from_matrix(R).as_euler(scipy_sequence(seq, axes))
@@ -277,17 +277,17 @@ def test_exactly_singular(seq, axes):
 
 def test_which_combination_is_fixed():
     # proper Euler: middle 0 -> sum, middle pi -> difference
-    assert euler_from_rotation(rotation_from_euler("ZXZ", (0.5, 0.0, 0.2)), "ZXZ").fixed == "sum"
+    assert euler_from_rotation(rotation_from_euler("ZXZ", (0.5, 0.0, 0.2)), "ZXZ").combination == "sum"
     sol = euler_from_rotation(rotation_from_euler("ZXZ", (0.5, np.pi, 0.2)), "ZXZ")
-    assert (sol.fixed, round(sol.value, 12), sol.middle) == ("difference", 0.3, pytest.approx(np.pi))
+    assert (sol.combination, round(sol.value, 12), sol.middle) == ("difference", 0.3, pytest.approx(np.pi))
     # fixed axes: the combination is read in the order of the given angles
     sol = euler_from_rotation(rotation_from_euler("YXY", (0.5, np.pi, 0.2), "fixed"), "YXY", "fixed")
-    assert (sol.fixed, round(sol.value, 12)) == ("difference", 0.3)
+    assert (sol.combination, round(sol.value, 12)) == ("difference", 0.3)
     # Tait-Bryan: ZYX with middle +pi/2 -> difference, -pi/2 -> sum (the parity of ZYX is odd)
     sol = euler_from_rotation(rotation_from_euler("ZYX", (0.5, np.pi / 2, 0.2)), "ZYX")
-    assert (sol.fixed, round(sol.value, 12)) == ("difference", 0.3)
+    assert (sol.combination, round(sol.value, 12)) == ("difference", 0.3)
     sol = euler_from_rotation(rotation_from_euler("ZYX", (0.5, -np.pi / 2, 0.2)), "ZYX")
-    assert (sol.fixed, round(sol.value, 12)) == ("sum", 0.7)
+    assert (sol.combination, round(sol.value, 12)) == ("sum", 0.7)
 
 
 def test_symbolic_family():
@@ -308,7 +308,7 @@ def test_near_singular_is_regular_and_accurate(seq, axes, offset):
             R = rotation_from_euler(seq, (a, middle + offset, c), axes)
             sol = euler_from_rotation(R, seq, axes)
             assert sol.kind == "regular"
-            assert sol.sigma == pytest.approx(abs(offset), rel=1e-6)
+            assert sol.measure == pytest.approx(abs(offset), rel=1e-6)
             for triple in sol.solutions:
                 np.testing.assert_allclose(rotation_from_euler(seq, triple, axes), R, rtol=RTOL, atol=ATOL)
 
@@ -332,7 +332,7 @@ def test_no_nan_anywhere():
             for offset in (0.0, 1e-15, 1e-12, 1e-9):
                 R = rotation_from_euler(seq, (rng.uniform(-3, 3), middle + offset, rng.uniform(-3, 3)), axes)
                 sol = euler_from_rotation(R, seq, axes)
-                values = [v for s in sol.solutions for v in s] + [sol.sigma]
+                values = [v for s in sol.solutions for v in s] + [sol.measure]
                 values += [sol.middle, sol.value] if sol.kind == "singular" else []
                 assert np.all(np.isfinite(values))
 
@@ -362,9 +362,9 @@ def test_exam_YXY_inverse(exam):
     R_i, R_f, R_if = exam
     sol = euler_from_rotation(R_if, "YXY", axes="fixed")
     assert sol.kind == "regular"
-    assert_printed(sol.sigma, 0.9793, decimals=4, name="sigma")
+    assert_printed(sol.measure, 0.9793, decimals=4, name="sigma")
     # the exam's formula: sigma = sqrt(R21^2 + R23^2)
-    assert sol.sigma == pytest.approx(math.hypot(R_if[1, 0], R_if[1, 2]), abs=1e-15)
+    assert sol.measure == pytest.approx(math.hypot(R_if[1, 0], R_if[1, 2]), abs=1e-15)
     assert_printed(sol.solutions[0], [-2.7625, 1.3668, 2.6647], decimals=4, name="(phi+, chi+, psi+)")
     assert_printed(sol.solutions[1], [0.3791, -1.3668, -0.4769], decimals=4, name="(phi-, chi-, psi-)")
     # the exam's formulas for the + solution
@@ -439,6 +439,11 @@ def test_axis_must_be_unit():
     rotation_from_axis_angle((1.0 + 1e-6, 0.0, 0.0), 0.3, unit_tol=1e-5)
 
 
+def pairs(sol):
+    """The axis-angle solutions (rx, ry, rz, theta) as (axis array, theta) pairs."""
+    return [(np.array(s[:3]), s[3]) for s in sol.solutions]
+
+
 def test_axis_angle_round_trips():
     rng = np.random.default_rng(23)
     for _ in range(2000):
@@ -447,13 +452,13 @@ def test_axis_angle_round_trips():
         sol = axis_angle_from_rotation(R)
         assert isinstance(sol, AxisAngleSolution) and sol.kind == "regular" and sol.case == "regular"
         assert 0 < sol.theta < np.pi
-        (r1, t1), (r2, t2) = sol.solutions
+        (r1, t1), (r2, t2) = pairs(sol)
         np.testing.assert_allclose(r2, -r1)
         assert t2 == -t1
-        for axis, angle in sol.solutions:
+        for axis, angle in pairs(sol):
             np.testing.assert_allclose(rotation_from_axis_angle(axis, angle), R, rtol=RTOL, atol=ATOL)
-        assert any(np.allclose(axis * angle, r * th, atol=1e-9) for axis, angle in sol.solutions)
-        np.testing.assert_allclose(sol.axis * sol.theta, Rotation.from_matrix(R).as_rotvec(), atol=1e-9)
+        assert any(np.allclose(axis * angle, r * th, atol=1e-9) for axis, angle in pairs(sol))
+        np.testing.assert_allclose(np.array(sol.axis) * sol.theta, Rotation.from_matrix(R).as_rotvec(), atol=1e-9)
 
 
 def test_axis_angle_theta_zero():
@@ -471,11 +476,11 @@ def test_axis_angle_theta_pi():
             R = rotation_from_axis_angle(r, th)
             sol = axis_angle_from_rotation(R)
             assert sol.case == "theta=pi" and sol.theta == np.pi
-            (r1, t1), (r2, t2) = sol.solutions
+            (r1, t1), (r2, t2) = pairs(sol)
             assert t1 == t2 == np.pi
             np.testing.assert_allclose(r2, -r1)
             assert min(max_err(r1, r), max_err(r1, -r)) < 1e-12
-            for axis, angle in sol.solutions:
+            for axis, angle in pairs(sol):
                 assert max_err(rotation_from_axis_angle(axis, angle), R) < 1e-12
 
 
@@ -487,7 +492,7 @@ def test_axis_angle_near_singular_is_regular_and_accurate(th):
         R = rotation_from_axis_angle(r, th)
         sol = axis_angle_from_rotation(R)
         assert sol.kind == "regular"
-        for axis, angle in sol.solutions:
+        for axis, angle in pairs(sol):
             np.testing.assert_allclose(rotation_from_axis_angle(axis, angle), R, rtol=RTOL, atol=ATOL)
         # the axis itself is accurate (it is well defined here)
         assert min(max_err(sol.axis, r), max_err(sol.axis, -r)) < 1e-6
@@ -527,16 +532,16 @@ def test_check_rotation_accepts_rotations():
 
 
 @pytest.mark.parametrize("bad,message", [
-    (np.eye(2), r"Expected R to be a 3x3 rotation matrix, got shape \(2, 2\)"),
+    (np.eye(2), r"Expected R to be a 3x3 matrix, got shape \(2, 2\)"),
     (np.eye(4), r"got shape \(4, 4\)"),
     (np.ones(3), r"got shape \(3,\)"),
-    ([[1, 0, 0], [0, 1]], r"Expected R to be a 3x3 rotation matrix"),
+    ([[1, 0, 0], [0, 1]], r"Expected R to be a 3x3 matrix"),
     (sp.eye(2), r"got shape \(2, 2\)"),
-    ("eye", r"Expected R to be a 3x3 rotation matrix, got str"),
-    (np.full((3, 3), "a"), r"Expected R to be a 3x3 matrix of real numbers"),
-    (np.eye(3) * 1j, r"Expected R to have real entries, got complex"),
-    (np.array([[np.nan, 0, 0], [0, 1, 0], [0, 0, 1]]), r"Expected R to have finite entries"),
-    (np.array([[np.inf, 0, 0], [0, 1, 0], [0, 0, 1]]), r"Expected R to have finite entries"),
+    ("eye", r"Expected R to be a 3x3 matrix, got shape \(\)"),
+    (np.full((3, 3), "a"), r"Expected R\[0, 0\] to be a finite real number"),
+    (np.eye(3) * 1j, r"Expected R\[0, 0\] to be a finite real number"),
+    (np.array([[np.nan, 0, 0], [0, 1, 0], [0, 0, 1]]), r"Expected R\[0, 0\] to be a finite real number"),
+    (np.array([[np.inf, 0, 0], [0, 1, 0], [0, 0, 1]]), r"Expected R\[0, 0\] to be a finite real number"),
     (np.diag([1.0, 1.0, -1.0]), r"Expected det R = \+1 \(a rotation\), got det R = -1 \(a reflection\)"),
     (-rot_z(0.3), r"got det R = -1 \(a reflection\)"),
     (2 * np.eye(3), r"Expected R to be orthonormal \(max \|R\^T R - I\| <= 1e-09\), got max \|R\^T R - I\| = 3"),
@@ -554,7 +559,7 @@ def test_inverse_maps_check_their_input():
     for f in (lambda R: euler_from_rotation(R, "ZXZ"), axis_angle_from_rotation):
         with pytest.raises(ValueError, match=r"Expected det R = \+1"):
             f(np.diag([-1.0, 1.0, 1.0]))
-        with pytest.raises(ValueError, match=r"Expected R to be a numeric 3x3 matrix, got a matrix with the free symbols \['a'\]"):
+        with pytest.raises(ValueError, match=r"Expected R\[0\]\[0\] to be a number \(not a free symbol\), got cos\(a\)"):
             f(rot_z(a))
         with pytest.raises(ValueError, match=r"got shape"):
             f(np.eye(2))
@@ -593,7 +598,7 @@ TOL_TAKERS = {
                          ids=repr)
 def test_every_tolerance_must_be_a_finite_real_at_least_zero(taker, bad):
     name = taker.split("(")[1].rstrip(")")
-    with pytest.raises(ValueError, match=rf"Expected {name} >= 0 \(a finite real number\), got "):
+    with pytest.raises(ValueError, match=rf"Expected {name} to be a finite real number >= 0, got "):
         TOL_TAKERS[taker](bad)
 
 
@@ -605,16 +610,16 @@ def test_valid_tolerances_are_accepted(taker, good):
 
 def test_bad_tolerances_no_longer_give_wrong_results():
     # a negative tol made every "sigma <= tol" false: "regular" with a NaN axis / sigma = 0
-    with pytest.raises(ValueError, match=r"Expected tol >= 0 \(a finite real number\), got -1"):
+    with pytest.raises(ValueError, match=r"Expected tol to be a finite real number >= 0, got -1"):
         axis_angle_from_rotation(np.eye(3), tol=-1)
-    with pytest.raises(ValueError, match=r"Expected tol >= 0 \(a finite real number\), got -1"):
+    with pytest.raises(ValueError, match=r"Expected tol to be a finite real number >= 0, got -1"):
         euler_from_rotation(rot_z(0.7), "ZXZ", tol=-1)
     # a NaN tolerance turned the checks off
-    with pytest.raises(ValueError, match=r"Expected check_tol >= 0 \(a finite real number\), got nan"):
+    with pytest.raises(ValueError, match=r"Expected check_tol to be a finite real number >= 0, got nan"):
         euler_from_rotation(2 * np.eye(3), "ZXZ", check_tol=float("nan"))
-    with pytest.raises(ValueError, match=r"Expected tol >= 0 \(a finite real number\), got nan"):
+    with pytest.raises(ValueError, match=r"Expected tol to be a finite real number >= 0, got nan"):
         check_rotation(np.ones((3, 3)), tol=float("nan"))
-    with pytest.raises(ValueError, match=r"Expected unit_tol >= 0 \(a finite real number\), got nan"):
+    with pytest.raises(ValueError, match=r"Expected unit_tol to be a finite real number >= 0, got nan"):
         rotation_from_axis_angle((2.0, 0.0, 0.0), 0.3, unit_tol=float("nan"))
     # the boundary tol = 0 is valid: exactly singular data stays singular
     assert euler_from_rotation(rot_z(0.7), "ZXZ", tol=0).kind == "singular"

@@ -93,8 +93,8 @@ def test_mixed_inputs_give_symbolic_exact_matrices():
 
 
 @pytest.mark.parametrize("bad, match", [
-    (np.eye(3), r"Expected a 4x4 homogeneous transform, got shape \(3, 3\)"),
-    ([[1, 0, 0, 0]], r"Expected a 4x4 homogeneous transform, got shape \(1, 4\)"),
+    (np.eye(3), r"Expected T to be a 4x4 matrix, got shape \(3, 3\)"),
+    ([[1, 0, 0, 0]], r"Expected T to be a 4x4 matrix, got shape \(1, 4\)"),
     (np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 1]]), r"last row .* \(0, 0, 0, 1\), got \(1, 0, 0, 1\)"),
     (np.diag([1.0, 2.0, 1.0, 1.0]), r"Expected R to be orthonormal \(max \|R\^T R - I\| <= 1e-09\), got .* = 3"),
     (np.diag([-1.0, 1.0, 1.0, 1.0]), r"Expected det R = \+1 \(a rotation\), got det R = -1 \(a reflection\)"),
@@ -112,7 +112,7 @@ def test_check_transform_tolerance_is_a_keyword():
         check_transform(T)
     check_transform(T, tol=1e-3)
     for bad in (-1, float("nan"), float("inf"), "1e-3", None, sp.Symbol("t")):
-        with pytest.raises(ValueError, match=r"Expected tol >= 0 \(a finite real number\), got "):
+        with pytest.raises(ValueError, match=r"Expected tol to be a finite real number >= 0, got "):
             check_transform(T, tol=bad)
     check_transform(np.eye(4), tol=0)
 
@@ -155,7 +155,7 @@ def test_inverse_refuses_a_non_transform():
 def test_bad_builders():
     with pytest.raises(ValueError, match=r"Expected R to be a 3x3 matrix, got shape \(2, 2\)"):
         transform_from(np.eye(2), [0, 0, 0])
-    with pytest.raises(ValueError, match=r"Expected p to be a 3-vector"):
+    with pytest.raises(ValueError, match=r"Expected p to hold 3 real numbers"):
         transform_from(np.eye(3), [0, 0])
     with pytest.raises(ValueError, match=r"Expected axis to be one of"):
         rotation_transform("w", 0.1)

@@ -111,19 +111,19 @@ def test_preimage_rejects_unreachable():
 def test_bad_input():
     with pytest.raises(ValueError, match="Expected 0 <= phi_M - phi_m <= 2\\*pi"):
         rectangle_arc_workspace((0, 3), (0, 3), 1.0, (1.0, 0.0))
-    with pytest.raises(ValueError, match="Expected x_range as \\(low, high\\) with low <= high"):
+    with pytest.raises(ValueError, match="Expected x_range to be \\(low, high\\) with low <= high"):
         rectangle_arc_workspace((3, 0), (0, 3), 1.0, (0.0, 1.0), check_size=False)
     with pytest.raises(ValueError, match="Expected the y range to be longer"):
         rectangle_arc_workspace((Q2m, Q2m + 3 * L), (Q1m, Q1m + L), L, (-sp.pi / 4, sp.pi / 2))
-    with pytest.raises(ValueError, match="Expected a positive radius"):
+    with pytest.raises(ValueError, match="Expected radius to be positive"):
         rectangle_arc_workspace((0, 3), (0, 3), -1.0, (0.0, 1.0))
     with pytest.raises(ValueError, match="Expected the x range to be longer"):
         rectangle_arc_workspace((0, 0.5), (0, 3), 1.0, (0.0, np.pi))
     with pytest.raises(ValueError, match="Expected points of shape"):
         rectangle_arc_workspace((0, 3), (0, 3), 1.0, (0.0, 1.0)).contains([1.0, 2.0, 3.0])
-    with pytest.raises(ValueError, match="Expected range 1 as"):
+    with pytest.raises(ValueError, match="Expected range 1 to be \\(low, high\\) with low <= high"):
         sample_reachable(lambda q: q, [(1, 0)], 3)
-    with pytest.raises(ValueError, match="Expected n to be a positive integer"):
+    with pytest.raises(ValueError, match="Expected n to be a whole number >= 1"):
         sample_reachable(lambda q: q, [(0, 1)], 0)
 
 
@@ -167,10 +167,10 @@ def test_points_shape():
     assert W.contains(np.zeros((0, 2))).shape == (0,)
 
 
-@pytest.mark.parametrize("tol, match", [(-1e-9, "Expected tol to be a number >= 0, got -1e-09"),
-                                        (np.nan, "Expected tol to be a finite real number, got nan"),
+@pytest.mark.parametrize("tol, match", [(-1e-9, "Expected tol to be a finite real number >= 0, got -1e-09"),
+                                        (np.nan, "Expected tol to be a finite real number >= 0, got nan"),
                                         ("1e-9", "Expected tol to be a finite real number"),
-                                        (sp.Symbol("t"), "Expected tol to be a finite real number, got t")])
+                                        (sp.Symbol("t"), "Expected tol to be a finite real number >= 0, got t")])
 def test_tolerances_validated(tol, match):
     W = rectangle_arc_workspace((0, 3), (0, 3), 1.0, (0.0, 1.0))
     with pytest.raises(ValueError, match=match):
@@ -181,8 +181,8 @@ def test_tolerances_validated(tol, match):
 
 def test_sample_reachable_bad_ranges_and_positions():
     for ranges, match in [([("a", 1)], "Expected range 1 low to be a finite real number, got 'a'"),
-                          ([(0, 1), None], "Expected range 2 as a \\(low, high\\) pair, got None"),
-                          ([(0,)], "Expected range 1 as a \\(low, high\\) pair"),
+                          ([(0, 1), None], "Expected range 2 to be a \\(low, high\\) pair, got None"),
+                          ([(0,)], "Expected range 1 to be a \\(low, high\\) pair"),
                           ([(0, np.inf)], "Expected range 1 high to be a finite real number, got inf"),
                           ([(np.nan, 1)], "Expected range 1 low to be a finite real number, got nan"),
                           (5, "Expected a sequence of \\(low, high\\) joint ranges, got 5"),
@@ -198,9 +198,9 @@ def test_sample_reachable_bad_ranges_and_positions():
     assert 0 <= q.min() and q.max() <= np.pi
 
 
-def test_one_exact_helper_shared_with_dh():
+def test_no_module_converts_on_its_own():
     import robotics1.dh as dh
     import robotics1.workspace as ws
-    assert ws._exact is dh._exact
-    assert dh._exact(2.0) == sp.Integer(2) and isinstance(dh._exact(2.0), sp.Integer)
-    assert dh._exact(0.5) == sp.Float(0.5) and dh._exact(sp.pi) is sp.pi
+    assert not hasattr(dh, "_exact") and not hasattr(ws, "_exact")
+    W = rectangle_arc_workspace((0, 4), (0, 3), 1, (-sp.pi / 4, sp.pi / 2))
+    assert W.x_range == (0, 4) and all(isinstance(v, sp.Integer) for v in W.x_range)

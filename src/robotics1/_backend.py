@@ -8,31 +8,38 @@ Every formula of the package is written once, against a :class:`Backend`:
   it computes with :mod:`sympy` and returns ``sympy.Matrix`` / expressions,
   ready to simplify, substitute and pretty-print in a notebook.
 
-This is the only module that decides which of the two is used (the
-spatialmath-python pattern, kept in one place so it cannot drift).
+:func:`inputs` is the one place where the inputs of a public function are
+turned into its backend and its values: every public function of the package
+calls it at its entry and no module converts on its own. With a symbolic
+backend, Python ints become ``sympy.Integer`` (exact), sympy numbers stay as
+they are and Python floats become ``sympy.Float`` (a float stays a float);
+with the numeric backend every value becomes a Python ``float``.
 
 Examples
 --------
 >>> import sympy as sp
->>> from robotics1._backend import backend
+>>> from robotics1._backend import backend, inputs
 >>> backend(0.5).name, backend(sp.Symbol("q")).name
 ('numeric', 'symbolic')
->>> bk = backend(sp.pi / 2)
->>> bk.cos(sp.pi / 2), bk.matrix([[1, 0], [0, 1]]).shape
-(0, (2, 2))
->>> backend(0.0).matrix([[1, 0], [0, 1]]).dtype
-dtype('float64')
+>>> bk, (a, b) = inputs({"a": 40, "b": sp.Rational(1, 2)})
+>>> bk.name, a / b
+('symbolic', 80)
+>>> bk, (a, b) = inputs({"a": 40, "b": 0.5})
+>>> bk.name, a / b
+('numeric', 80.0)
+>>> bk, (v,) = inputs({"v": [1, sp.Symbol("x"), 0.5]})
+>>> v
+[1, x, 0.500000000000000]
 """
 
 from __future__ import annotations
 
-import math
-import numbers
-
 import numpy as np
 import sympy as sp
 
-__all__ = ["Backend", "NUMERIC", "SYMBOLIC", "backend", "is_symbolic", "as_real"]
+from .validation import real
+
+__all__ = ["Backend", "NUMERIC", "SYMBOLIC", "backend", "is_symbolic", "inputs"]
 
 
 def is_symbolic(*values) -> bool:
@@ -55,12 +62,10 @@ class Backend:
         self.name = name
         self.symbolic = name == "symbolic"
         if self.symbolic:
-            self.sin, self.cos, self.tan = sp.sin, sp.cos, sp.tan
-            self.sqrt, self.atan2, self.acos = sp.sqrt, sp.atan2, sp.acos
+            self.sin, self.cos, self.sqrt, self.atan2 = sp.sin, sp.cos, sp.sqrt, sp.atan2
             self.pi = sp.pi
         else:
-            self.sin, self.cos, self.tan = np.sin, np.cos, np.tan
-            self.sqrt, self.atan2, self.acos = np.sqrt, np.arctan2, np.arccos
+            self.sin, self.cos, self.sqrt, self.atan2 = np.sin, np.cos, np.sqrt, np.arctan2
             self.pi = np.pi
 
     def matrix(self, rows):
@@ -71,9 +76,6 @@ class Backend:
 
     def eye(self, n: int):
         return sp.eye(n) if self.symbolic else np.eye(n)
-
-    def zeros(self, rows: int, cols: int = 1):
-        return sp.zeros(rows, cols) if self.symbolic else np.zeros((rows, cols))
 
     def simplify(self, x):
         """``sympy.simplify`` on symbols (element-wise on matrices); identity on numbers."""
@@ -97,34 +99,66 @@ def backend(*values) -> Backend:
     return SYMBOLIC if is_symbolic(*values) else NUMERIC
 
 
-def as_real(value, name: str):
-    """Check that ``value`` is a real scalar (finite number or sympy expression)
-    and return it: a float for numbers, the expression itself for symbols.
+def _checked(value, name):
+    """``value`` with every scalar checked real (nested lists, arrays and
+    sympy matrices become nested lists; the scalars keep their type)."""
+    if isinstance(value, sp.MatrixBase):
+        value = value.tolist()
+    elif isinstance(value, np.ndarray) and value.ndim > 0:
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return [_checked(v, f"{name}[{i}]") for i, v in enumerate(value)]
+    return real(value, name)
+
+
+def _converted(value, bk: Backend, name: str):
+    if isinstance(value, list):
+        return [_converted(v, bk, f"{name}[{i}]") for i, v in enumerate(value)]
+    if bk.symbolic:
+        return sp.sympify(value)  # int -> Integer, float -> Float, sympy unchanged
+    try:
+        return float(value)
+    except TypeError as err:  # a free symbol under a numeric backend
+        raise ValueError(f"Expected {name} to be a number (not a free symbol), got {value!r}.") from err
+
+
+def inputs(values: dict, symbolic: bool | None = None):
+    """The backend of a formula and its inputs converted to it: the one
+    conversion of the package.
+
+    Parameters
+    ----------
+    values : dict
+        ``{name: value}`` of the inputs, in order; a value is a real scalar
+        (number or sympy expression) or a (nested) list, tuple, array or
+        sympy Matrix of them. The names go into the error messages.
+    symbolic : bool, optional
+        Force the arithmetic (``None``: symbolic as soon as one input is a
+        sympy object). A numeric backend refuses free symbols.
+
+    Returns
+    -------
+    bk : Backend
+    converted : list
+        The values in the order given, scalars converted (see the module
+        docstring), sequences as nested lists.
 
     Raises
     ------
     ValueError
-        For non-scalars, complex numbers, NaN and infinities, saying what was
-        expected and what was given.
+        For a value that is not a finite real (see
+        :func:`robotics1.validation.real`), or a free symbol forced numeric.
 
     Examples
     --------
-    >>> as_real(2, "r")
-    2.0
-    >>> as_real(float("nan"), "r")
+    >>> import sympy as sp
+    >>> inputs({"x": 2})[1], inputs({"x": 2}, symbolic=True)[1]
+    ([2.0], [2])
+    >>> inputs({"x": float("nan")})
     Traceback (most recent call last):
     ...
-    ValueError: Expected r to be a finite real number, got nan.
+    ValueError: Expected x to be a finite real number, got nan.
     """
-    if isinstance(value, sp.Basic):
-        if value.is_real is False or value.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
-            raise ValueError(f"Expected {name} to be a finite real number, got {value!r}.")
-        return value
-    if isinstance(value, np.ndarray) and value.shape == ():
-        value = value.item()
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"Expected {name} to be a finite real number, got {value!r}.")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"Expected {name} to be a finite real number, got {value!r}.")
-    return value
+    checked = [_checked(v, name) for name, v in values.items()]
+    bk = backend(*checked) if symbolic is None else (SYMBOLIC if symbolic else NUMERIC)
+    return bk, [_converted(v, bk, name) for v, name in zip(checked, values)]

@@ -59,15 +59,15 @@ array([2., 1., 0.])
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
 import sympy as sp
 
-from ._backend import NUMERIC, SYMBOLIC, as_real, backend, is_symbolic
+from ._backend import NUMERIC, SYMBOLIC, inputs, is_symbolic
 from .transforms import DEFAULT_TOL, check_transform
+from .validation import integer, real, tolerance, vector
 
 __all__ = ["DHLink", "DHChain", "dh_matrix", "joint_symbols", "REVOLUTE", "PRISMATIC"]
 
@@ -86,8 +86,7 @@ def joint_symbols(n: int, name: str = "q"):
     >>> joint_symbols(1, "theta")
     (theta1,)
     """
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
-        raise ValueError(f"Expected n to be a positive integer, got {n!r}.")
+    n = integer(n, "n", minimum=1)
     return tuple(sp.Symbol(f"{name}{i}", real=True) for i in range(1, n + 1))
 
 
@@ -118,30 +117,13 @@ def dh_matrix(alpha, a, d, theta):
     >>> dh_matrix(0.0, 2.0, 0.0, 0.0)[:3, 3]
     array([2., 0., 0.])
     """
-    alpha, a, d, theta = (as_real(v, n) for v, n in
-                          ((alpha, "alpha"), (a, "a"), (d, "d"), (theta, "theta")))
-    bk = backend(alpha, a, d, theta)
-    if bk.symbolic:  # keep integers exact next to symbols (as_real made them floats)
-        alpha, a, d, theta = (_exact(v) for v in (alpha, a, d, theta))
+    bk, (alpha, a, d, theta) = inputs({"alpha": alpha, "a": a, "d": d, "theta": theta})
     ct, st = bk.cos(theta), bk.sin(theta)
     ca, sa = bk.cos(alpha), bk.sin(alpha)
     return bk.matrix([[ct, -st * ca, st * sa, a * ct],
                       [st, ct * ca, -ct * sa, a * st],
                       [0, sa, ca, d],
                       [0, 0, 0, 1]])
-
-
-def _exact(value):
-    """A sympy version of a real scalar: sympy objects unchanged, integral
-    floats become ``Integer``, other floats ``Float``.
-
-    The package's one definition of this conversion (also used by
-    :mod:`robotics1.workspace`; other modules may import it from here).
-    """
-    if isinstance(value, sp.Basic):
-        return value
-    value = float(value)
-    return sp.Integer(int(value)) if value.is_integer() else sp.Float(value)
 
 
 def _has_free_symbols(value) -> bool:
@@ -247,7 +229,7 @@ class DHLink:
                 f"Expected joint to be 'revolute'/'R' or 'prismatic'/'P', got {self.joint!r}.")
         object.__setattr__(self, "joint", _JOINT_NAMES[key])
         for name in ("alpha", "a", "d", "theta"):
-            object.__setattr__(self, name, as_real(getattr(self, name), name))
+            object.__setattr__(self, name, real(getattr(self, name), name))
         # float copies of the entries, evaluated once (sympy's evalf is slow in loops)
         free = any(_has_free_symbols(v) for v in (self.alpha, self.a, self.d, self.theta))
         object.__setattr__(self, "_free", free)
@@ -269,18 +251,23 @@ class DHLink:
             return self.alpha, self.a, self.d, self.theta + q
         return self.alpha, self.a, self.d + q, self.theta
 
+    def exact_parameters(self, q=0):
+        """:meth:`parameters` with every entry a sympy object (integers exact)."""
+        _, (alpha, a, d, theta, q) = inputs({"alpha": self.alpha, "a": self.a, "d": self.d,
+                                              "theta": self.theta, "q": q}, symbolic=True)
+        return DHLink(alpha, a, d, theta, joint=self.joint).parameters(q)
+
     def transform(self, q, symbolic: bool | None = None):
         """The link transform :math:`{}^{i-1}A_i(q)`.
 
         ``symbolic=None`` decides from the inputs (sympy ``q`` or a free
         symbol in the row); True/False forces the arithmetic.
         """
-        q = as_real(q, "q")
+        q = real(q, "q")
         if symbolic is None:
             symbolic = is_symbolic(q) or self.has_free_symbols
         if symbolic:
-            exact = DHLink(*(_exact(v) for v in (self.alpha, self.a, self.d, self.theta)), joint=self.joint)
-            return sp.Matrix(dh_matrix(*exact.parameters(_exact(q))))
+            return dh_matrix(*self.exact_parameters(q))
         if self.has_free_symbols:
             raise ValueError(
                 f"Expected numeric link parameters for a numeric transform, got {self!r}; "
@@ -337,10 +324,7 @@ class DHChain:
                 raise ValueError(
                     f"Expected link {i} to be a DHLink or an (alpha, a, d, theta, joint) tuple, got {link!r}.")
         self.links = tuple(parsed)
-        tol = as_real(tol, "tol")
-        if isinstance(tol, sp.Basic) or tol < 0:
-            raise ValueError(f"Expected tol to be a number >= 0, got {tol!r}.")
-        self.tol = tol
+        self.tol = tol = tolerance(tol, "tol")
         self.base = _as_transform(base, "base", tol)
         self.tool = _as_transform(tool, "tool", tol)
         self._free = (any(link.has_free_symbols for link in self.links)
@@ -374,8 +358,7 @@ class DHChain:
         q = joint_symbols(self.n) if q is None else self._check_q(q)
         rows = []
         for link, qi in zip(self.links, q):
-            exact = DHLink(*(_exact(v) for v in (link.alpha, link.a, link.d, link.theta)), joint=link.joint)
-            rows.append(list(exact.parameters(_exact(qi))))
+            rows.append(list(link.exact_parameters(qi)))
         return sp.Matrix(rows)
 
     def to_markdown(self, q=None) -> str:
@@ -396,17 +379,7 @@ class DHChain:
 
     # ----------------------------------------------------------- kinematics
     def _check_q(self, q):
-        if isinstance(q, sp.MatrixBase):
-            items = list(q)
-        elif isinstance(q, np.ndarray):
-            items = list(q.ravel())
-        elif isinstance(q, (list, tuple)):
-            items = list(q)
-        else:
-            raise ValueError(f"Expected q to be a sequence of {self.n} joint values, got {q!r}.")
-        if len(items) != self.n:
-            raise ValueError(f"Expected q with {self.n} joint values, got {len(items)}.")
-        return [as_real(v, f"q{i}") for i, v in enumerate(items, start=1)]
+        return vector(q, "q", self.n)
 
     def _symbolic(self, q) -> bool:
         return is_symbolic(q) or self.has_free_symbols
@@ -415,12 +388,12 @@ class DHChain:
         if T is None:
             return None
         if symbolic:
-            return sp.Matrix(T).applyfunc(_exact) if not isinstance(T, sp.MatrixBase) else T
+            return T if isinstance(T, sp.MatrixBase) else sp.Matrix(inputs({"T": T}, symbolic=True)[1][0])
         return np.asarray(T, dtype=float) if not isinstance(T, sp.MatrixBase) else np.array(T.evalf(), dtype=float)
 
     def link_transform(self, i: int, q_i):
         """:math:`{}^{i-1}A_i(q_i)` for the 1-based link index ``i``."""
-        if isinstance(i, bool) or not isinstance(i, numbers.Integral) or not 1 <= i <= self.n:
+        if not isinstance(i, (int, np.integer)) or isinstance(i, bool) or not 1 <= i <= self.n:
             raise ValueError(f"Expected a link index i in 1..{self.n}, got {i!r}.")
         return self.links[i - 1].transform(q_i, symbolic=self._symbolic([q_i]) or None)
 

@@ -37,13 +37,15 @@ array([[ 1.,  0.,  0.],
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import sympy as sp
 
-from ._backend import as_real, backend, is_symbolic
+from ._backend import inputs
+from .results import InverseSolution, format_values
+from .validation import choice, matrix, real, tolerance, vector
 
 __all__ = [
     "rot_x",
@@ -94,8 +96,7 @@ def rot_x(angle):
     -------
     R : array, shape (3, 3) or sympy.Matrix
     """
-    angle = as_real(angle, "angle")
-    bk = backend(angle)
+    bk, (angle,) = inputs({"angle": angle})
     c, s = bk.cos(angle), bk.sin(angle)
     return bk.matrix([[1, 0, 0], [0, c, -s], [0, s, c]])
 
@@ -109,8 +110,7 @@ def rot_y(angle):
     -------
     R : array, shape (3, 3) or sympy.Matrix
     """
-    angle = as_real(angle, "angle")
-    bk = backend(angle)
+    bk, (angle,) = inputs({"angle": angle})
     c, s = bk.cos(angle), bk.sin(angle)
     return bk.matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
 
@@ -124,8 +124,7 @@ def rot_z(angle):
     -------
     R : array, shape (3, 3) or sympy.Matrix
     """
-    angle = as_real(angle, "angle")
-    bk = backend(angle)
+    bk, (angle,) = inputs({"angle": angle})
     c, s = bk.cos(angle), bk.sin(angle)
     return bk.matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
@@ -146,10 +145,7 @@ def rot_axis(axis: str, angle):
     ...
     ValueError: Expected axis to be one of 'x', 'y', 'z', got 'w'.
     """
-    key = axis.lower() if isinstance(axis, str) else axis
-    if key not in _ELEMENTARY:
-        raise ValueError(f"Expected axis to be one of 'x', 'y', 'z', got {axis!r}.")
-    return _ELEMENTARY[key](angle)
+    return _ELEMENTARY[choice(axis, "axis", tuple(_ELEMENTARY))](angle)
 
 
 def skew(v):
@@ -173,8 +169,7 @@ def skew(v):
     ...
     ValueError: Expected v to hold 3 real numbers, got 3.0.
     """
-    x, y, z = _three(v, "v")
-    bk = backend(x, y, z)
+    bk, ((x, y, z),) = inputs({"v": vector(v, "v", 3)})
     return bk.matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
 
 
@@ -208,40 +203,6 @@ def _parse_axes(axes) -> str:
     )
 
 
-def _tolerance(value, name: str = "tol") -> float:
-    """A tolerance as a float: a finite real number >= 0, or ``ValueError``
-    (NaN would silently turn a check off, a negative value would make every
-    ``<= tol`` test false)."""
-    if isinstance(value, np.ndarray) and value.shape == ():
-        value = value.item()
-    if (isinstance(value, bool) or not isinstance(value, numbers.Real)
-            or not math.isfinite(float(value)) or float(value) < 0):
-        raise ValueError(f"Expected {name} >= 0 (a finite real number), got {value!r}.")
-    return float(value)
-
-
-def _three(values, name: str, symbolic: bool = False) -> list:
-    """Three checked real scalars from a list, tuple, array or sympy Matrix;
-    sympy objects (integers kept exact) when one of them is symbolic or
-    ``symbolic`` is true."""
-    if isinstance(values, sp.MatrixBase):
-        items = list(values)
-    elif isinstance(values, np.ndarray):
-        items = list(values.ravel()) if values.ndim <= 2 and values.size == 3 else None
-    elif isinstance(values, (list, tuple)):
-        items = list(values)
-    else:
-        items = None
-    if items is None or len(items) != 3:
-        raise ValueError(f"Expected {name} to hold 3 real numbers, got {values!r}.")
-    checked = [as_real(v, f"{name}[{n}]") for n, v in enumerate(items)]
-    if symbolic or is_symbolic(*checked):
-        # integers stay exact next to symbols (as_real alone makes them floats)
-        checked = [sp.Integer(int(v)) if isinstance(v, numbers.Integral) and not isinstance(v, bool)
-                   else sp.sympify(c) for v, c in zip(items, checked)]
-    return checked
-
-
 def scipy_sequence(sequence, axes="moving") -> str:
     """The equivalent sequence string of ``scipy.spatial.transform.Rotation``.
 
@@ -262,34 +223,8 @@ def scipy_sequence(sequence, axes="moving") -> str:
 
 def _numeric_matrix(R, name: str = "R") -> np.ndarray:
     """``R`` as a float array of shape (3, 3), or ``ValueError``."""
-    if isinstance(R, sp.MatrixBase):
-        if R.shape != (3, 3):
-            raise ValueError(f"Expected {name} to be a 3x3 rotation matrix, got shape {tuple(R.shape)}.")
-        free = sorted(map(str, R.free_symbols))
-        if free:
-            raise ValueError(
-                f"Expected {name} to be a numeric 3x3 matrix, got a matrix with the free symbols {free}."
-            )
-        try:
-            return np.array(sp.N(R, 30).tolist(), dtype=float)
-        except TypeError as err:  # complex entries
-            raise ValueError(f"Expected {name} to have real entries, got {R.tolist()}.") from err
-    if isinstance(R, (list, tuple, np.ndarray)):
-        try:
-            A = np.asarray(R)
-        except ValueError as err:  # ragged nested lists
-            raise ValueError(f"Expected {name} to be a 3x3 rotation matrix, got {R!r}.") from err
-        if A.shape != (3, 3):
-            raise ValueError(f"Expected {name} to be a 3x3 rotation matrix, got shape {A.shape}.")
-        if A.dtype.kind in "c":
-            raise ValueError(f"Expected {name} to have real entries, got complex entries.")
-        if A.dtype.kind == "O" and is_symbolic(A):
-            return _numeric_matrix(sp.Matrix(A), name)
-        try:
-            return np.asarray(A, dtype=float)
-        except (TypeError, ValueError) as err:
-            raise ValueError(f"Expected {name} to be a 3x3 matrix of real numbers, got {R!r}.") from err
-    raise ValueError(f"Expected {name} to be a 3x3 rotation matrix, got {type(R).__name__} {R!r}.")
+    _, (rows,) = inputs({name: matrix(R, name, (3, 3))}, symbolic=False)
+    return np.array(rows, dtype=float)
 
 
 def _vanishes(value, tol: float) -> bool:
@@ -344,20 +279,17 @@ def check_rotation(R, tol: float = CHECK_TOL):
     >>> check_rotation(np.eye(2))
     Traceback (most recent call last):
     ...
-    ValueError: Expected R to be a 3x3 rotation matrix, got shape (2, 2).
+    ValueError: Expected R to be a 3x3 matrix, got shape (2, 2).
     """
-    tol = _tolerance(tol, "tol")
+    tol = tolerance(tol, "tol")
     if isinstance(R, sp.MatrixBase) and R.free_symbols:
-        if R.shape != (3, 3):
-            raise ValueError(f"Expected R to be a 3x3 rotation matrix, got shape {tuple(R.shape)}.")
+        matrix(R, "R", (3, 3))
         if not all(_vanishes(v, tol) for v in sp.simplify(R.T * R - sp.eye(3))):
             raise ValueError("Expected R^T R = I (orthonormal), got a matrix for which sympy cannot show it.")
         if not _vanishes(sp.simplify(R.det() - 1), tol):
             raise ValueError("Expected det R = +1 (a rotation), got a matrix for which sympy cannot show it.")
         return R
     A = _numeric_matrix(R)
-    if not np.all(np.isfinite(A)):
-        raise ValueError(f"Expected R to have finite entries, got {A.tolist()}.")
     det = float(np.linalg.det(A))
     if det < 0 and abs(det + 1) <= 0.5:
         raise ValueError(f"Expected det R = +1 (a rotation), got det R = {det:.6g} (a reflection).")
@@ -428,7 +360,7 @@ def rotation_from_euler(sequence, angles, axes="moving"):
     """
     seq = _parse_sequence(sequence)
     order = _parse_axes(axes)
-    values = _three(angles, "angles")
+    _, (values,) = inputs({"angles": vector(angles, "angles", 3)})
     mats = [rot_axis(axis, value) for axis, value in zip(seq, values)]
     if order == "fixed":  # each new rotation premultiplies
         mats = mats[::-1]
@@ -444,47 +376,62 @@ def _parity(i: int, j: int, k: int) -> int:
     return 1 if (i, j, k) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1
 
 
-@dataclass(frozen=True)
-class EulerSolution:
-    """The solution of the inverse problem for one angle sequence.
+@dataclass(frozen=True, kw_only=True)
+class EulerSolution(InverseSolution):
+    """The solution of the inverse problem for one angle sequence, in the
+    vocabulary of :class:`robotics1.results.InverseSolution`.
 
     Attributes
     ----------
-    sequence : str
-        The sequence, upper case (e.g. ``"YXY"``).
-    axes : {"moving", "fixed"}
     kind : {"regular", "singular"}
-    sigma : float
-        The regularity measure: :math:`|\\sin|` of the middle angle for a
-        proper Euler sequence (first axis = last axis), :math:`|\\cos|` of the
-        middle angle for a Tait-Bryan sequence (three different axes),
-        computed from the matrix entries. Regular when ``sigma > tol``.
+        (A rotation always has angles: never ``"none"``.)
     solutions : tuple of (float, float, float)
         Regular: the two triples, in the order of the given angles, the
         first one with the + sign of the square root (the middle angle with
         positive sine, proper Euler, or positive cosine, Tait-Bryan). Each
         angle in [-pi, pi]. Singular: empty (there are infinitely many).
-    middle : float or None
-        Singular: the middle angle (0 or pi for proper Euler, +-pi/2 for
-        Tait-Bryan).
-    fixed : {"sum", "difference"} or None
-        Singular: which combination of the first and third angle the matrix
-        fixes, ``first + third`` or ``first - third``.
-    value : float or None
-        Singular: the value of that combination, in [-pi, pi].
-    tol : float
-        The tolerance that decided the case.
+    free : tuple of str
+        Singular: ``("first",)``, the first angle; :meth:`family` gives the
+        triple for a value of it.
+    fixed : tuple of (str, float)
+        Singular: ``("middle", b)`` (0 or pi for proper Euler, +-pi/2 for
+        Tait-Bryan) and ``("first + third", value)`` or
+        ``("first - third", value)``, the combination of the outer angles
+        that the matrix fixes, in [-pi, pi].
+    measure : float
+        The regularity measure sigma: :math:`|\\sin|` of the middle angle for
+        a proper Euler sequence (first axis = last axis), :math:`|\\cos|` of
+        the middle angle for a Tait-Bryan sequence (three different axes),
+        computed from the matrix entries. Regular when ``measure > tol``.
+    sequence : str
+        The sequence, upper case (e.g. ``"YXY"``).
+    axes : {"moving", "fixed"}
     """
+
+    KINDS: ClassVar[tuple] = ("regular", "singular")
 
     sequence: str
     axes: str
-    kind: str
-    sigma: float
-    solutions: tuple = ()
-    middle: float | None = None
-    fixed: str | None = None
-    value: float | None = None
-    tol: float = SINGULAR_TOL
+
+    @property
+    def middle(self):
+        """Singular: the middle angle; None when regular."""
+        return self.value_of("middle") if self.is_singular else None
+
+    @property
+    def combination(self):
+        """Singular: ``"sum"`` (``first + third`` is fixed) or ``"difference"``
+        (``first - third``); None when regular."""
+        if not self.is_singular:
+            return None
+        return "sum" if "first + third" in dict(self.fixed) else "difference"
+
+    @property
+    def value(self):
+        """Singular: the value of the fixed combination; None when regular."""
+        if not self.is_singular:
+            return None
+        return self.value_of("first + third" if self.combination == "sum" else "first - third")
 
     def family(self, t):
         """Singular case: the member of the family whose first angle is ``t``.
@@ -493,30 +440,23 @@ class EulerSolution:
         or ``third = t - value`` (difference fixed); ``t`` may be a sympy
         symbol, giving the family symbolically.
         """
-        if self.kind != "singular":
-            raise ValueError(f"Expected a singular solution to have a family, got kind {self.kind!r}.")
-        t = as_real(t, "t")
-        third = self.value - t if self.fixed == "sum" else t - self.value
-        if not is_symbolic(t):
+        t = self.free_value(t)
+        third = self.value - t if self.combination == "sum" else t - self.value
+        if not isinstance(t, sp.Basic):
             third = _wrap(third)
+            t = float(t)
         return (t, self.middle, third)
-
-    @property
-    def representative(self):
-        """Singular case: the member with first angle 0, ``family(0.0)``
-        (a stated choice; any ``family(t)`` gives the same matrix)."""
-        return self.family(0.0)
 
     def describe(self, decimals: int = 4) -> str:
         """One line of text naming the case and its solutions."""
         f = f"{{:.{decimals}f}}"
         name = f"{self.sequence} ({self.axes} axes)"
         if self.kind == "regular":
-            sols = "  and  ".join("(" + ", ".join(f.format(v + 0.0) for v in s) + ")" for s in self.solutions)
-            return f"{name}: regular, sigma = {f.format(self.sigma)}, two solutions {sols} rad"
-        sign = "+" if self.fixed == "sum" else "-"
+            sols = "  and  ".join(format_values(s, decimals) for s in self.solutions)
+            return f"{name}: regular, sigma = {f.format(self.measure)}, two solutions {sols} rad"
+        sign = "+" if self.combination == "sum" else "-"
         return (
-            f"{name}: singular (sigma = {self.sigma:.1e} <= {self.tol:g}), middle angle = "
+            f"{name}: singular (sigma = {self.measure:.1e} <= {self.tol:g}), middle angle = "
             f"{f.format(self.middle + 0.0)}, only first {sign} third = {f.format(self.value + 0.0)} is fixed"
         )
 
@@ -598,7 +538,7 @@ def euler_from_rotation(R, sequence, axes="moving", tol: float = SINGULAR_TOL,
         As in :func:`rotation_from_euler`; the angles come back in the order
         in which the rotations are performed.
     tol : float
-        The case is singular when ``sigma <= tol`` (default
+        The case is singular when ``measure <= tol`` (sigma) (default
         ``SINGULAR_TOL = 1e-10``); a finite real number >= 0. In the singular
         case any member of the family reproduces ``R`` to within about ``sigma``.
     check_tol : float
@@ -650,7 +590,7 @@ def euler_from_rotation(R, sequence, axes="moving", tol: float = SINGULAR_TOL,
 
     >>> R_if = rotation_from_euler("YXY", (0.3791, -1.3668, -0.4769), axes="fixed")
     >>> sol = euler_from_rotation(R_if, "YXY", axes="fixed")
-    >>> sol.kind, round(sol.sigma, 4)
+    >>> sol.kind, round(sol.measure, 4)
     ('regular', 0.9793)
     >>> [tuple(round(v, 4) for v in s) for s in sol.solutions]
     [(-2.7625, 1.3668, 2.6647), (0.3791, -1.3668, -0.4769)]
@@ -658,15 +598,15 @@ def euler_from_rotation(R, sequence, axes="moving", tol: float = SINGULAR_TOL,
     A singular case: the middle angle of ZXZ is zero, only the sum is fixed:
 
     >>> sol = euler_from_rotation(rot_z(0.7), "ZXZ")
-    >>> sol.kind, sol.middle, sol.fixed, round(sol.value, 4)
-    ('singular', 0.0, 'sum', 0.7)
+    >>> sol.kind, sol.free, sol.fixed
+    ('singular', ('first',), (('middle', 0.0), ('first + third', 0.7)))
     >>> np.allclose(rotation_from_euler("ZXZ", sol.family(0.2)), rot_z(0.7))
     True
     """
     seq = _parse_sequence(sequence)
     order = _parse_axes(axes)
-    tol = _tolerance(tol, "tol")
-    check_tol = _tolerance(check_tol, "check_tol")
+    tol = tolerance(tol, "tol")
+    check_tol = tolerance(check_tol, "check_tol")
     A = check_rotation(_numeric_matrix(R), tol=check_tol)
     if order == "moving":
         kind, sigma, sols, middle, fixed, value = _solve_moving(A, seq, tol)
@@ -675,10 +615,15 @@ def euler_from_rotation(R, sequence, axes="moving", tol: float = SINGULAR_TOL,
         sols = tuple(s[::-1] for s in sols)
         if fixed == "difference":  # moving: last - first angle = value
             value = -value
-    return EulerSolution(sequence=seq, axes=order, kind=kind, sigma=float(sigma),
-                         solutions=tuple(tuple(float(v) for v in s) for s in sols),
-                         middle=None if middle is None else float(middle),
-                         fixed=fixed, value=None if value is None else float(value), tol=tol)
+    if kind == "regular":
+        return EulerSolution(sequence=seq, axes=order, kind=kind, solutions=sols, measure=sigma, tol=tol,
+                             reason=f"sigma = {sigma:.4g} > tol = {tol:g}: two solutions")
+    combo = "first + third" if fixed == "sum" else "first - third"
+    return EulerSolution(
+        sequence=seq, axes=order, kind=kind, free=("first",), fixed=(("middle", middle), (combo, value)),
+        measure=sigma, tol=tol,
+        reason=(f"sigma = {sigma:.1e} <= tol = {tol:g}: the first and third rotations are about the same "
+                f"line, only {combo} is fixed"))
 
 
 # ----------------------------------------------------------------------------
@@ -725,12 +670,9 @@ def rotation_from_axis_angle(r, theta, unit_tol: float = CHECK_TOL):
     ...
     ValueError: Expected r to be a unit vector (| |r| - 1 | <= 1e-09), got |r| = 1.41421; pass r / |r|.
     """
-    unit_tol = _tolerance(unit_tol, "unit_tol")
-    theta = as_real(theta, "theta")
-    axis = _three(r, "r", symbolic=is_symbolic(theta))
-    bk = backend(*axis, theta)
+    unit_tol = tolerance(unit_tol, "unit_tol")
+    bk, (axis, theta) = inputs({"r": vector(r, "r", 3), "theta": theta})
     if bk.symbolic:
-        theta = sp.sympify(theta)
         norm2 = sum(v**2 for v in axis)
         if not norm2.free_symbols:
             if sp.simplify(norm2 - 1) != 0:
@@ -749,35 +691,38 @@ def rotation_from_axis_angle(r, theta, unit_tol: float = CHECK_TOL):
     return R
 
 
-@dataclass(frozen=True)
-class AxisAngleSolution:
-    """The solution of the inverse axis-angle problem.
+@dataclass(frozen=True, kw_only=True)
+class AxisAngleSolution(InverseSolution):
+    """The solution of the inverse axis-angle problem, in the vocabulary of
+    :class:`robotics1.results.InverseSolution`.
 
     Attributes
     ----------
     kind : {"regular", "singular"}
         Singular when :math:`|\\sin\\theta| \\le` ``tol``: either ``theta = 0``
-        (R = I, the axis is undefined) or ``theta = pi`` (the two opposite
-        axes ``r`` and ``-r`` give the same rotation).
+        (R = I, the axis is undefined: ``free == ("r",)``) or ``theta = pi``
+        (the two opposite axes ``r`` and ``-r`` give the same rotation).
+    solutions : tuple of (rx, ry, rz, theta)
+        Regular: ``(r, theta)`` and ``(-r, -theta)``; ``theta = pi``:
+        ``(r, pi)`` and ``(-r, pi)``; ``theta = 0``: empty (any axis,
+        :meth:`family`).
+    fixed : tuple of (str, float)
+        ``(("theta", theta),)``.
+    measure : float
+        The regularity measure :math:`|\\sin\\theta|`, from the skew part of R.
     theta : float
         The angle in [0, pi].
-    axis : float array, shape (3,), or None
+    axis : tuple of 3 floats, or None
         The unit axis that goes with ``theta`` (None when ``theta = 0``).
-    solutions : tuple of (array, float)
-        Regular: ``(r, theta)`` and ``(-r, -theta)``; ``theta = pi``:
-        ``(r, pi)`` and ``(-r, pi)``; ``theta = 0``: empty (any axis).
-    sin_theta : float
-        The regularity measure :math:`|\\sin\\theta|`, from the skew part of R.
-    tol : float
-        The tolerance that decided the case.
     """
 
-    kind: str
     theta: float
-    axis: np.ndarray | None
-    solutions: tuple
-    sin_theta: float
-    tol: float = SINGULAR_TOL
+    axis: tuple | None
+
+    def __post_init__(self):
+        super().__post_init__()
+        if self.axis is not None:
+            object.__setattr__(self, "axis", tuple(float(v) + 0.0 for v in self.axis))
 
     @property
     def case(self) -> str:
@@ -786,12 +731,21 @@ class AxisAngleSolution:
             return "regular"
         return "theta=0" if self.axis is None else "theta=pi"
 
+    def family(self, t):
+        """``theta = 0``: the solution ``(rx, ry, rz, 0.0)`` for any unit axis ``t``."""
+        self.free_value(0.0)
+        _, ((x, y, z),) = inputs({"r": vector(t, "r", 3)}, symbolic=False)
+        norm = math.sqrt(x * x + y * y + z * z)
+        if not math.isclose(norm, 1.0, abs_tol=CHECK_TOL):
+            raise ValueError(f"Expected r to be a unit vector, got |r| = {norm:.6g}.")
+        return (x, y, z, 0.0)
+
     def describe(self, decimals: int = 4) -> str:
         """One line of text naming the case."""
         f = f"{{:.{decimals}f}}"
         if self.case == "theta=0":
             return "singular: theta = 0 (R = I), the axis is undefined"
-        vec = "(" + ", ".join(f.format(v + 0.0) for v in self.axis) + ")"
+        vec = format_values(self.axis, decimals)
         if self.case == "theta=pi":
             return f"singular: theta = pi, the two opposite axes +-{vec}"
         return f"regular: theta = {f.format(self.theta)} rad about r = {vec} (or -theta about -r)"
@@ -831,23 +785,25 @@ def axis_angle_from_rotation(R, tol: float = SINGULAR_TOL, check_tol: float = CH
     Examples
     --------
     >>> sol = axis_angle_from_rotation(rot_x(0.5))
-    >>> sol.kind, round(sol.theta, 4), sol.axis + 0.0
-    ('regular', 0.5, array([1., 0., 0.]))
+    >>> sol.kind, round(sol.theta, 4), sol.axis
+    ('regular', 0.5, (1.0, 0.0, 0.0))
     >>> axis_angle_from_rotation(np.eye(3)).case
     'theta=0'
     >>> sol = axis_angle_from_rotation(rot_z(np.pi))
-    >>> sol.case, [(r + 0.0).tolist() for r, _ in sol.solutions]
-    ('theta=pi', [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])
+    >>> sol.case, sol.solutions
+    ('theta=pi', ((0.0, 0.0, 1.0, 3.141592653589793), (0.0, 0.0, -1.0, 3.141592653589793)))
     """
-    tol = _tolerance(tol, "tol")
-    check_tol = _tolerance(check_tol, "check_tol")
+    tol = tolerance(tol, "tol")
+    check_tol = tolerance(check_tol, "check_tol")
     A = check_rotation(_numeric_matrix(R), tol=check_tol)
     v = np.array([A[2, 1] - A[1, 2], A[0, 2] - A[2, 0], A[1, 0] - A[0, 1]])
     s = 0.5 * float(np.linalg.norm(v))
     c = 0.5 * (float(np.trace(A)) - 1.0)
     theta = math.atan2(s, c)
     if s <= tol and c > 0:
-        return AxisAngleSolution(kind="singular", theta=0.0, axis=None, solutions=(), sin_theta=s, tol=tol)
+        return AxisAngleSolution(kind="singular", theta=0.0, axis=None, free=("r",), fixed=(("theta", 0.0),),
+                                 measure=s, tol=tol,
+                                 reason=f"|sin theta| = {s:.1e} <= tol = {tol:g} and cos theta > 0: R = I")
     if c < 0:
         B = (A + A.T - 2 * c * np.eye(3)) / (2 * (1 - c))  # r r^T
         m = int(np.argmax(np.diag(B)))
@@ -860,6 +816,9 @@ def axis_angle_from_rotation(R, tol: float = SINGULAR_TOL, check_tol: float = CH
         r = r / np.linalg.norm(r)
     if s <= tol:
         return AxisAngleSolution(kind="singular", theta=math.pi, axis=r,
-                                 solutions=((r, math.pi), (-r, math.pi)), sin_theta=s, tol=tol)
+                                 solutions=((*r, math.pi), (*-r, math.pi)), fixed=(("theta", math.pi),),
+                                 measure=s, tol=tol,
+                                 reason=f"|sin theta| = {s:.1e} <= tol = {tol:g} and cos theta < 0: theta = pi")
     return AxisAngleSolution(kind="regular", theta=theta, axis=r,
-                             solutions=((r, theta), (-r, -theta)), sin_theta=s, tol=tol)
+                             solutions=((*r, theta), (*-r, -theta)), fixed=(("theta", theta),),
+                             measure=s, tol=tol, reason=f"|sin theta| = {s:.4g} > tol = {tol:g}")

@@ -32,13 +32,12 @@ True
 
 from __future__ import annotations
 
-import numbers
-
 import numpy as np
 import sympy as sp
 
-from ._backend import as_real, backend
-from .rotations import CHECK_TOL, _tolerance, check_rotation, rot_axis
+from ._backend import inputs
+from .rotations import CHECK_TOL, check_rotation, rot_axis
+from .validation import matrix, tolerance, vector
 
 __all__ = [
     "transform_from",
@@ -54,50 +53,6 @@ __all__ = [
 # (CHECK_TOL = 1e-9, which accepts any matrix computed in floats and rejects a
 # genuinely wrong one), used for the rotation block and for the last row.
 DEFAULT_TOL = CHECK_TOL
-
-
-def _shape_of(M):
-    if isinstance(M, sp.MatrixBase):
-        return tuple(M.shape)
-    try:
-        return np.shape(np.asarray(M, dtype=object))
-    except ValueError:  # ragged nested lists
-        return None
-
-
-def _scalar(value, name):
-    """A checked real scalar; integers stay integers so that symbolic results
-    keep exact 0 and 1 (``as_real`` alone would turn them into floats)."""
-    checked = as_real(value, name)
-    if isinstance(value, numbers.Integral) and not isinstance(value, (bool, sp.Basic)):
-        return int(value)
-    return checked
-
-
-def _rows(M, shape, name):
-    """The entries of ``M`` as nested lists of checked scalars, after checking its shape."""
-    got = _shape_of(M)
-    if got != shape:
-        raise ValueError(f"Expected {name} to be a {shape[0]}x{shape[1]} matrix, got shape {got}.")
-    rows = M.tolist() if isinstance(M, sp.MatrixBase) else np.asarray(M, dtype=object).tolist()
-    return [[_scalar(v, f"{name} entry") for v in row] for row in rows]
-
-
-def _vector3(p, name):
-    """The three components of ``p`` (a list, a 1D/column array or a sympy column/row)."""
-    items = list(p) if isinstance(p, sp.MatrixBase) else None
-    if items is None:
-        try:
-            arr = np.asarray(p, dtype=object)
-        except ValueError:
-            arr = None
-        if arr is None or arr.size != 3 or arr.ndim > 2 or (arr.ndim == 2 and 1 not in arr.shape):
-            shape = None if arr is None else arr.shape
-            raise ValueError(f"Expected {name} to be a 3-vector, got shape {shape}.")
-        items = list(arr.ravel())
-    if len(items) != 3:
-        raise ValueError(f"Expected {name} to be a 3-vector, got {len(items)} components.")
-    return [_scalar(v, f"{name} component") for v in items]
 
 
 def transform_from(R, p):
@@ -130,16 +85,13 @@ def transform_from(R, p):
     ...
     ValueError: Expected R to be a 3x3 matrix, got shape (2, 2).
     """
-    rows = _rows(R, (3, 3), "R")
-    pos = _vector3(p, "p")
-    bk = backend(rows, pos)
+    bk, (rows, pos) = inputs({"R": matrix(R, "R", (3, 3)), "p": vector(p, "p", 3)})
     return bk.matrix([rows[i] + [pos[i]] for i in range(3)] + [[0, 0, 0, 1]])
 
 
 def _check_4x4(T):
-    got = _shape_of(T)
-    if got != (4, 4):
-        raise ValueError(f"Expected a 4x4 homogeneous transform, got shape {got}.")
+    """``T`` as a sympy Matrix or a numpy array, after checking its entries and shape."""
+    matrix(T, "T", (4, 4))
     return T if isinstance(T, sp.MatrixBase) else np.asarray(T)
 
 
@@ -177,8 +129,7 @@ def translation(x, y, z):
     >>> translation(0, sp.Symbol("d"), 0)[:3, 3].T
     Matrix([[0, d, 0]])
     """
-    pos = [_scalar(x, "x"), _scalar(y, "y"), _scalar(z, "z")]
-    bk = backend(pos)
+    bk, pos = inputs({"x": x, "y": y, "z": z})
     return transform_from(bk.eye(3), pos)
 
 
@@ -251,9 +202,8 @@ def check_transform(T, tol: float = DEFAULT_TOL):
     ...
     ValueError: Expected det R = +1 (a rotation), got det R = -1 (a reflection).
     """
-    tol = _tolerance(tol, "tol")
-    rows = _rows(_check_4x4(T), (4, 4), "T")
-    bk = backend(rows)
+    tol = tolerance(tol, "tol")
+    bk, (rows,) = inputs({"T": matrix(T, "T", (4, 4))})
     M = bk.matrix(rows)
     last = rows[3]
     if not all(_is_zero(v - w, tol) for v, w in zip(last, (0, 0, 0, 1))):

@@ -14,8 +14,9 @@ So the angle of gear ``a`` per unit angle of gear ``b`` is
 and the *reduction ratio* between them, the magnitude, is ``r_b / r_a``
 (the textbook's :math:`n`: :math:`\theta_m = n \theta_l`).
 
-Every function works on numbers and on sympy symbols (exact ``Rational``
-data give exact results).
+Every function works on numbers and on sympy symbols: exact data (sympy
+``Rational``/``Integer``, with plain ints next to them) give exact results,
+floats give floats.
 
 Examples
 --------
@@ -34,7 +35,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._backend import as_real, backend, is_symbolic
+from ._backend import inputs
+from .validation import integer, positive, tolerance
 
 __all__ = [
     "GearTrain",
@@ -47,18 +49,6 @@ __all__ = [
 ]
 
 
-def _positive(value, name, allow_zero=False):
-    value = as_real(value, name)
-    word = "non-negative" if allow_zero else "positive"
-    if is_symbolic(value):
-        bad = value.is_negative if allow_zero else value.is_positive is False
-    else:
-        bad = value < 0 if allow_zero else value <= 0
-    if bad:
-        raise ValueError(f"Expected {name} to be {word}, got {value!r}.")
-    return value
-
-
 @dataclass(frozen=True)
 class GearTrain:
     """A chain of gears, each meshing the next one externally.
@@ -66,7 +56,8 @@ class GearTrain:
     Parameters
     ----------
     radii : sequence of positive numbers or sympy expressions
-        Pitch radii, from the motor gear to the link gear (any length unit).
+        Pitch radii, from the motor gear to the link gear (any length unit);
+        all converted together (one sympy radius makes every radius exact).
     names : sequence of str, optional
         A name per gear, usable wherever an index is.
     """
@@ -75,7 +66,9 @@ class GearTrain:
     names: tuple = ()
 
     def __init__(self, radii, names=None):
-        radii = tuple(_positive(r, f"radius {i}") for i, r in enumerate(radii))
+        radii = list(radii)
+        _, radii = inputs({f"radius {i}": r for i, r in enumerate(radii)})
+        radii = tuple(positive(r, f"radius {i}") for i, r in enumerate(radii))
         if len(radii) < 2:
             raise ValueError(f"Expected at least 2 gears, got {len(radii)}.")
         names = tuple(names) if names is not None else tuple(str(i) for i in range(len(radii)))
@@ -108,7 +101,8 @@ class GearTrain:
 
     def angle(self, of, given, value):
         """Angle (or speed, or acceleration) of gear ``of`` when gear ``given`` has ``value``."""
-        return self.ratio(of, given) * value
+        _, (ratio, value) = inputs({"ratio": self.ratio(of, given), "value": value})
+        return ratio * value
 
 
 def link_acceleration(tau_m, J_m, J_l, n):
@@ -136,9 +130,8 @@ def link_acceleration(tau_m, J_m, J_l, n):
     >>> round(link_acceleration(10, 7.1e-4, 0.284, 20), 2)
     352.11
     """
-    tau_m = as_real(tau_m, "tau_m")
-    J_m, J_l = _positive(J_m, "J_m"), _positive(J_l, "J_l", allow_zero=True)
-    n = _positive(n, "n")
+    _, (tau_m, J_m, J_l, n) = inputs({"tau_m": tau_m, "J_m": J_m, "J_l": J_l, "n": n})
+    positive(J_m, "J_m"), positive(J_l, "J_l", allow_zero=True), positive(n, "n")
     return n * tau_m / (J_m * n**2 + J_l)
 
 
@@ -152,8 +145,8 @@ def optimal_reduction(J_m, J_l):
     >>> round(float(optimal_reduction(7.1e-4, 0.284)), 6)
     20.0
     """
-    J_m, J_l = _positive(J_m, "J_m"), _positive(J_l, "J_l")
-    return backend(J_m, J_l).sqrt(J_l / J_m)
+    bk, (J_m, J_l) = inputs({"J_m": J_m, "J_l": J_l})
+    return bk.sqrt(positive(J_l, "J_l") / positive(J_m, "J_m"))
 
 
 def matched_link_inertia(J_m, n):
@@ -165,7 +158,8 @@ def matched_link_inertia(J_m, n):
     >>> round(matched_link_inertia(7.1e-4, 20), 6)
     0.284
     """
-    return _positive(J_m, "J_m") * _positive(n, "n") ** 2
+    _, (J_m, n) = inputs({"J_m": J_m, "n": n})
+    return positive(J_m, "J_m") * positive(n, "n") ** 2
 
 
 def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9):
@@ -199,11 +193,11 @@ def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9)
     >>> encoder_pulses_per_turn(sp.Rational(1, 100), sp.Rational(1, 4))
     144000
     """
-    res = _positive(link_resolution_deg, "link_resolution_deg")
-    k = _positive(encoder_per_link, "encoder_per_link")
-    rel_tol = _positive(rel_tol, "rel_tol", allow_zero=True)
+    bk, (res, k) = inputs({"link_resolution_deg": link_resolution_deg, "encoder_per_link": encoder_per_link})
+    positive(res, "link_resolution_deg"), positive(k, "encoder_per_link")
+    rel_tol = tolerance(rel_tol, "rel_tol")
     counts = 360 / (k * res)
-    if is_symbolic(counts):
+    if bk.symbolic:
         return int(sp.ceiling(counts))
     nearest = round(counts)
     if abs(counts - nearest) <= rel_tol * counts:
@@ -220,14 +214,9 @@ def disc_lines(pulses_per_turn: int, quadrature: int = 4) -> int:
     >>> disc_lines(144000)
     36000
     """
-    if quadrature not in (1, 2, 4):
-        raise ValueError(f"Expected quadrature 1, 2 or 4, got {quadrature!r}.")
-    whole = isinstance(pulses_per_turn, numbers.Integral) and not isinstance(pulses_per_turn, bool)
-    if not whole and isinstance(pulses_per_turn, (numbers.Real, sp.Integer)) and not isinstance(pulses_per_turn, bool):
-        whole = math.isfinite(float(pulses_per_turn)) and float(pulses_per_turn).is_integer()
-    if not whole or pulses_per_turn <= 0:
-        raise ValueError(f"Expected a positive whole number of pulses per turn, got {pulses_per_turn!r}.")
-    return -(-int(pulses_per_turn) // quadrature)
+    if isinstance(quadrature, bool) or quadrature not in (1, 2, 4):
+        raise ValueError(f"Expected quadrature to be 1, 2 or 4, got {quadrature!r}.")
+    return -(-integer(pulses_per_turn, "pulses_per_turn", minimum=1) // quadrature)
 
 
 def speed_from_pulse_rate(pulse_rate, pulses_per_turn):
@@ -238,4 +227,5 @@ def speed_from_pulse_rate(pulse_rate, pulses_per_turn):
     >>> round(speed_from_pulse_rate(100, 144000), 8)
     0.00069444
     """
-    return as_real(pulse_rate, "pulse_rate") / _positive(pulses_per_turn, "pulses_per_turn")
+    _, (rate, per_turn) = inputs({"pulse_rate": pulse_rate, "pulses_per_turn": pulses_per_turn})
+    return rate / positive(per_turn, "pulses_per_turn")

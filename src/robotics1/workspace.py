@@ -50,10 +50,41 @@ from typing import Callable, Sequence
 import numpy as np
 import sympy as sp
 
-from ._backend import as_real, backend
-from .dh import _exact
+from ._backend import backend, inputs
+from .validation import integer, number, positive, short, tolerance, value_range
 
 __all__ = ["Segment", "Arc", "WorkspaceBoundary", "rectangle_arc_workspace", "sample_reachable"]
+
+# ----------------------------------------------------------- named constants
+#: Slack [rad] of the float decisions on angles: a multiple of pi/2 inside a
+#: range, a critical angle inside [phi_m, phi_M], an angle on an arc's sweep, a
+#: span of exactly 2 pi. Exact data (pi/2, -3 pi/4) become floats with errors
+#: of ~1e-16 rad; 1e-12 absorbs them, and two distinct angles of a boundary
+#: are never that close (the ranges are data given to far fewer digits).
+ANGLE_SLACK = 1e-12
+
+#: Decimals at which two float angles, or two coordinates on the unit circle,
+#: are the same key (the same critical angle reached by two routes, or the
+#: same abscissa when ordering the staircase): rounding leaves them ~1e-16
+#: apart, 9 decimals merge that and nothing that should stay apart.
+KEY_DECIMALS = 9
+
+#: Ties on the unit circle (equal abscissae or ordinates of two arc points,
+#: e.g. cos(-pi/4) and cos(pi/4) computed in floats): the rounding of cos/sin.
+UNIT_TOL = 1e-9
+
+#: Points of the dense float sample of the arc (plus its critical angles)
+#: that decides which sub-arcs of a staircase are undominated and how large
+#: the arc's bounding box is. Dominance changes only at critical angles,
+#: which are always in the sample, so the sample only has to put a point
+#: strictly inside every sub-arc between them: 4001 points over at most
+#: 2 pi is a step of 1.6e-3 rad, far below the gap between distinct
+#: critical angles of any range given to a few digits.
+ARC_SAMPLES = 4001
+
+#: Decimals of the float bounding-box extent turned into a rational for the
+#: symbolic size check (``nsimplify``): 12 keeps its float accuracy.
+EXTENT_DECIMALS = 12
 
 
 # ------------------------------------------------------------------ pieces
@@ -213,8 +244,7 @@ class WorkspaceBoundary:
         """``n`` points equally spaced by arc length along the boundary,
         starting at the first vertex, counter-clockwise (the closing point is
         not repeated)."""
-        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-            raise ValueError(f"Expected n to be a positive integer, got {n!r}.")
+        n = integer(n, "n", minimum=1)
         pieces = self.evalf().pieces
         lengths = np.array([_length(p) for p in pieces])
         cum = np.concatenate([[0.0], np.cumsum(lengths)])
@@ -234,7 +264,7 @@ class WorkspaceBoundary:
             if p.kind == "segment":
                 a, b = np.asarray(p.start), np.asarray(p.end)
                 ab = b - a
-                t = np.clip(((P - a) @ ab) / max(ab @ ab, 1e-300), 0.0, 1.0)
+                t = np.clip(((P - a) @ ab) / max(ab @ ab, np.finfo(float).tiny), 0.0, 1.0)
                 d = np.linalg.norm(P - (a + t[:, None] * ab), axis=1)
             else:
                 c = np.asarray(p.center)
@@ -260,7 +290,7 @@ class WorkspaceBoundary:
             For points that are not finite reals of shape (m, 2) or (2,), or
             a negative or non-finite ``tol``.
         """
-        tol = _tol(tol)
+        tol = tolerance(tol)
         P = _points(points)
         crossings = np.zeros(len(P), dtype=int)
         for p in self.evalf().pieces:
@@ -306,7 +336,7 @@ class WorkspaceBoundary:
             that are not finite reals of shape (m, 2) or (2,), or a negative
             or non-finite ``tol``.
         """
-        tol = _tol(tol)
+        tol = tolerance(tol)
         num = self.evalf()
         (xm, xM), (ym, yM), L = num.x_range, num.y_range, num.radius
         a0, a1 = num.angle_range
@@ -350,14 +380,14 @@ def _points(points) -> np.ndarray:
     try:
         A = np.asarray(points)
     except (TypeError, ValueError) as err:  # ragged nesting
-        raise ValueError(f"Expected points as an array of shape (m, 2) or (2,), got {_short(points)}.") from err
+        raise ValueError(f"Expected points as an array of shape (m, 2) or (2,), got {short(points)}.") from err
     if A.dtype.kind not in "iufO" or A.dtype.kind == "O" and any(
             v is None or isinstance(v, (bool, np.bool_, str, bytes)) for v in A.ravel()):
-        raise ValueError(f"Expected points with real coordinates, got {_short(points)} (dtype {A.dtype}).")
+        raise ValueError(f"Expected points with real coordinates, got {short(points)} (dtype {A.dtype}).")
     try:
         P = A.astype(float)
     except (TypeError, ValueError) as err:  # e.g. a free symbol, a complex sympy number
-        raise ValueError(f"Expected points with real coordinates, got {_short(points)}.") from err
+        raise ValueError(f"Expected points with real coordinates, got {short(points)}.") from err
     if P.ndim == 1 and P.shape == (2,):
         P = P[None, :]
     if P.ndim != 2 or P.shape[1] != 2:
@@ -366,30 +396,6 @@ def _points(points) -> np.ndarray:
         bad = P[~np.isfinite(P).all(axis=1)][0]
         raise ValueError(f"Expected points with finite coordinates, got ({float(bad[0])!r}, {float(bad[1])!r}).")
     return P
-
-
-def _short(value, width: int = 80) -> str:
-    """``repr(value)``, cut to ``width`` characters (a message stays readable)."""
-    text = repr(value)
-    return text if len(text) <= width else text[:width - 3] + "..."
-
-
-def _number(value, name: str) -> float:
-    """A finite real number (sympy constants allowed, no free symbols), as a float."""
-    value = as_real(value, name)
-    if isinstance(value, sp.Basic):
-        if value.free_symbols:
-            raise ValueError(f"Expected {name} to be a finite real number, got {value!r}.")
-        value = float(value)
-    return value
-
-
-def _tol(tol, name: str = "tol") -> float:
-    """A tolerance: a finite real number >= 0, as a float."""
-    tol = _number(tol, name)
-    if tol < 0:
-        raise ValueError(f"Expected {name} to be a number >= 0, got {tol!r}.")
-    return tol
 
 
 def _in_sweep(ang, t0, t1, half_open: bool = False):
@@ -401,7 +407,7 @@ def _in_sweep(ang, t0, t1, half_open: bool = False):
         rel_start = np.mod(np.asarray(ang) - t0, 2 * np.pi)
         rel_start = rel_start if t1 >= t0 else np.mod(t0 - np.asarray(ang), 2 * np.pi)
         return rel_start < span
-    return rel <= span + 1e-12
+    return rel <= span + ANGLE_SLACK
 
 
 def _wrap_into(phi, a0, a1, tol):
@@ -415,7 +421,6 @@ def _wrap_into(phi, a0, a1, tol):
 
 
 # -------------------------------------------------------- the construction
-_UNIT_TOL = 1e-9  # ties on the unit circle (e.g. equal abscissae): rounding of cos/sin
 
 
 def _critical_angles(a0, a1, bk):
@@ -423,7 +428,7 @@ def _critical_angles(a0, a1, bk):
     angle sharing a cosine or a sine with one of those (where steps land)."""
     f0, f1 = float(a0), float(a1)
     base = [a0, a1]
-    for k in range(math.ceil(f0 / (math.pi / 2) - 1e-12), math.floor(f1 / (math.pi / 2) + 1e-12) + 1):
+    for k in range(math.ceil(f0 / (math.pi / 2) - ANGLE_SLACK), math.floor(f1 / (math.pi / 2) + ANGLE_SLACK) + 1):
         base.append(k * bk.pi / 2)
     found = {}
     for b in base:
@@ -432,8 +437,8 @@ def _critical_angles(a0, a1, bk):
             for k in range(math.floor((f0 - fc) / (2 * math.pi)) - 1, math.ceil((f1 - fc) / (2 * math.pi)) + 2):
                 val = c + 2 * k * bk.pi
                 fv = fc + 2 * k * math.pi
-                if f0 - 1e-12 <= fv <= f1 + 1e-12:
-                    key = round(fv, 9)
+                if f0 - ANGLE_SLACK <= fv <= f1 + ANGLE_SLACK:
+                    key = round(fv, KEY_DECIMALS)
                     if key not in found:
                         found[key] = val if bk.symbolic else fv
     keys = sorted(found)
@@ -447,12 +452,12 @@ def _lower_left_staircase(a0, a1, bk):
     psi_end) and ("point", psi), each an undominated part of the arc.
     """
     angles, floats = _critical_angles(a0, a1, bk)
-    dense = np.concatenate([np.asarray(floats), np.linspace(float(a0), float(a1), 4001)])
+    dense = np.concatenate([np.asarray(floats), np.linspace(float(a0), float(a1), ARC_SAMPLES)])
     cx, cy = np.cos(dense), np.sin(dense)
 
     def undominated(psi):
         x, y = math.cos(psi), math.sin(psi)
-        dom = (cx <= x + _UNIT_TOL) & (cy <= y + _UNIT_TOL) & (np.hypot(cx - x, cy - y) > _UNIT_TOL)
+        dom = (cx <= x + UNIT_TOL) & (cy <= y + UNIT_TOL) & (np.hypot(cx - x, cy - y) > UNIT_TOL)
         return not dom.any()
 
     elements = []
@@ -487,9 +492,9 @@ def _lower_left_staircase(a0, a1, bk):
             out.append(("point", angles[e[1]], angles[e[1]], floats[e[1]], floats[e[1]]))
     # a full circle closes on itself: drop points repeating another element's end
     ends = [(math.cos(f), math.sin(f)) for e in out if e[0] == "arc" for f in (e[3], e[4])]
-    out = [e for e in out if e[0] == "arc" or all(math.hypot(math.cos(e[3]) - x, math.sin(e[3]) - y) > _UNIT_TOL
+    out = [e for e in out if e[0] == "arc" or all(math.hypot(math.cos(e[3]) - x, math.sin(e[3]) - y) > UNIT_TOL
                                                   for x, y in ends)]
-    out.sort(key=lambda e: (round(math.cos(e[3]), 9), -round(math.sin(e[3]), 9)))
+    out.sort(key=lambda e: (round(math.cos(e[3]), KEY_DECIMALS), -round(math.sin(e[3]), KEY_DECIMALS)))
     return out, angles
 
 
@@ -531,9 +536,9 @@ def _corner_pieces(corner, L, a0, a1, sx, sy, bk):
             xe, ye = world_point(pe)
             xs, ys = world_point(pa)
             corner_pt = (xs, ye)
-            if abs(math.cos(fa) - math.cos(fe)) > _UNIT_TOL:
+            if abs(math.cos(fa) - math.cos(fe)) > UNIT_TOL:
                 pieces.append(Segment((xe, ye), corner_pt))
-            if abs(math.sin(fe) - math.sin(fa)) > _UNIT_TOL:
+            if abs(math.sin(fe) - math.sin(fa)) > UNIT_TOL:
                 pieces.append(Segment(corner_pt, (xs, ys)))
         if kind == "arc":
             pieces.append(Arc((cx, cy), L, to_world(pa), to_world(pb)))
@@ -580,32 +585,27 @@ def rectangle_arc_workspace(x_range: Sequence, y_range: Sequence, radius, angle_
     except (TypeError, ValueError) as err:
         raise ValueError(f"Expected (low, high) pairs for the ranges, got {x_range!r}, {y_range!r}, "
                          f"{angle_range!r}.") from err
-    xm, xM, ym, yM = (as_real(v, n) for v, n in ((xm, "x_m"), (xM, "x_M"), (ym, "y_m"), (yM, "y_M")))
-    L = as_real(radius, "radius")
-    a0, a1 = as_real(a0, "phi_m"), as_real(a1, "phi_M")
-    if isinstance(a0, sp.Basic) and a0.free_symbols or isinstance(a1, sp.Basic) and a1.free_symbols:
-        raise ValueError(f"Expected numeric (exact or float) angle limits, got ({a0}, {a1}).")
-    bk = backend(xm, xM, ym, yM, L, a0, a1)
-    if bk.symbolic:
-        xm, xM, ym, yM, L, a0, a1 = (_exact(v) for v in (xm, xM, ym, yM, L, a0, a1))
-    for lo, hi, name in ((xm, xM, "x_range"), (ym, yM, "y_range")):
-        if (sp.sympify(hi - lo)).is_negative:
-            raise ValueError(f"Expected {name} as (low, high) with low <= high, got ({lo}, {hi}).")
+    bk, (xm, xM, ym, yM, L, a0, a1) = inputs({"x_m": xm, "x_M": xM, "y_m": ym, "y_M": yM, "radius": radius,
+                                              "phi_m": a0, "phi_M": a1})
+    for name, angle in (("phi_m", a0), ("phi_M", a1)):
+        if isinstance(angle, sp.Basic) and angle.free_symbols:
+            raise ValueError(f"Expected numeric (exact or float) angle limits, got {name} = {angle}.")
+    value_range((xm, xM), "x_range")
+    value_range((ym, yM), "y_range")
     f0, f1 = float(a0), float(a1)
-    if not 0 <= f1 - f0 <= 2 * math.pi + 1e-12:
+    if not 0 <= f1 - f0 <= 2 * math.pi + ANGLE_SLACK:
         raise ValueError(f"Expected 0 <= phi_M - phi_m <= 2*pi, got ({a0}, {a1}).")
-    if (L <= 0) is sp.true or (not isinstance(L, sp.Basic) and L <= 0):
-        raise ValueError(f"Expected a positive radius, got {L}.")
+    positive(L, "radius")
 
     # the arc's bounding box on the unit circle (float: it fixes the check only)
-    dense = np.linspace(f0, f1, 4001)
+    dense = np.linspace(f0, f1, ARC_SAMPLES)
     crit = [float(c) for c in _critical_angles(a0, a1, bk)[0]]
     allp = np.concatenate([dense, crit])
     ext_x = float(np.cos(allp).max() - np.cos(allp).min())
     ext_y = float(np.sin(allp).max() - np.sin(allp).min())
     if check_size:
         for lo, hi, ext, name in ((xm, xM, ext_x, "x"), (ym, yM, ext_y, "y")):
-            cond = sp.sympify(hi - lo - L * sp.nsimplify(round(ext, 12)))
+            cond = sp.sympify(hi - lo - L * sp.nsimplify(round(ext, EXTENT_DECIMALS)))
             if cond.is_number and float(cond) <= 0 or cond.is_positive is False:
                 raise ValueError(f"Expected the {name} range to be longer than the arc's extent "
                                  f"{ext:.4g}*radius, got {lo}..{hi} with radius {L}.")
@@ -657,8 +657,7 @@ def sample_reachable(position: Callable, ranges: Sequence, n: int, seed: int = 0
     >>> p.shape, bool((p[:, 1] >= 2).all())
     ((5, 2), True)
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"Expected n to be a positive integer, got {n!r}.")
+    n = integer(n, "n", minimum=1)
     lo, hi = [], []
     try:
         ranges = list(ranges)
@@ -667,13 +666,7 @@ def sample_reachable(position: Callable, ranges: Sequence, n: int, seed: int = 0
     if not ranges:
         raise ValueError("Expected at least one joint range, got none.")
     for i, r in enumerate(ranges, start=1):
-        try:
-            a, b = r
-        except (TypeError, ValueError) as err:
-            raise ValueError(f"Expected range {i} as a (low, high) pair, got {r!r}.") from err
-        a, b = _number(a, f"range {i} low"), _number(b, f"range {i} high")
-        if not a <= b:
-            raise ValueError(f"Expected range {i} as (low, high) with low <= high, got {r!r}.")
+        a, b = (number(v, f"range {i}") for v in value_range(r, f"range {i}"))
         lo.append(a)
         hi.append(b)
     rng = np.random.default_rng(seed)

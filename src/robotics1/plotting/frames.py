@@ -41,6 +41,7 @@ from matplotlib.colors import to_rgba
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from ..transforms import check_transform
+from ..validation import choice, integer, number, positive
 
 __all__ = [
     "AXIS_COLORS",
@@ -51,6 +52,7 @@ __all__ = [
     "CylinderArtist",
     "plot_ground",
     "pose_array",
+    "positive_size",
 ]
 
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
@@ -85,17 +87,16 @@ def pose_array(T, tol: float = DRAW_TOL) -> np.ndarray:
     return np.asarray(check_transform(M, tol=tol), dtype=float)
 
 
-def _positive(value, name):
-    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not np.isfinite(value) or value <= 0:
-        raise ValueError(f"Expected {name} to be a positive number, got {value!r}.")
-    return float(value)
+def positive_size(value, name: str) -> float:
+    """A drawn size: a positive number, as a float (``ValueError`` otherwise)."""
+    return positive(number(value, name), name)
 
 
 def _limits(limits):
     if limits is None:
         return [(-1.0, 1.0)] * 3
     if isinstance(limits, numbers.Real) and not isinstance(limits, bool):
-        s = _positive(limits, "limits")
+        s = positive_size(limits, "limits")
         return [(-s, s)] * 3
     try:
         pairs = [(float(lo), float(hi)) for lo, hi in limits]
@@ -142,7 +143,7 @@ def make_3d_axes(ax=None, limits=None, figsize=(5, 4), elev: float = 22.0, azim:
     ax.set_xlim(*pairs[0])
     ax.set_ylim(*pairs[1])
     ax.set_zlim(*pairs[2])
-    ax.set_box_aspect([hi - lo for lo, hi in pairs], zoom=_positive(zoom, "zoom"))
+    ax.set_box_aspect([hi - lo for lo, hi in pairs], zoom=positive_size(zoom, "zoom"))
     ax.view_init(elev=elev, azim=azim)
     if labels is not None:
         ax.set_xlabel(labels[0])
@@ -179,13 +180,18 @@ class FrameArtist:
     ----------
     T : array, shape (4, 4)
         The pose drawn now.
-    lines, texts : lists of matplotlib artists
+    lines : list of 3 matplotlib lines
+        The x, y and z axes (also :meth:`axis_line`).
+    texts : list of 3 matplotlib texts, or empty without a label
+        Their labels (also :meth:`axis_label`).
+    dot : matplotlib line or None
+        The origin.
     """
 
     def __init__(self, ax, T=None, length: float = 1.0, label: str | None = None, linewidth: float = 2.0,
                  colors=AXIS_COLORS, fontsize: float = 10.0, origin: bool = True):
         self.ax = ax
-        self.length = _positive(length, "length")
+        self.length = positive_size(length, "length")
         if len(colors) != 3:
             raise ValueError(f"Expected three colours (x, y, z), got {colors!r}.")
         self.lines = [ax.plot([0, 0], [0, 0], [0, 0], color=c, lw=linewidth, solid_capstyle="round")[0]
@@ -202,6 +208,16 @@ class FrameArtist:
     def artists(self):
         """Every matplotlib artist of the frame (for ``FuncAnimation(blit=...)``)."""
         return [*self.lines, *self.texts, *([self.dot] if self.dot is not None else [])]
+
+    def axis_line(self, axis: str):
+        """The line drawn for ``axis`` ("x", "y" or "z")."""
+        return self.lines["xyz".index(choice(axis, "axis", ("x", "y", "z")))]
+
+    def axis_label(self, axis: str):
+        """The label of ``axis`` ("x", "y" or "z"); ``ValueError`` for a frame drawn without labels."""
+        if not self.texts:
+            raise ValueError("Expected a frame drawn with a label, got label=None.")
+        return self.texts["xyz".index(choice(axis, "axis", ("x", "y", "z")))]
 
     def set_data(self, T):
         """Move the frame to the pose ``T``; returns :attr:`artists`."""
@@ -258,10 +274,9 @@ class CylinderArtist:
                  mark_color="tab:orange", mark_width: float = 2.5, n_sides: int = 36,
                  edgecolor="none"):
         self.ax = ax
-        self.radius = _positive(radius, "radius")
-        self.height = _positive(height, "height")
-        if isinstance(n_sides, bool) or not isinstance(n_sides, numbers.Integral) or n_sides < 3:
-            raise ValueError(f"Expected n_sides to be an integer >= 3, got {n_sides!r}.")
+        self.radius = positive_size(radius, "radius")
+        self.height = positive_size(height, "height")
+        n_sides = integer(n_sides, "n_sides", minimum=3)
         self._rgba = np.array(to_rgba(color, alpha))
         a = np.linspace(0.0, 2.0 * np.pi, n_sides + 1)
         c, s = np.cos(a), np.sin(a)
@@ -315,9 +330,12 @@ def plot_cylinder(T, radius: float, height: float, ax=None, **kwargs):
     return ax
 
 
-def plot_ground(ax, xlim=None, ylim=None, z: float = 0.0, color="tab:olive", alpha: float = 0.12):
+def plot_ground(ax=None, xlim=None, ylim=None, z: float = 0.0, color="tab:olive", alpha: float = 0.12):
     """A light rectangle of the plane ``z`` (the ground), by default over the
-    axes' current x and y limits; returns ``ax``."""
+    axes' current x and y limits; returns ``ax`` (a new one from
+    :func:`make_3d_axes` when None)."""
+    if ax is None:
+        ax = make_3d_axes()
     x0, x1 = ax.get_xlim() if xlim is None else xlim
     y0, y1 = ax.get_ylim() if ylim is None else ylim
     quad = [[(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)]]

@@ -27,11 +27,20 @@ def _gear_outline(radius, teeth, depth, samples_per_tooth=8):
 class GearTrainArtist:
     """The gears of ``train`` on ``ax``; :meth:`set_angles` turns them.
 
+    Attributes
+    ----------
+    bodies : list of matplotlib polygons
+        The toothed outline of each gear.
+    spokes : list of matplotlib lines
+        The coloured spoke of each gear (shows the turn).
+    centers : array, shape (n, 2)
+    drawn, scale : arrays, shape (n,)
+        The drawn radii and their enlargement over the true ones.
+
     Parameters
     ----------
+    ax : matplotlib Axes
     train : robotics1.transmission.GearTrain
-    ax : matplotlib Axes, optional
-        New axes when omitted.
     labels : sequence of str, optional
         One label per gear (default: its name and radius).
     min_fraction : float
@@ -45,9 +54,9 @@ class GearTrainArtist:
 
     colors = ("tab:red", "tab:blue", "tab:green", "tab:purple", "tab:orange")
 
-    def __init__(self, train, ax=None, labels=None, min_fraction=0.1, unit="cm", axle_labels=None):
+    def __init__(self, ax, train, labels=None, min_fraction=0.1, unit="cm", axle_labels=None):
         self.train = train
-        self.ax = ax if ax is not None else plt.figure(figsize=(6, 3.6)).add_subplot()
+        self.ax = ax
         radii = np.array([float(r) for r in train.radii])
         floor = min_fraction * radii.max()
         self.drawn = np.maximum(radii, floor)
@@ -107,8 +116,11 @@ class GearTrainArtist:
 
 
 def plot_gear_train(train, angles=None, ax=None, **kwargs):
-    """Draw ``train`` at ``angles`` (all zero by default); returns the axes."""
-    artist = GearTrainArtist(train, ax=ax, **kwargs)
+    """Draw ``train`` at ``angles`` (all zero by default); returns the axes
+    (a new one when ``ax`` is None)."""
+    if ax is None:
+        ax = plt.figure(figsize=(6, 3.6)).add_subplot()
+    artist = GearTrainArtist(ax, train, **kwargs)
     if angles is not None:
         artist.set_angles(angles)
     return artist.ax

@@ -44,9 +44,11 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle, Polygon
 
-from .frames import AXIS_COLORS, CylinderArtist, FrameArtist, _positive, make_3d_axes
+from ..validation import choice
+from .frames import AXIS_COLORS, CylinderArtist, FrameArtist, make_3d_axes, positive_size
 
-__all__ = ["PLANES", "RobotArtist2D", "plot_robot_2d", "RobotArtist3D", "plot_robot_3d", "plot_boundary"]
+__all__ = ["PLANES", "FrameArtist2D", "RobotArtist2D", "plot_robot_2d", "RobotArtist3D", "plot_robot_3d",
+           "plot_boundary"]
 
 PLANES = {
     # name: (world direction drawn to the right, world direction drawn up); out of the sheet = right x up
@@ -102,6 +104,87 @@ def _gripper_local(width, depth):
 
 
 # ====================================================================== 2D
+class FrameArtist2D:
+    """A reference frame drawn on a plane, movable with :meth:`set_data`.
+
+    Each axis is drawn projected on the plane; an axis normal to it (its
+    projection shorter than ``NORMAL_TOL`` of its length) is drawn as
+    :math:`\\odot` when it points out of the sheet and :math:`\\otimes` when it
+    points into it.
+
+    Parameters
+    ----------
+    ax : matplotlib axes (2D)
+    name : str
+        The frame's label, used as the axes' subscript (``x_name``).
+    e1, e2 : arrays, shape (3,)
+        The world directions drawn to the right and up.
+    length : float
+        Drawn length of an axis.
+    fontsize, zorder : float
+
+    Attributes
+    ----------
+    name : str
+    lines : list of 3 matplotlib lines
+        The projected x, y and z axes (also :meth:`axis_line`).
+    texts : list of 3 matplotlib texts
+        Their labels (also :meth:`axis_label`).
+    dots, marks : lists of 3 matplotlib lines
+        The circle and the dot/cross of an axis normal to the sheet.
+    """
+
+    def __init__(self, ax, name: str, e1, e2, length: float, fontsize: float = 9.0, zorder: float = 7):
+        self.name = str(name)
+        self.e1, self.e2 = np.asarray(e1, dtype=float), np.asarray(e2, dtype=float)
+        self.normal = np.cross(self.e1, self.e2)
+        self.length = positive_size(length, "length")
+        z = zorder
+        self.lines = [ax.plot([], [], "-", color=c, lw=1.6, zorder=z)[0] for c in AXIS_COLORS]
+        self.texts = [ax.text(0, 0, f"${a}_{{{self.name}}}$", color=c, fontsize=fontsize, ha="center",
+                              va="center", zorder=z + 1) for a, c in zip("xyz", AXIS_COLORS)]
+        self.dots = [ax.plot([], [], "o", mfc="white", mec=c, ms=7, mew=1.4, zorder=z)[0] for c in AXIS_COLORS]
+        self.marks = [ax.plot([], [], ".", color=c, ms=4, zorder=z + 1)[0] for c in AXIS_COLORS]
+
+    @property
+    def artists(self):
+        """Every matplotlib artist of the frame."""
+        return [*self.lines, *self.texts, *self.dots, *self.marks]
+
+    def axis_line(self, axis: str):
+        """The line drawn for ``axis`` ("x", "y" or "z")."""
+        return self.lines["xyz".index(choice(axis, "axis", ("x", "y", "z")))]
+
+    def axis_label(self, axis: str):
+        """The label of ``axis`` ("x", "y" or "z")."""
+        return self.texts["xyz".index(choice(axis, "axis", ("x", "y", "z")))]
+
+    def _p(self, v):
+        return np.array([v @ self.e1, v @ self.e2])
+
+    def set_data(self, T):
+        """Move the frame to the pose ``T`` (4x4 float array); returns :attr:`artists`."""
+        o = self._p(T[:3, 3])
+        for k in range(3):
+            a3 = T[:3, k]
+            a2 = self._p(a3)
+            if np.linalg.norm(a2) < NORMAL_TOL:
+                out = float(a3 @ self.normal) > 0
+                self.lines[k].set_data([], [])
+                self.dots[k].set_data([o[0]], [o[1]])
+                self.marks[k].set_data([o[0]], [o[1]])
+                self.marks[k].set_marker("." if out else "x")
+                self.marks[k].set_markersize(4 if out else 5)
+                self.texts[k].set_position(o + self.length * np.array([-0.35, -0.35]))
+            else:
+                tip = o + self.length * a2
+                self.lines[k].set_data([o[0], tip[0]], [o[1], tip[1]])
+                self.dots[k].set_data([], [])
+                self.marks[k].set_data([], [])
+                self.texts[k].set_position(o + 1.3 * self.length * a2)
+        return self.artists
+
+
 class RobotArtist2D:
     """A DH chain drawn on a plane, movable with :meth:`set_data`.
 
@@ -129,6 +212,18 @@ class RobotArtist2D:
         ``world_length`` long (default 0.7 ``frame_length``, so that it stays
         apart from a DH frame at the same origin).
     fontsize : float
+
+    Attributes
+    ----------
+    frames : dict of str to FrameArtist2D
+        The drawn frames by label (``"0"``, ..., ``"e"``, and ``"w"`` for the world frame).
+    link_line, point : matplotlib lines
+        The links and the tool point.
+    joint_patches : list of matplotlib patches
+        One per joint (a circle or a sleeve).
+    gripper : pair of matplotlib lines, or None
+    poses : list of arrays (4, 4)
+        The poses drawn now (:meth:`robotics1.dh.DHChain.transforms`).
     """
 
     def __init__(self, ax, chain, q, plane: str = "xy", frames: bool = True, frame_length: float = 0.25,
@@ -140,8 +235,8 @@ class RobotArtist2D:
         self.ax, self.chain, self.plane = ax, chain, plane
         self.e1, self.e2 = PLANES[plane]
         self.normal = np.cross(self.e1, self.e2)
-        self.frame_length = _positive(frame_length, "frame_length")
-        self.joint_size = _positive(joint_size, "joint_size")
+        self.frame_length = positive_size(frame_length, "frame_length")
+        self.joint_size = positive_size(joint_size, "joint_size")
         self.labels = _labels(chain, labels)
         self.show_frames = frames
         self.fontsize = fontsize
@@ -159,25 +254,18 @@ class RobotArtist2D:
             self.joint_patches.append(patch)
         self.gripper = None
         if gripper is not None:
-            width, depth = (_positive(v, "gripper size") for v in gripper)
+            width, depth = (positive_size(v, "gripper size") for v in gripper)
             self._jaw, self._wrist = _gripper_local(width, depth)
             self.gripper = (ax.plot([], [], "-", color=GRIPPER_COLOR, lw=2.5, zorder=z + 2)[0],
                             ax.plot([], [], "-", color=GRIPPER_COLOR, lw=2.5, zorder=z + 2)[0])
         self.point, = ax.plot([], [], "o", color="k", ms=3.5, zorder=z + 3)
-        self.frame_artists = []
         shown = _shown(self.labels, frames) + (["w"] if world else [])
-        self._world = world
-        self.world_length = self.frame_length * 0.7 if world_length is None else _positive(world_length,
-                                                                                             "world_length")
-        if shown:
-            for name in shown:
-                lines = [ax.plot([], [], "-", color=c, lw=1.6, zorder=z + 4)[0] for c in AXIS_COLORS]
-                texts = [ax.text(0, 0, f"${a}_{{{name}}}$", color=c, fontsize=fontsize, ha="center",
-                                 va="center", zorder=z + 5) for a, c in zip("xyz", AXIS_COLORS)]
-                dots = [ax.plot([], [], "o", mfc="white", mec=c, ms=7, mew=1.4, zorder=z + 4)[0]
-                        for c in AXIS_COLORS]
-                marks = [ax.plot([], [], ".", color=c, ms=4, zorder=z + 5)[0] for c in AXIS_COLORS]
-                self.frame_artists.append((name, lines, texts, dots, marks))
+        self.world_length = self.frame_length * 0.7 if world_length is None else positive_size(world_length,
+                                                                                                "world_length")
+        self.frames = {name: FrameArtist2D(ax, name, self.e1, self.e2,
+                                           self.world_length if name == "w" else self.frame_length,
+                                           fontsize=fontsize, zorder=z + 4)
+                       for name in shown}
         ax.set_aspect("equal")
         self.set_data(q)
 
@@ -191,8 +279,8 @@ class RobotArtist2D:
         out = [self.link_line, *self.joint_patches, self.point]
         if self.gripper is not None:
             out += list(self.gripper)
-        for _, lines, texts, dots, marks in self.frame_artists:
-            out += [*lines, *texts, *dots, *marks]
+        for frame in self.frames.values():
+            out += frame.artists
         return out
 
     def set_data(self, q):
@@ -223,36 +311,16 @@ class RobotArtist2D:
             for line, local in zip(self.gripper, (self._jaw, self._wrist)):
                 pts = np.array([pe + a * y + b * zz for a, b in local])
                 line.set_data(pts[:, 0], pts[:, 1])
-        world_T = np.eye(4)
         frame_poses = dict(zip(self.labels, poses))
-        frame_poses["w"] = world_T
-        for name, lines, texts, dots, marks in self.frame_artists:
-            T = frame_poses[name]
-            length = self.world_length if name == "w" else self.frame_length
-            o = self._p(T[:3, 3])
-            for k in range(3):
-                a3 = T[:3, k]
-                a2 = self._p(a3)
-                if np.linalg.norm(a2) < NORMAL_TOL:
-                    out = float(a3 @ self.normal) > 0
-                    lines[k].set_data([], [])
-                    dots[k].set_data([o[0]], [o[1]])
-                    marks[k].set_data([o[0]], [o[1]])
-                    marks[k].set_marker("." if out else "x")
-                    marks[k].set_markersize(4 if out else 5)
-                    texts[k].set_position(o + length * np.array([-0.35, -0.35]))
-                else:
-                    tip = o + length * a2
-                    lines[k].set_data([o[0], tip[0]], [o[1], tip[1]])
-                    dots[k].set_data([], [])
-                    marks[k].set_data([], [])
-                    texts[k].set_position(o + 1.3 * length * a2)
+        frame_poses["w"] = np.eye(4)
+        for name, frame in self.frames.items():
+            frame.set_data(frame_poses[name])
         return self.artists
 
     def out_of_plane(self, tol: float = NORMAL_TOL) -> dict:
         """For each drawn DH/tool frame, which of its axes is normal to the
-        plane, as ``{label: "x"/"y"/"z"}`` (capitalised, e.g. ``"-z"``, when it
-        points *into* the sheet)."""
+        plane, as ``{label: "x"/"y"/"z"}`` (with a minus sign, e.g. ``"-z"``,
+        when it points *into* the sheet)."""
         out = {}
         for name, T in zip(self.labels, self.poses):
             for k, a in enumerate("xyz"):
@@ -292,6 +360,15 @@ class RobotArtist3D:
     boxes along :math:`z_{i-1}`; frames are
     :class:`~robotics1.plotting.frames.FrameArtist`. Parameters as
     :class:`RobotArtist2D` (no ``plane``).
+
+    Attributes
+    ----------
+    frames : dict of str to FrameArtist
+        The drawn frames by label (``"0"``, ..., ``"e"``).
+    link_line : matplotlib line
+    joints : list of CylinderArtist (revolute) or Poly3DCollection (prismatic)
+    gripper : pair of matplotlib lines, or None
+    poses : list of arrays (4, 4)
     """
 
     def __init__(self, ax, chain, q, frames: bool = True, frame_length: float = 0.3,
@@ -302,7 +379,7 @@ class RobotArtist3D:
         if getattr(ax, "name", None) != "3d":
             raise ValueError(f"Expected a 3D axes (projection='3d'), got {type(ax).__name__}.")
         self.ax, self.chain = ax, chain
-        self.joint_size = _positive(joint_size, "joint_size")
+        self.joint_size = positive_size(joint_size, "joint_size")
         self.labels = _labels(chain, labels)
         self.link_line, = ax.plot([], [], [], "-", color=link_color, lw=3.5, solid_capstyle="round")
         self.joints = []
@@ -318,13 +395,13 @@ class RobotArtist3D:
                 self.joints.append(box)
         self.gripper = None
         if gripper is not None:
-            width, depth = (_positive(v, "gripper size") for v in gripper)
+            width, depth = (positive_size(v, "gripper size") for v in gripper)
             self._jaw, self._wrist = _gripper_local(width, depth)
             self.gripper = (ax.plot([], [], [], "-", color=GRIPPER_COLOR, lw=2.5)[0],
                             ax.plot([], [], [], "-", color=GRIPPER_COLOR, lw=2.5)[0])
         shown = _shown(self.labels, frames)
-        self.frames = [(k, FrameArtist(ax, length=frame_length, label=name, fontsize=fontsize, linewidth=1.6))
-                       for k, name in enumerate(self.labels) if name in shown]
+        self.frames = {name: FrameArtist(ax, length=frame_length, label=name, fontsize=fontsize, linewidth=1.6)
+                       for name in self.labels if name in shown}
         self.set_data(q)
 
     @property
@@ -335,7 +412,7 @@ class RobotArtist3D:
             out += j.artists if isinstance(j, CylinderArtist) else [j]
         if self.gripper is not None:
             out += list(self.gripper)
-        for _, f in self.frames:
+        for f in self.frames.values():
             out += f.artists
         return out
 
@@ -358,8 +435,8 @@ class RobotArtist3D:
             for line, local in zip(self.gripper, (self._jaw, self._wrist)):
                 pts = np.array([pe + a * y + b * zz for a, b in local])
                 line.set_data_3d(pts[:, 0], pts[:, 1], pts[:, 2])
-        for k, f in self.frames:
-            f.set_data(poses[k])
+        for name, f in self.frames.items():
+            f.set_data(poses[self.labels.index(name)])
         return self.artists
 
 

@@ -48,16 +48,20 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import lru_cache
+from typing import ClassVar
 
 import numpy as np
 import sympy as sp
 
-from ._backend import NUMERIC, as_real, backend
-from .dh import _exact
+from .._backend import NUMERIC, inputs
+from ..dh import DHChain, DHLink
+from ..results import InverseSolution, format_values
+from ..validation import number, positive, tolerance, vector
 
 __all__ = [
+    "EXAM",
     "KINDS",
     "RPPRInverse",
     "dh_chain",
@@ -75,6 +79,17 @@ __all__ = [
 #: The four classes of the inverse problem, in the order of the exam's cases.
 KINDS = ("regular", "singular-infinite", "none", "singular-single")
 
+#: The exam's data: the link length L [m] and the four targets r_d = (p_x, p_y, p_z, alpha).
+EXAM = {
+    "L": sp.Rational(3, 2),
+    "targets": {
+        "r_d1": (2, 2, 4, -sp.pi / 4),
+        "r_d2": (0, 0, 3, sp.pi / 2),
+        "r_d3": (1, 1, 2, 0),
+        "r_d4": (0, sp.Rational(3, 2), 4, 0),
+    },
+}
+
 # Default tolerance [m] on the signed radial distance of the target from the
 # singular cylinder sqrt(px^2+py^2) = L|cos(alpha)|. Well above the rounding
 # of double-precision trigonometry at metre scale (~1e-16 m, e.g. L*cos(pi/2)
@@ -84,56 +99,12 @@ KINDS = ("regular", "singular-infinite", "none", "singular-single")
 DEFAULT_TOL = 1e-9
 
 
-# --------------------------------------------------------------------------- #
-# input checks
-# --------------------------------------------------------------------------- #
 def _check_L(L):
-    L = as_real(L, "L")
-    if not isinstance(L, sp.Basic) and L <= 0:
-        raise ValueError(f"Expected L to be a positive length, got {L!r}.")
-    if isinstance(L, sp.Basic) and L.is_positive is False:
-        raise ValueError(f"Expected L to be a positive length, got {L!r}.")
-    return L
+    return positive(L, "L")
 
 
-def _check_vector(v, name: str, what: str, n: int = 4):
-    """The ``n`` components of a list, tuple, 1-D ndarray or sympy vector, each
-    checked by ``as_real`` (anything else, e.g. a set or a dict, is refused:
-    its order is not the components' order)."""
-    if isinstance(v, sp.MatrixBase) and 1 in v.shape:
-        items = list(v)
-    elif isinstance(v, np.ndarray) and v.ndim == 1:
-        items = list(v)
-    elif isinstance(v, (list, tuple)):
-        items = list(v)
-    else:
-        raise ValueError(f"Expected {name} to be a sequence (list, tuple, 1-D array or sympy vector) "
-                         f"of {n} numbers {what}, got {v!r}.")
-    if len(items) != n:
-        raise ValueError(f"Expected {name} to have {n} components {what}, got {len(items)}: {v!r}.")
-    return [as_real(x, f"{name}[{i}]") for i, x in enumerate(items)]
-
-
-def _number(value, name: str, what: str = "a number (not a free symbol)") -> float:
-    """``as_real`` and then a float: for the functions that only compute with numbers."""
-    value = as_real(value, name)
-    try:
-        return float(value)
-    except TypeError as err:
-        raise ValueError(f"Expected {name} to be {what}, got {value!r}.") from err
-
-
-def _check_tol(tol) -> float:
-    tol = _number(tol, "tol")
-    if tol < 0:
-        raise ValueError(f"Expected tol >= 0, got {tol!r}.")
-    return tol
-
-
-def _exact_if_symbolic(bk, *values):
-    """The inputs as they enter a formula: exact sympy numbers (integral floats
-    back to Integers, as in :mod:`robotics1.dh`) when symbolic, as given otherwise."""
-    return tuple(_exact(v) for v in values) if bk.symbolic else values
+def _target(r_d):
+    return vector(r_d, "r_d", 4)
 
 
 # --------------------------------------------------------------------------- #
@@ -155,9 +126,7 @@ def dh_chain(L):
     [   0, 0, q3,  0],
     [   0, L,  0, q4]])
     """
-    from .dh import DHChain, DHLink  # imported here: dh is a sibling topic module
-
-    L = _check_L(L)
+    _, (L,) = inputs({"L": _check_L(L)})
     return DHChain([
         DHLink(alpha=0, a=0, d=0, theta=0, joint="R"),
         DHLink(alpha=sp.pi / 2, a=0, d=0, theta=0, joint="P"),
@@ -194,13 +163,10 @@ def _model() -> _Model:
 def _evaluate(formula, q, L):
     """A formula of :class:`_Model` at ``(q, L)``: float array (numbers) or sympy Matrix (symbols)."""
     expr, numeric = formula
-    q = _check_vector(q, "q", "(q1, q2, q3, q4)")
-    L = _check_L(L)
-    bk = backend(*q, L)
+    bk, (q, L) = inputs({"q": vector(q, "q", 4), "L": _check_L(L)})
     if not bk.symbolic:
         out = numeric(*q, L)
         return out.ravel() if out.shape[1] == 1 else out
-    q, L = _exact_if_symbolic(bk, *q), _exact(L)
     model = _model()
     return expr.xreplace({**dict(zip(model.q, q)), model.L: L})
 
@@ -282,10 +248,7 @@ def branch(r_d, L, sign: int = +1):
     """
     if sign not in (1, -1):
         raise ValueError(f"Expected sign +1 or -1, got {sign!r}.")
-    px, py, pz, alpha = _check_vector(r_d, "r_d", "(p_x, p_y, p_z, alpha)")
-    L = _check_L(L)
-    bk = backend(px, py, pz, alpha, L)
-    px, py, pz, alpha, L = _exact_if_symbolic(bk, px, py, pz, alpha, L)
+    bk, ((px, py, pz, alpha), L) = inputs({"r_d": _target(r_d), "L": _check_L(L)})
     shown = [px, py, pz, alpha]
     c, q2, q4 = _c_q2_q4(pz, alpha, L, bk)
     radicand = _q3_squared(px, py, c)
@@ -323,9 +286,10 @@ def _atan2_args(px, py, c, q3):
 # --------------------------------------------------------------------------- #
 # classified inverse kinematics
 # --------------------------------------------------------------------------- #
-@dataclass(frozen=True)
-class RPPRInverse:
-    """The classified solution of the inverse kinematics of the RPPR robot.
+@dataclass(frozen=True, kw_only=True)
+class RPPRInverse(InverseSolution):
+    """The classified solution of the inverse kinematics of the RPPR robot,
+    in the vocabulary of :class:`robotics1.results.InverseSolution`.
 
     Attributes
     ----------
@@ -334,34 +298,23 @@ class RPPRInverse:
         ``(q+, q-)`` when regular (``q+`` has ``q3 > 0``), ``(q,)`` when
         singular-single, ``()`` otherwise.
     free : tuple of str
-        The joints left undetermined: ``("q1",)`` when singular-infinite.
-    fixed : dict
-        The joints that are determined, by name (every joint when regular
-        or singular-single has one solution, ``q2, q3, q4`` when
-        singular-infinite, ``{}`` when none).
+        ``("q1",)`` when singular-infinite (:meth:`family` gives the
+        solution for a value of ``q1``), ``()`` otherwise.
+    fixed : tuple of (str, float)
+        Singular-infinite: ``(("q2", ...), ("q3", 0.0), ("q4", ...))``.
     reason : str
         Why this class, in words, with the numbers that decided it.
-    margin : float
-        Signed distance [m] of the target from the singular cylinder,
-        ``sqrt(p_x^2 + p_y^2) - L|cos(alpha)|``: positive outside (regular),
-        negative inside (none), within ``tol`` of 0 singular.
-    r_d, L, tol : the data.
+    measure : float
+        The margin: signed distance [m] of the target from the singular
+        cylinder, ``sqrt(p_x^2 + p_y^2) - L|cos(alpha)|``: positive outside
+        (regular), negative inside (none), within ``tol`` of 0 singular.
+    r_d, L : the data.
     """
 
-    kind: str
-    solutions: tuple
-    free: tuple
-    fixed: dict = field(hash=False)
-    reason: str
-    margin: float
+    KINDS: ClassVar[tuple] = KINDS
+
     r_d: tuple
     L: float
-    tol: float
-
-    @property
-    def is_singular(self) -> bool:
-        """True for ``"singular-infinite"`` and ``"singular-single"`` (``q3 = 0``, ``det J = 0``)."""
-        return self.kind.startswith("singular")
 
     @property
     def q_plus(self):
@@ -377,36 +330,27 @@ class RPPRInverse:
             raise ValueError(f"Expected a regular result to have q-, got kind {self.kind!r}.")
         return np.array(self.solutions[1])
 
-    def with_free(self, q1: float):
-        """One member of the family of a singular-infinite result, for a chosen ``q1``.
+    def family(self, t):
+        """One member of the family of a singular-infinite result, for ``q1 = t``.
 
         Examples
         --------
         >>> res = inverse_kinematics([0, 0, 3, np.pi / 2], L=1.5)
-        >>> np.round(res.with_free(0.3), 4).tolist()
+        >>> [round(v, 4) for v in res.family(0.3)]
         [0.3, 1.5, 0.0, 1.5708]
         """
-        if self.kind != "singular-infinite":
-            raise ValueError(f"Expected a singular-infinite result, got kind {self.kind!r}.")
-        q1 = as_real(q1, "q1")
-        return np.array([float(q1), self.fixed["q2"], self.fixed["q3"], self.fixed["q4"]])
+        q1 = number(self.free_value(t), "q1")
+        fixed = dict(self.fixed)
+        return (q1, fixed["q2"], fixed["q3"], fixed["q4"])
 
-    @property
-    def summary(self) -> str:
-        """The class and the solutions at 4 decimals, in one line (``str`` adds the reason)."""
-        fmt = lambda q: "(" + ", ".join(f"{x:.4f}" for x in q) + ")"  # noqa: E731
+    def describe(self, decimals: int = 4) -> str:
+        """The class and the solutions, in one line (``str`` adds the reason)."""
         if self.kind == "regular":
-            body = f"q+ = {fmt(self.solutions[0])}, q- = {fmt(self.solutions[1])}"
-        elif self.kind == "singular-single":
-            body = f"q = {fmt(self.solutions[0])}"
-        elif self.kind == "singular-infinite":
-            body = "q1 free, " + ", ".join(f"{k} = {v:.4f}" for k, v in self.fixed.items())
-        else:
-            body = "no solution"
-        return f"{self.kind}: {body}"
-
-    def __str__(self) -> str:
-        return f"{self.summary}  [{self.reason}]"
+            plus, minus = (format_values(q, decimals) for q in self.solutions)
+            return f"regular: q+ = {plus}, q- = {minus}"
+        if self.kind == "singular-single":
+            return f"singular-single: q = {format_values(self.solutions[0], decimals)}"
+        return super().describe(decimals)
 
 
 def _py(x) -> float:
@@ -467,31 +411,22 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     >>> inverse_kinematics([1, 1], L=1.5)
     Traceback (most recent call last):
     ...
-    ValueError: Expected r_d to have 4 components (p_x, p_y, p_z, alpha), got 2: [1, 1].
+    ValueError: Expected r_d to hold 4 real numbers, got [1, 1].
     """
-    vals = _check_vector(r_d, "r_d", "(p_x, p_y, p_z, alpha)")
-    try:
-        px, py, pz, alpha = (float(v) for v in vals)
-    except TypeError as err:
-        raise ValueError(f"Expected r_d to be 4 numbers (not free symbols), got {r_d!r}.") from err
-    L = _check_L(L)
-    try:
-        L = float(L)
-    except TypeError as err:
-        raise ValueError(f"Expected L to be a number, got {L!r}.") from err
-    tol = _check_tol(tol)
+    _, ((px, py, pz, alpha), L) = inputs({"r_d": _target(r_d), "L": _check_L(L)}, symbolic=False)
+    tol = tolerance(tol)
 
     c, q2, q4 = _c_q2_q4(pz, alpha, L, NUMERIC)
     c = float(c)
     rho = math.hypot(px, py)
     margin = rho - abs(c)
     q2, q4 = _py(q2), _py(q4)
-    common = dict(margin=_py(margin), r_d=(px, py, pz, alpha), L=L, tol=tol)
+    common = dict(measure=margin, r_d=(px, py, pz, alpha), L=L, tol=tol)
     radius = f"{abs(c):.4g}"
 
     if margin < -tol:
         return RPPRInverse(
-            kind="none", solutions=(), free=(), fixed={},
+            kind="none",
             reason=(f"out of the workspace WS1(alpha): sqrt(px^2 + py^2) = {rho:.4g} < L|cos(alpha)| = {radius}, "
                     f"q3^2 = px^2 + py^2 - L^2 cos^2(alpha) = {_q3_squared(px, py, c):.4g} < 0"),
             **common)
@@ -501,25 +436,26 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
         if rho + abs(c) <= tol:
             return RPPRInverse(
                 kind="singular-infinite", solutions=(), free=("q1",),
-                fixed={"q2": q2, "q3": 0.0, "q4": q4},
+                fixed=(("q2", q2), ("q3", 0.0), ("q4", q4)),
                 reason=(f"q3 = 0 and px^2 + py^2 = 0 (target on z0, L cos(alpha) = {c:.2g}): "
                         "q1 is undefined, any value solves"),
                 **common)
         q1 = _py(math.atan2(py * c, px * c))  # eq. (6) with q3 = 0; rho > 0 and c != 0 here
         q = (q1, q2, 0.0, q4)
         return RPPRInverse(
-            kind="singular-single", solutions=(q,), free=(),
-            fixed={"q1": q1, "q2": q2, "q3": 0.0, "q4": q4},
+            kind="singular-single", solutions=(q,),
             reason=(f"q3 = 0: the target is on the cylinder px^2 + py^2 = L^2 cos^2(alpha) "
                     f"of radius {radius} (margin {margin:.2g})"),
             **common)
-    # regular: eqs. (5), (6) for both signs; q3^2 > 0 here up to rounding (m > tol),
-    # max() keeps the ulp-level tol = 0 edge from a NaN
-    q3_abs = NUMERIC.sqrt(max(_q3_squared(px, py, c), 0.0))
+    # regular: eqs. (5), (6) for both signs, with q3^2 = rho^2 - c^2 written as
+    # margin * (rho + |c|): near the cylinder rho^2 - c^2 cancels (it loses as many
+    # digits as rho^2 / q3^2 has), while margin = rho - |c| is an exact float
+    # difference of the two computed lengths (Sterbenz), so q3 keeps full precision
+    q3_abs = math.sqrt(margin * (rho + abs(c)))
     sols = tuple((_py(NUMERIC.atan2(*_atan2_args(px, py, c, s * q3_abs))), q2, _py(s * q3_abs), q4)
                  for s in (+1, -1))
     return RPPRInverse(
-        kind="regular", solutions=sols, free=(), fixed={},
+        kind="regular", solutions=sols,
         reason=f"sqrt(px^2 + py^2) = {rho:.4g} > L|cos(alpha)| = {radius}: two solutions, q3 = +-{sols[0][2]:.4g}",
         **common)
 
@@ -577,7 +513,7 @@ def jacobian_determinant(q, L):
     >>> round(float(jacobian_determinant([0.3, 1.0, -2.0, 0.5], 1.5)), 12)
     -2.0
     """
-    bk = backend(*_check_vector(q, "q", "(q1, q2, q3, q4)"), _check_L(L))
+    bk, _ = inputs({"q": vector(q, "q", 4), "L": _check_L(L)})
     return bk.simplify(_det(jacobian(q, L)))
 
 
@@ -598,10 +534,7 @@ def ws1_radius(alpha, L):
     >>> ws1_radius(0.0, 1.5), round(float(ws1_radius(np.pi / 3, 1.5)), 12)
     (1.5, 0.75)
     """
-    alpha = as_real(alpha, "alpha")
-    L = _check_L(L)
-    bk = backend(alpha, L)
-    alpha, L = _exact_if_symbolic(bk, alpha, L)
+    bk, (alpha, L) = inputs({"alpha": alpha, "L": _check_L(L)})
     radius = abs(L * bk.cos(alpha))         # abs: sympy Abs or numpy absolute
     return radius if bk.symbolic else float(radius)
 
@@ -615,12 +548,12 @@ def in_ws1(p, alpha, L, tol: float = DEFAULT_TOL) -> bool:
     (True, False)
     """
     p = _check_point(p)
-    radius = ws1_radius(_number(alpha, "alpha"), _number(_check_L(L), "L"))
-    return bool(math.hypot(p[0], p[1]) >= radius - _check_tol(tol))
+    radius = ws1_radius(number(alpha, "alpha"), number(_check_L(L), "L"))
+    return bool(math.hypot(p[0], p[1]) >= radius - tolerance(tol))
 
 
 def _check_point(p):
-    return [_number(x, f"p[{i}]") for i, x in enumerate(_check_vector(p, "p", "(p_x, p_y, p_z)", n=3))]
+    return inputs({"p": vector(p, "p", 3)}, symbolic=False)[1][0]
 
 
 def in_secondary_workspace(p, L, tol: float = DEFAULT_TOL) -> bool:
@@ -646,7 +579,7 @@ def reachable_alpha(p, L):
     [(-2.8018, -0.3398), (0.3398, 2.8018)]
     """
     p = _check_point(p)
-    L = _number(_check_L(L), "L")
+    L = number(_check_L(L), "L")
     rho = math.hypot(p[0], p[1])
     if rho >= L:
         return [(-math.pi, math.pi)]

@@ -1,4 +1,4 @@
-"""Tests of robotics1.rppr: the RPPR robot of Exercise 5."""
+"""Tests of robotics1.models.rppr_robot: the RPPR robot of Exercise 5."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from robotics1 import rppr
-from robotics1.rppr import (branch, in_secondary_workspace, in_ws1, inverse_kinematics, jacobian,
+from robotics1.models import rppr_robot as rppr
+from robotics1.models.rppr_robot import (branch, in_secondary_workspace, in_ws1, inverse_kinematics, jacobian,
                             jacobian_determinant, reachable_alpha, task_vector, ws1_radius)
 
 L_EXAM = 1.5
@@ -77,15 +77,15 @@ def test_exam_case_2_singular_infinite():
     res = inverse_kinematics([0, 0, 3, np.pi / 2], L_EXAM)
     assert res.kind == "singular-infinite" and res.is_singular
     assert res.free == ("q1",) and res.solutions == ()
-    np.testing.assert_allclose([res.fixed[k] for k in ("q2", "q3", "q4")], [1.5, 0, 1.5708], atol=5e-5)
+    np.testing.assert_allclose([dict(res.fixed)[k] for k in ("q2", "q3", "q4")], [1.5, 0, 1.5708], atol=5e-5)
     for a in np.linspace(-np.pi, np.pi, 13):
-        assert fk_error(res.with_free(a), res.r_d, L_EXAM) < 1e-12
+        assert fk_error(res.family(a), res.r_d, L_EXAM) < 1e-12
 
 
 def test_exam_case_3_none():
     res = inverse_kinematics([1, 1, 2, 0], L_EXAM)
-    assert res.kind == "none" and res.solutions == () and res.fixed == {}
-    assert "workspace" in res.reason and res.margin < 0
+    assert res.kind == "none" and res.solutions == () and res.fixed == ()
+    assert "workspace" in res.reason and res.measure < 0
 
 
 def test_exam_case_4_singular_single():
@@ -153,7 +153,7 @@ def test_fk_of_every_solution_reproduces_the_target(L):
         seen[res.kind] += 1
         rho = math.hypot(r_d[0], r_d[1])
         m = rho - L * abs(math.cos(r_d[3]))
-        assert math.isclose(res.margin, m, abs_tol=1e-15)
+        assert math.isclose(res.measure, m, abs_tol=1e-15)
         if res.kind == "regular":
             assert m > tol and len(res.solutions) == 2
             qp, qm = res.q_plus, res.q_minus
@@ -169,7 +169,7 @@ def test_fk_of_every_solution_reproduces_the_target(L):
         elif res.kind == "singular-infinite":
             assert abs(m) <= tol and rho + L * abs(math.cos(r_d[3])) <= tol and res.free == ("q1",)
             for a in rng.uniform(-np.pi, np.pi, 3):
-                assert fk_error(res.with_free(a), r_d, L) <= tol + 1e-12
+                assert fk_error(res.family(a), r_d, L) <= tol + 1e-12
         else:
             assert m < -tol and res.solutions == ()
     assert all(v > 100 for v in seen.values()), seen
@@ -186,7 +186,7 @@ def test_singular_targets_are_reproduced_within_tol(rho, dalpha):
         r_d = (rho * math.cos(t), rho * math.sin(t), 3.0, math.pi / 2 + dalpha)
         res = inverse_kinematics(r_d, L_EXAM, tol=tol)
         assert res.is_singular, res
-        qs = ([res.with_free(a) for a in np.linspace(-np.pi, np.pi, 73)] if res.kind == "singular-infinite"
+        qs = ([res.family(a) for a in np.linspace(-np.pi, np.pi, 73)] if res.kind == "singular-infinite"
               else [np.array(q) for q in res.solutions])
         assert max(fk_error(q, r_d, L_EXAM) for q in qs) <= tol, res
     c = L_EXAM * abs(math.cos(math.pi / 2 + dalpha))
@@ -330,20 +330,20 @@ def test_workspace():
 
 # ---------------------------------------------------------- bad input
 @pytest.mark.parametrize("r_d, L, match", [
-    ([1, 2, 3], 1.5, "Expected r_d to have 4 components"),
-    ([1, 2, 3, 4, 5], 1.5, "Expected r_d to have 4 components"),
+    ([1, 2, 3], 1.5, "Expected r_d to hold 4 real numbers"),
+    ([1, 2, 3, 4, 5], 1.5, "Expected r_d to hold 4 real numbers"),
     ([1, float("nan"), 3, 0], 1.5, r"Expected r_d\[1\] to be a finite real number"),
     ([1, 2, float("inf"), 0], 1.5, r"Expected r_d\[2\] to be a finite real number"),
-    ([1, 2, 3, 0], 0.0, "Expected L to be a positive length"),
-    ([1, 2, 3, 0], -1.0, "Expected L to be a positive length"),
+    ([1, 2, 3, 0], 0.0, "Expected L to be positive"),
+    ([1, 2, 3, 0], -1.0, "Expected L to be positive"),
     ([1, 2, 3, 0], float("nan"), "Expected L to be a finite real number"),
-    ("abcd", 1.5, "Expected r_d to be a sequence"),
-    (3.0, 1.5, "Expected r_d to be a sequence"),
-    ({0.0, 1.5, 4.0, 0.1}, 1.5, "Expected r_d to be a sequence"),        # a set has no order
-    ({"px": 0, "py": 1.5, "pz": 4, "alpha": 0}, 1.5, "Expected r_d to be a sequence"),  # nor do dict keys
-    (range(4), 1.5, "Expected r_d to be a sequence"),
-    (np.zeros((2, 2)), 1.5, "Expected r_d to be a sequence"),
-    (sp.zeros(2, 2), 1.5, "Expected r_d to be a sequence"),
+    ("abcd", 1.5, "Expected r_d to hold 4 real numbers"),
+    (3.0, 1.5, "Expected r_d to hold 4 real numbers"),
+    ({0.0, 1.5, 4.0, 0.1}, 1.5, "Expected r_d to hold 4 real numbers"),        # a set has no order
+    ({"px": 0, "py": 1.5, "pz": 4, "alpha": 0}, 1.5, "Expected r_d to hold 4 real numbers"),  # nor do dict keys
+    (range(4), 1.5, "Expected r_d to hold 4 real numbers"),
+    (np.zeros((2, 2)), 1.5, "Expected r_d to hold 4 real numbers"),
+    (sp.zeros(2, 2), 1.5, "Expected r_d to hold 4 real numbers"),
     ([1, 2, 3, 0], 1.5 + 0j, "Expected L to be a finite real number"),
 ])
 def test_bad_input(r_d, L, match):
@@ -352,48 +352,48 @@ def test_bad_input(r_d, L, match):
 
 
 def test_bad_input_other_functions():
-    with pytest.raises(ValueError, match="Expected q to have 4 components"):
+    with pytest.raises(ValueError, match="Expected q to hold 4 real numbers"):
         task_vector([0, 0, 0], 1.5)
-    with pytest.raises(ValueError, match="Expected L to be a positive length"):
+    with pytest.raises(ValueError, match="Expected L to be positive"):
         task_vector([0, 0, 0, 0], -2)
-    with pytest.raises(ValueError, match="Expected tol >= 0"):
+    with pytest.raises(ValueError, match="Expected tol to be a finite real number >= 0"):
         inverse_kinematics([1, 2, 3, 0], 1.5, tol=-1e-9)
-    with pytest.raises(ValueError, match="Expected r_d to be 4 numbers"):
+    with pytest.raises(ValueError, match=r"Expected r_d\[\d\] to be a number \(not a free symbol\)"):
         inverse_kinematics([sp.Symbol("x"), 2, 3, 0], 1.5)
     with pytest.raises(ValueError, match="Expected sign"):
         branch([1, 2, 3, 0], 1.5, 0)
     res = inverse_kinematics([1, 1, 2, 0], L_EXAM)
     with pytest.raises(ValueError, match="Expected a regular result"):
         res.q_plus
-    with pytest.raises(ValueError, match="Expected a singular-infinite result"):
-        res.with_free(0.0)
+    with pytest.raises(ValueError, match="Expected a result with a free parameter"):
+        res.family(0.0)
 
 
 def test_vectors_of_every_accepted_kind():
     for r_d in ([0, 1.5, 4, 0], (0, 1.5, 4, 0), np.array([0, 1.5, 4, 0]), sp.Matrix([0, 1.5, 4, 0]),
                 sp.Matrix([[0, 1.5, 4, 0]])):
         assert inverse_kinematics(r_d, L_EXAM).kind == "singular-single"
-    with pytest.raises(ValueError, match="Expected q to be a sequence"):
+    with pytest.raises(ValueError, match="Expected q to hold 4 real numbers"):
         task_vector({0.0, 1.0, 2.0, 3.0}, 1.5)
-    with pytest.raises(ValueError, match="Expected r_d to be a sequence"):
+    with pytest.raises(ValueError, match="Expected r_d to hold 4 real numbers"):
         branch({0.0, 1.0, 2.0, 3.0}, 1.5)
 
 
 @pytest.mark.parametrize("call, match", [
     (lambda: in_ws1(["a", 1, 2], 0.0, L_EXAM), r"Expected p\[0\] to be a finite real number, got 'a'"),
     (lambda: in_ws1([1, None, 2], 0.0, L_EXAM), r"Expected p\[1\] to be a finite real number"),
-    (lambda: in_ws1([1, 1], 0.0, L_EXAM), "Expected p to have 3 components"),
-    (lambda: in_ws1({1.0, 2.0, 3.0}, 0.0, L_EXAM), "Expected p to be a sequence"),
+    (lambda: in_ws1([1, 1], 0.0, L_EXAM), "Expected p to hold 3 real numbers"),
+    (lambda: in_ws1({1.0, 2.0, 3.0}, 0.0, L_EXAM), "Expected p to hold 3 real numbers"),
     (lambda: in_ws1([1, 1, 2], "a", L_EXAM), "Expected alpha to be a finite real number"),
-    (lambda: in_ws1([1, 1, 2], 0.0, L_EXAM, tol=float("nan")), "Expected tol to be a finite real number, got nan"),
+    (lambda: in_ws1([1, 1, 2], 0.0, L_EXAM, tol=float("nan")), "Expected tol to be a finite real number >= 0, got nan"),
     (lambda: in_ws1([1, 1, 2], 0.0, L_EXAM, tol=float("inf")), "Expected tol to be a finite real number"),
-    (lambda: in_ws1([1, 1, 2], 0.0, L_EXAM, tol=-1e-9), "Expected tol >= 0"),
+    (lambda: in_ws1([1, 1, 2], 0.0, L_EXAM, tol=-1e-9), "Expected tol to be a finite real number >= 0"),
     (lambda: in_ws1([sp.Symbol("x"), 1, 2], 0.0, L_EXAM), r"Expected p\[0\] to be a number"),
     (lambda: in_secondary_workspace([1, 1, 2], L_EXAM, tol=float("nan")), "Expected tol to be a finite real number"),
-    (lambda: in_secondary_workspace([1, 1, 2], -1.0), "Expected L to be a positive length"),
+    (lambda: in_secondary_workspace([1, 1, 2], -1.0), "Expected L to be positive"),
     (lambda: reachable_alpha(["a", 1, 2], L_EXAM), r"Expected p\[0\] to be a finite real number, got 'a'"),
     (lambda: reachable_alpha([1, 1, float("nan")], L_EXAM), r"Expected p\[2\] to be a finite real number"),
-    (lambda: reachable_alpha([1, 1, 2, 3], L_EXAM), "Expected p to have 3 components"),
+    (lambda: reachable_alpha([1, 1, 2, 3], L_EXAM), "Expected p to hold 3 real numbers"),
     (lambda: reachable_alpha([1, 1, 2], sp.Symbol("L", positive=True)), "Expected L to be a number"),
     (lambda: inverse_kinematics([1, 2, 3, 0], L_EXAM, tol=float("nan")), "Expected tol to be a finite real number"),
 ])
