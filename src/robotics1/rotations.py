@@ -186,21 +186,14 @@ _AXES_WORDS = ("moving", "fixed")
 
 def _parse_sequence(sequence) -> str:
     """The sequence in upper case, or ``ValueError`` saying what was expected."""
-    if isinstance(sequence, str) and sequence.upper() in SEQUENCES:
-        return sequence.upper()
-    raise ValueError(
-        "Expected sequence to be 3 letters from x, y, z with no two consecutive equal "
-        f"(one of {', '.join(SEQUENCES)}; case does not matter), got {sequence!r}."
-    )
+    what = ("3 letters from x, y, z with no two consecutive equal "
+            f"(one of {', '.join(SEQUENCES)}; case does not matter)")
+    return choice(sequence, "sequence", SEQUENCES, what=what)
 
 
 def _parse_axes(axes) -> str:
-    if isinstance(axes, str) and axes.lower() in _AXES_WORDS:
-        return axes.lower()
-    raise ValueError(
-        "Expected axes to be 'moving' (Euler angles, about the current axes) or "
-        f"'fixed' (RPY angles, about the axes of the initial frame), got {axes!r}."
-    )
+    what = "'moving' (Euler angles, about the current axes) or 'fixed' (RPY angles, about the axes of the initial frame)"
+    return choice(axes, "axes", _AXES_WORDS, what=what)
 
 
 def scipy_sequence(sequence, axes="moving") -> str:

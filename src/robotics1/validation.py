@@ -144,14 +144,15 @@ def integer(value, name: str, minimum: int | None = None) -> int:
     return int(value)
 
 
-def choice(value, name: str, options, case_insensitive: bool = True):
-    """One of ``options`` (strings; the matching option is returned)."""
+def choice(value, name: str, options, what: str | None = None, case_insensitive: bool = True):
+    """One of the strings ``options`` (the matching option is returned, in its
+    own case); ``what`` describes them in the message (default: the list)."""
     if isinstance(value, str):
         for option in options:
             if value == option or case_insensitive and value.lower() == option.lower():
                 return option
-    shown = ", ".join(repr(o) for o in options)
-    raise ValueError(f"Expected {name} to be one of {shown}, got {short(value)}.")
+    what = what or "one of " + ", ".join(repr(o) for o in options)
+    raise ValueError(f"Expected {name} to be {what}, got {short(value)}.")
 
 
 def vector(value, name: str, n: int) -> list:

@@ -364,7 +364,8 @@ class RobotArtist3D:
     Attributes
     ----------
     frames : dict of str to FrameArtist
-        The drawn frames by label (``"0"``, ..., ``"e"``).
+        The drawn frames by label (``"0"``, ..., ``"e"``; when two poses
+        share a label, the first of them).
     link_line : matplotlib line
     joints : list of CylinderArtist (revolute) or Poly3DCollection (prismatic)
     gripper : pair of matplotlib lines, or None
@@ -400,8 +401,13 @@ class RobotArtist3D:
             self.gripper = (ax.plot([], [], [], "-", color=GRIPPER_COLOR, lw=2.5)[0],
                             ax.plot([], [], [], "-", color=GRIPPER_COLOR, lw=2.5)[0])
         shown = _shown(self.labels, frames)
-        self.frames = {name: FrameArtist(ax, length=frame_length, label=name, fontsize=fontsize, linewidth=1.6)
-                       for name in self.labels if name in shown}
+        # one artist per drawn pose (two poses may share a label, e.g. RF_e = RF_4);
+        # frames names them by label (the first pose with that label)
+        self._drawn = [(k, FrameArtist(ax, length=frame_length, label=name, fontsize=fontsize, linewidth=1.6))
+                       for k, name in enumerate(self.labels) if name in shown]
+        self.frames = {}
+        for k, artist in self._drawn:
+            self.frames.setdefault(self.labels[k], artist)
         self.set_data(q)
 
     @property
@@ -412,7 +418,7 @@ class RobotArtist3D:
             out += j.artists if isinstance(j, CylinderArtist) else [j]
         if self.gripper is not None:
             out += list(self.gripper)
-        for f in self.frames.values():
+        for _, f in self._drawn:
             out += f.artists
         return out
 
@@ -435,8 +441,8 @@ class RobotArtist3D:
             for line, local in zip(self.gripper, (self._jaw, self._wrist)):
                 pts = np.array([pe + a * y + b * zz for a, b in local])
                 line.set_data_3d(pts[:, 0], pts[:, 1], pts[:, 2])
-        for name, f in self.frames.items():
-            f.set_data(poses[self.labels.index(name)])
+        for k, f in self._drawn:
+            f.set_data(poses[k])
         return self.artists
 
 

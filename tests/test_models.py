@@ -1,0 +1,137 @@
+"""The models of the exam (robotics1.models), checked by independent routes."""
+
+import dataclasses
+import math
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.spatial.transform import Rotation
+
+from robotics1.models import gear_train, ppr_robot, rolling_cylinder, rppr_robot
+from robotics1.results import InverseSolution
+from robotics1.rotations import axis_angle_from_rotation, euler_from_rotation, rot_z
+
+
+# ------------------------------------------------------------- rolling cylinder
+def test_cylinder_pose_against_scipy_and_the_exam():
+    rng = np.random.default_rng(12)
+    for _ in range(200):
+        h, r = rng.uniform(0.05, 2.0, size=2)
+        d, th, ph = rng.uniform(-3, 3), rng.uniform(-np.pi, np.pi), rng.uniform(-np.pi, np.pi)
+        T = rolling_cylinder.cylinder_pose(h, r, d, th, ph)
+        R0 = np.array([[0.0, 0, 1], [1, 0, 0], [0, 1, 0]])
+        R_scipy = (Rotation.from_euler("z", th) * Rotation.from_matrix(R0)
+                   * Rotation.from_euler("z", -d / r + ph)).as_matrix()
+        np.testing.assert_allclose(T[:3, :3], R_scipy, atol=1e-12)
+        np.testing.assert_allclose(T[:3, 3], Rotation.from_euler("z", th).apply([h / 2, d, r]), atol=1e-12)
+    printed = [[0.5632, 0.6579, 0.5000, -1.1740], [-0.3251, -0.3798, 0.8660, 0.9665],
+               [0.7597, -0.6503, 0, 0.1000], [0, 0, 0, 1]]
+    exam = {k: float(v) for k, v in rolling_cylinder.EXAM.items()}
+    np.testing.assert_allclose(rolling_cylinder.cylinder_pose(**exam), printed, atol=5e-5)
+    exact = rolling_cylinder.cylinder_pose()
+    assert exact[2, 3] == sp.Rational(1, 10) and not exact.atoms(sp.Float)
+
+
+def test_rolling_keeps_the_axis_height_and_the_contact_point_still():
+    d, r = sp.symbols("d r", positive=True)
+    T = rolling_cylinder.initial_pose(sp.Symbol("h"), r) @ rolling_cylinder.rolling(d, r)
+    assert sp.simplify(T[2, 3] - r) == 0
+    contact = T[:3, :3].T @ sp.Matrix([0, 0, -r])             # in the body, touching now
+    velocity = sp.diff(T, d) @ sp.Matrix.vstack(contact, sp.Matrix([1]))
+    assert sp.simplify(velocity) == sp.zeros(4, 1)
+
+
+@pytest.mark.parametrize("bad", [0, -0.1])
+def test_cylinder_refuses_a_non_positive_size(bad):
+    with pytest.raises(ValueError, match="Expected r to be positive"):
+        rolling_cylinder.initial_pose(0.5, bad)
+
+
+# -------------------------------------------------------------------- PPR robot
+def test_ppr_tool_point_is_the_printed_formula():
+    chain = ppr_robot.dh_chain(0.5)
+    rng = np.random.default_rng(5)
+    for q1, q2, q3 in rng.uniform(-2, 2, size=(200, 3)):
+        p = chain.fk((q1, q2, q3))[:3, 3]
+        np.testing.assert_allclose(p, [q2 - 0.5 * math.sin(q3), q1 + 0.5 * math.cos(q3), 0.0], atol=1e-12)
+        u, v, phi = ppr_robot.to_workspace((q1, q2, q3))
+        np.testing.assert_allclose(p[:2], [u + 0.5 * math.cos(phi), v + 0.5 * math.sin(phi)], atol=1e-12)
+        np.testing.assert_allclose(ppr_robot.from_workspace((u, v, phi)), (q1, q2, q3), atol=1e-15)
+
+
+def test_ppr_workspace_boundary_is_reached_within_the_joint_ranges():
+    ex = ppr_robot.EXAMPLE
+    W = ppr_robot.workspace(ex["L"], ex["q1_range"], ex["q2_range"]).evalf()
+    ranges = [tuple(map(float, r)) for r in ppr_robot.joint_ranges(ex["q1_range"], ex["q2_range"])]
+    chain = ppr_robot.dh_chain(ex["L"])
+    B = W.resample(200)
+    Q = ppr_robot.from_workspace(W.preimage(B))
+    assert Q.shape == (200, 3)
+    for q, b in zip(Q, B):
+        assert all(lo - 1e-12 <= x <= hi + 1e-12 for x, (lo, hi) in zip(q, ranges))
+        np.testing.assert_allclose(chain.fk(q)[:2, 3], b, atol=1e-12)
+    assert ranges[2] == (-3 * math.pi / 4, 0.0)
+    with pytest.raises(ValueError, match="Expected \\(u, v, phi\\) rows of shape"):
+        ppr_robot.from_workspace(np.zeros((2, 2)))
+    with pytest.raises(ValueError, match="Expected q1_range to be \\(low, high\\) with low <= high"):
+        ppr_robot.joint_ranges((2, 1), (0, 1))
+
+
+# ------------------------------------------------------------------- gear train
+def test_gear_train_answers_by_hand():
+    a = gear_train.answers()
+    n = sp.Integer(10) / sp.Rational(1, 2)                  # link over motor radius
+    assert (a["n_me"], a["n_el"], a["n"]) == (80, sp.Rational(1, 4), n)
+    assert a["J_l [kg m^2]"] == sp.Rational(71, 100000) * n**2
+    assert a["ddtheta_l [rad/s^2]"] == 10 / (2 * n * sp.Rational(71, 100000))
+    assert (a["N [pulses/turn]"], a["N_e [disc lines]"]) == (144000, 36000)
+    assert a["dtheta_m [turns/s]"] == -80 * sp.Rational(100, 144000)
+    floats = gear_train.answers(**{k: float(v) for k, v in gear_train.EXAM.items()})
+    for key, value in a.items():
+        assert floats[key] == pytest.approx(float(value), rel=1e-12), key
+        assert not isinstance(floats[key], sp.Basic), key
+
+
+# ------------------------------------------------------- one result vocabulary
+def test_every_inverse_problem_speaks_the_same_vocabulary():
+    results = [euler_from_rotation(rot_z(0.3), "ZXZ"), euler_from_rotation(rot_z(0.3), "ZYX"),
+               axis_angle_from_rotation(np.eye(3)), axis_angle_from_rotation(rot_z(0.3)),
+               rppr_robot.inverse_kinematics((0, 0, 3, math.pi / 2), 1.5),
+               rppr_robot.inverse_kinematics((2, 2, 4, -math.pi / 4), 1.5),
+               rppr_robot.inverse_kinematics((1, 1, 2, 0), 1.5)]
+    for res in results:
+        assert isinstance(res, InverseSolution)
+        assert res.kind in type(res).KINDS and res.reason and isinstance(res.measure, float)
+        assert isinstance(res.solutions, tuple) and all(isinstance(s, tuple) for s in res.solutions)
+        assert isinstance(res.fixed, tuple) and str(res) == f"{res.describe()}  [{res.reason}]"
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            res.kind = "none"
+        hash(res)                                           # immutable all the way down
+        if res.free:
+            member = res.family((0.0, 0.6, 0.8) if res.free == ("r",) else 0.25)
+            assert isinstance(member, tuple)
+        else:
+            with pytest.raises(ValueError, match="Expected a result with a free parameter"):
+                res.family(0.25)
+    assert [r.is_singular for r in results] == [True, False, True, False, True, False, False]
+
+
+# ------------------------------------------- RPPR: q3 near the singular cylinder
+@pytest.mark.parametrize("margin", [10.0 ** -k for k in range(3, 13)])
+@pytest.mark.parametrize("L, alpha, direction", [(1.5, 0.0, (1, 0)), (1.5, math.pi, (0, -1)), (0.75, 0.0, (-1, 0))])
+def test_q3_keeps_full_precision_near_the_singular_cylinder(margin, L, alpha, direction):
+    """q3 = sqrt(rho^2 - c^2) from the float data taken as exact (mpmath at 50
+    digits): at margin m the subtraction rho^2 - c^2 alone would lose
+    log10(rho / m) digits; from the margin it keeps them."""
+    c = abs(L * math.cos(alpha))                           # exact here: cos(0) = 1, cos(pi) = -1
+    rho = c + margin
+    px, py = rho * direction[0], rho * direction[1]
+    res = rppr_robot.inverse_kinematics((px, py, 1.0, alpha), L, tol=0.0)   # below the default tol too
+    assert res.kind == "regular"
+    mpmath.mp.dps = 50
+    exact = mpmath.sqrt(mpmath.mpf(px) ** 2 + mpmath.mpf(py) ** 2 - mpmath.mpf(c) ** 2)
+    q3 = res.solutions[0][2]
+    assert abs(mpmath.mpf(q3) - exact) / exact < 4e-16, (margin, q3, exact)
+    assert res.measure == pytest.approx(margin, rel=1e-3)
