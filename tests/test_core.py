@@ -79,3 +79,16 @@ def test_gear_artist_turns_each_gear_with_its_signed_ratio():
     with pytest.raises(ValueError, match="Expected 3 angles, one per gear"):
         artist.set_angles([0.0, 1.0])
     plt.close(fig)
+
+
+def test_assert_printed_tolerance_is_not_larger_than_half_a_unit():
+    """A value 1.2 half-units off fails: a doubled tolerance would let it pass."""
+    for decimals in (0, 3, 4):
+        half = 0.5 * 10.0 ** -decimals
+        assert_printed(half, 0.0, decimals=decimals)                     # on the edge: passes
+        with pytest.raises(AssertionError, match="does not match the printed"):
+            assert_printed(1.2 * half, 0.0, decimals=decimals)
+        with pytest.raises(AssertionError):
+            assert_printed([0.0, -1.2 * half], [0.0, 0.0], decimals=decimals)
+    with pytest.raises(AssertionError):                                  # the slack is 1e-12, not more
+        assert_printed(0.5e-4 + 1e-11, 0.0, decimals=4)

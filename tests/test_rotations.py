@@ -655,3 +655,22 @@ def test_skew_is_the_cross_product():
         np.testing.assert_array_equal(skew(tuple(v)), S)
     x, y, z = sp.symbols("x y z", real=True)
     assert skew(sp.Matrix([x, y, z])) == sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+
+
+@pytest.mark.parametrize("seq,axes", CONVENTIONS)
+@pytest.mark.parametrize("offset", [1e-9, -1e-8, 1e-7, -1e-6])
+def test_near_singular_matrices_from_scipy_quaternions(seq, axes, offset):
+    """Near-singular matrices built by scipy (through quaternions, so with
+    their own rounding, unlike rotation_from_euler): the solutions reproduce
+    them to 1e-14. Without the correction that reads the well-conditioned sum
+    or difference of the outer angles from the matrix, errors reach ~1e-7."""
+    rng = np.random.default_rng(101 + SEQUENCES.index(seq))
+    for middle in singular_middles(seq):
+        for _ in range(5):
+            a, c = rng.uniform(-np.pi, np.pi, 2)
+            R = Rotation.from_euler(scipy_sequence(seq, axes), (a, middle + offset, c)).as_matrix()
+            sol = euler_from_rotation(R, seq, axes)
+            assert sol.kind == "regular"
+            for triple in sol.solutions:
+                back = Rotation.from_euler(scipy_sequence(seq, axes), triple).as_matrix()
+                assert max_err(back, R) < 1e-14, (triple, max_err(back, R))

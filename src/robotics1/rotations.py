@@ -408,20 +408,21 @@ class EulerSolution(InverseSolution):
 
     @property
     def middle(self):
-        """Singular: the middle angle; None when regular."""
+        """The middle angle in the singular case (None when regular)."""
         return self.value_of("middle") if self.is_singular else None
 
     @property
     def combination(self):
-        """Singular: ``"sum"`` (``first + third`` is fixed) or ``"difference"``
-        (``first - third``); None when regular."""
+        """Which combination is fixed in the singular case: ``"sum"``
+        (``first + third``) or ``"difference"`` (``first - third``); None
+        when regular."""
         if not self.is_singular:
             return None
         return "sum" if "first + third" in dict(self.fixed) else "difference"
 
     @property
     def value(self):
-        """Singular: the value of the fixed combination; None when regular."""
+        """The value of the fixed combination in the singular case (None when regular)."""
         if not self.is_singular:
             return None
         return self.value_of("first + third" if self.combination == "sum" else "first - third")

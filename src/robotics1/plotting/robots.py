@@ -367,7 +367,8 @@ class RobotArtist3D:
         The drawn frames by label (``"0"``, ..., ``"e"``; when two poses
         share a label, the first of them).
     link_line : matplotlib line
-    joints : list of CylinderArtist (revolute) or Poly3DCollection (prismatic)
+    joints : list
+        One per joint: a CylinderArtist (revolute) or a 3D polygon collection (prismatic).
     gripper : pair of matplotlib lines, or None
     poses : list of arrays (4, 4)
     """
