@@ -6,10 +6,11 @@ logo: ""
 only_build_toc_files: true
 exclude_patterns: [_build, .venv, node_modules, "**.ipynb_checkpoints", README.md, CONTRIBUTING.md,
   # Sphinx also applies these to _static: of MathJax the pages load only
-  # es5/tex-mml-chtml.js and what it loads on demand (fonts, TeX extensions,
-  # menu, accessibility); its other bundles (SVG output, other inputs, the
-  # CDN loader latest.js, node) would only weigh on the copied book.
-  "mathjax/es5/tex-chtml*.js", "mathjax/es5/tex-svg*.js", "mathjax/es5/tex-mml-svg.js",
+  # es5/startup.js and the components it loads (see mathjax3_config below:
+  # TeX input, CommonHTML output and its fonts, TeX extensions on demand,
+  # assistive MathML); the combined bundles (tex-*.js), SVG output, other
+  # inputs, the CDN loader latest.js and node would only weigh on the copy.
+  "mathjax/es5/tex-*.js", "mathjax/es5/tex-svg*.js", "mathjax/es5/tex-mml-svg.js",
   "mathjax/es5/mml-*.js", "mathjax/es5/latest.js", "mathjax/es5/node-main.js",
   "mathjax/es5/output/svg.js", "mathjax/es5/output/svg/**"]
 
@@ -64,7 +65,17 @@ sphinx:
     # MathJax 3 is served by the book itself (no CDN): _static/mathjax is a
     # symlink to node_modules/mathjax, which `./run build` installs with
     # `npm ci` from package-lock.json; Sphinx copies it to _build/html/_static.
-    mathjax_path: mathjax/es5/tex-mml-chtml.js
+    #
+    # The pages load MathJax's startup component and only the components they
+    # need (about 0.65 MB instead of the 1.17 MB of the combined
+    # tex-mml-chtml.js, which also carries MathML input and the 0.43 MB
+    # context menu): TeX input (with autoload, so \boldsymbol etc. load on
+    # demand), CommonHTML output, and the hidden MathML that screen readers
+    # read (assistive-mml).
+    mathjax_path: mathjax/es5/startup.js
+    mathjax3_config:
+      loader:
+        load: [input/tex, output/chtml, a11y/assistive-mml]
     # The theme's colour mode when the reader has not chosen one (without it,
     # an empty mode logs a console error on every page). Light: the figures
     # are drawn for a light background.
@@ -95,6 +106,11 @@ sphinx:
     numfig: false               # figures keep the exam's numbering (Fig. 1 ... 7), see CONTRIBUTING.md
     exercise_style: solution_follow_exercise   # a solution block is titled just "Solution"
     html_static_path: [_static]
+    # _templates/layout.html: the theme's layout without its header bar (whose
+    # hidden sidebar toggles took the click handlers from the visible ones,
+    # and whose search box duplicated the sidebar's) and without fontawesome.js
+    templates_path: [_templates]
     html_css_files: [book.css, players.css]   # players.css: icons of the animation players
+    html_js_files: [book.js]    # focusable boxes that scroll sideways (see the file)
     suppress_warnings: ["mystnb.unknown_mime_type"]
     nb_ipywidgets_js: {}        # widgets have static stand-ins in the HTML; load no widget JS
