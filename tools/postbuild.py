@@ -65,7 +65,7 @@ def check(html_root: pathlib.Path) -> list[str]:
         parser.feed(page.read_text(encoding="utf-8", errors="replace"))
         problems += [f"{page.relative_to(html_root)}: loads {url}" for url in parser.remote]
     problems += [f"{p.relative_to(html_root)}: is a symlink" for p in html_root.rglob("*") if p.is_symlink()]
-    mathjax = html_root / "_static" / "mathjax" / "es5" / "tex-mml-chtml.js"
+    mathjax = html_root / "_static" / "mathjax" / "es5" / "startup.js"
     if not mathjax.is_file():
         problems.append(f"{mathjax.relative_to(html_root)}: missing (./run build installs MathJax with npm ci)")
     return problems
