@@ -1,0 +1,67 @@
+"""Screenshots of every page of the built book, for a person to look at.
+
+    ./run shots            # (builds nothing: run ./run build first)
+
+For every page of ``_toc.yml``, at 1280 px (a laptop) and 390 px (a phone),
+with the solutions closed (as a reader arrives) and open (every solution
+and folded block opened): a full-page PNG in _build/shots/, named
+``<page>-<width>-<closed|open>.png`` (``book/exercise1`` -> ``exercise1``).
+The book is opened from disk with the network blocked, as in the browser tests.
+"""
+
+from __future__ import annotations
+
+import pathlib
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests" / "browser"))
+
+from book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES, settle  # noqa: E402
+
+WIDTHS = (1280, 390)
+OPEN_ALL = """() => {
+    document.querySelectorAll('.bd-article .toggle-hidden > .admonition-title .toggle-button')
+        .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
+    document.querySelectorAll('.bd-article details').forEach(d => { d.open = true; });
+}"""
+
+
+def main(argv: list[str]) -> int:
+    html_root = pathlib.Path(argv[0] if argv else ROOT / "_build" / "html").resolve()
+    if not (html_root / "index.html").is_file():
+        print(f"shots: expected a built book in {html_root} (./run build), got no index.html", file=sys.stderr)
+        return 1
+    out = ROOT / "_build" / "shots"
+    out.mkdir(parents=True, exist_ok=True)
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        try:
+            for width in WIDTHS:
+                ctx = browser.new_context(offline=True, service_workers="block",
+                                          viewport={"width": width, "height": 900})
+                for name in PAGES:
+                    page = ctx.new_page()
+                    page.route("**/*", lambda r: r.continue_() if r.request.url.startswith(LOCAL_SCHEMES)
+                               else r.abort())
+                    page.goto((html_root / f"{name}.html").as_uri(), wait_until="load")
+                    settle(page)
+                    stem = pathlib.PurePosixPath(name).name
+                    for state in ("closed", "open"):
+                        if state == "open":
+                            page.evaluate(OPEN_ALL)
+                            page.wait_for_timeout(500)   # the toggles fade in
+                        path = out / f"{stem}-{width}-{state}.png"
+                        page.screenshot(path=str(path), full_page=True)
+                        print(f"shots: {path.relative_to(ROOT)}")
+                    page.close()
+                ctx.close()
+        finally:
+            browser.close()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
