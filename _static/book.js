@@ -25,7 +25,7 @@
 
   function mark() {
     document.querySelectorAll(SELECTOR).forEach(function (el) {
-      var overflows = el.scrollWidth > el.clientWidth + 1;
+      var overflows = el.scrollWidth > el.clientWidth;   // as axe-core counts it
       if (overflows && !el.hasAttribute("tabindex")) {
         el.setAttribute("tabindex", "0");
         el.setAttribute("data-book-scroll", "");

@@ -11,6 +11,7 @@ The book is opened from disk with the network blocked, as in the browser tests.
 
 from __future__ import annotations
 
+import os
 import pathlib
 import sys
 
@@ -19,7 +20,8 @@ sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
 from book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES, settle  # noqa: E402
 
-WIDTHS = (1280, 390)
+# SHOTS_WIDTHS=390 ./run shots: one width only
+WIDTHS = tuple(int(w) for w in os.environ.get("SHOTS_WIDTHS", "1280,390").split(","))
 OPEN_ALL = """() => {
     document.querySelectorAll('.bd-article .toggle-hidden > .admonition-title .toggle-button')
         .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
@@ -36,6 +38,7 @@ def main(argv: list[str]) -> int:
     out.mkdir(parents=True, exist_ok=True)
     from playwright.sync_api import sync_playwright
 
+    failed: list[str] = []
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
         try:
@@ -54,13 +57,19 @@ def main(argv: list[str]) -> int:
                             page.evaluate(OPEN_ALL)
                             page.wait_for_timeout(500)   # the toggles fade in
                         path = out / f"{stem}-{width}-{state}.png"
-                        page.screenshot(path=str(path), full_page=True)
+                        try:   # a long page on a busy machine takes a while
+                            page.screenshot(path=str(path), full_page=True, timeout=180_000)
+                        except Exception as exc:   # noqa: BLE001 - reported, the other shots go on
+                            failed.append(f"{path.name}: {exc}".splitlines()[0])
+                            continue
                         print(f"shots: {path.relative_to(ROOT)}")
                     page.close()
                 ctx.close()
         finally:
             browser.close()
-    return 0
+    for line in failed:
+        print(f"shots: FAILED {line}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
