@@ -63,9 +63,6 @@ class LiveFigure:
     fig : matplotlib.figure.Figure
         Not registered with pyplot: ``plt.show()`` and the inline backend
         never see it.
-    widget : ipywidgets.Image
-        Made on first use (:attr:`widget`), so the class works without
-        ipywidgets (in a script, in the tests).
     png : bytes
         The last image drawn (empty before the first :meth:`redraw`).
     size : (width, height) in pixels of the last image
