@@ -55,6 +55,11 @@ PENDING[("test_answers_are_in_the_solutions", "book/exercise1")] = \
     _P2 + "R_if is not shown whole with 4 decimals (rows 2-3: -0.3624 0.2026 0.9097 0.3598 -0.8700 0.3371)"
 PENDING[("test_answers_are_in_the_solutions", "book/exercise2")] = \
     _P2 + "the final wT_c is not shown whole with 4 decimals (only its first row, partly)"
+# Exercise 3 (helper lab): result boxes, answers hidden, link transforms one below the other done;
+# what it still waits for is to_html (alt, slider name) and the min-text-pt chunk
+for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
+               "test_nothing_wider_than_its_column"):
+    del PENDING[(_fixed, "book/exercise3")]
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
@@ -204,6 +209,10 @@ def open_all_solutions(page) -> None:
         document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
     }""")
     page.wait_for_timeout(500)   # the 0.3 s fade-in of the toggles
+    # ... which on a loaded machine may last longer: until every finite CSS animation has ended
+    # (while a fade is at opacity 0, its text is not seen)
+    page.evaluate("""async () => { await Promise.all(document.getAnimations()
+        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
 
 
 # ------------------------------------------------------------------ layout
