@@ -42,6 +42,10 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  # puts _ext/ on sys.path for the book's own extension robotics1_live
+  # (listed in config.extensions below, like every other extension)
+  local_extensions:
+    robotics1_live: _ext/
   config:
     # The full extension list (it replaces Jupyter Book's default list, so add
     # a new extension HERE, not under `extra_extensions`, which this overrides).
@@ -61,6 +65,7 @@ sphinx:
       - sphinx_exercise
       - sphinx.ext.autodoc
       - sphinx.ext.napoleon
+      - robotics1_live          # _ext/robotics1_live.py: the live Play widgets (see its docstring)
     # MathJax 3 is served by the book itself (no CDN): _static/mathjax is a
     # symlink to node_modules/mathjax, which `./run build` installs with
     # `npm ci` from package-lock.json; Sphinx copies it to _build/html/_static.

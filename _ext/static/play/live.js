@@ -1,0 +1,510 @@
+/* The book's live "Play" widgets: controls, SVG drawing, results as text.
+ *
+ * Every number comes from window.R1GEN, the functions that tools/jsgen.py
+ * prints from the robotics1 package's sympy expressions at build time, with
+ * the package's tolerances (R1GEN.consts) and the notebook's own controls
+ * (R1GEN.specs: labels, ranges, steps of the ipywidgets cell). This file only
+ * wires controls to those functions, picks the branch the package's
+ * classification picks, formats and draws. No kinematics is written here.
+ *
+ * Try first: a widget starts at the middle of its controls' ranges, not at
+ * the exam's data, so it shows no exam answer before the reader's own try.
+ */
+(function () {
+"use strict";
+const G = window.R1GEN;
+const SVGNS = "http://www.w3.org/2000/svg";
+
+// ------------------------------------------------------------------ helpers
+function el(tag, attrs, parent, text) {
+  const e = tag.startsWith("svg:") ? document.createElementNS(SVGNS, tag.slice(4))
+                                   : document.createElement(tag);
+  for (const k in attrs || {}) { e.setAttribute(k, attrs[k]); }
+  if (text !== undefined) { e.textContent = text; }
+  if (parent) { parent.appendChild(e); }
+  return e;
+}
+function fixed(x, d) {                 // Python's f"{x:.{d}f}" (same rounding of the double)
+  return x.toFixed(d);
+}
+function general(x, p) {               // Python's f"{x:.{p}g}"
+  if (x === 0) { return "0"; }
+  const e = Math.floor(Math.log10(Math.abs(x)));
+  let s = x.toExponential(p - 1);
+  const exp = parseInt(s.split("e")[1], 10);
+  if (exp < -4 || exp >= p) {
+    let [m, ee] = s.split("e");
+    if (m.includes(".")) { m = m.replace(/0+$/, "").replace(/\.$/, ""); }
+    const n = parseInt(ee, 10);
+    return m + "e" + (n < 0 ? "-" : "+") + String(Math.abs(n)).padStart(2, "0");
+  }
+  s = x.toFixed(Math.max(0, p - 1 - exp));
+  if (s.includes(".")) { s = s.replace(/0+$/, "").replace(/\.$/, ""); }
+  void e;
+  return s;
+}
+function expo(x, d) {                  // Python's f"{x:.{d}e}"
+  const [m, ee] = x.toExponential(d).split("e");
+  const n = parseInt(ee, 10);
+  return m + "e" + (n < 0 ? "-" : "+") + String(Math.abs(n)).padStart(2, "0");
+}
+function snap(v, spec) {
+  const k = Math.round((v - spec.min) / spec.step);
+  return Math.min(spec.max, Math.max(spec.min, spec.min + k * spec.step));
+}
+function wrap(a) { return Math.atan2(Math.sin(a), Math.cos(a)); }
+function col(T, k) { return [T[0][k], T[1][k], T[2][k]]; }
+function pos(T) { return col(T, 3); }
+
+// ------------------------------------------------------------------ controls
+// One control per argument of the notebook's interact(); value() gives the
+// number (or option) the notebook's function would receive.
+function buildControls(root, name, onChange) {
+  const specs = G.specs[name];
+  const box = el("div", { class: "r1-controls" }, root);
+  const controls = {};
+  for (const key of Object.keys(specs)) {
+    const spec = specs[key];
+    const id = `r1-${name}-${key}`;
+    const row = el("div", { class: "r1-control" }, box);
+    el("label", { for: id }, row, spec.label);
+    let input, out = null;
+    if (spec.kind === "dropdown") {
+      input = el("select", { id: id }, row);
+      spec.options.forEach((opt, i) => el("option", { value: String(i) }, input, opt[0]));
+    } else {
+      input = el("input", { id: id, type: "range", min: String(spec.min), max: String(spec.max),
+                            step: String(spec.step) }, row);
+      out = el("output", { for: id, "aria-hidden": "true" }, row);
+    }
+    const c = {
+      spec: spec, input: input,
+      value() {
+        if (spec.kind === "dropdown") { return spec.options[parseInt(input.value, 10)][1]; }
+        const v = parseFloat(input.value);
+        return spec.kind === "logslider" ? Math.pow(spec.base, v) : v;
+      },
+      show() {
+        if (!out) { return; }
+        const v = this.value();
+        // the slider's own rounding can leave -2e-16 for 0: show the step's precision
+        const text = Math.abs(v) < 1e-9 * (spec.step || 1) ? "0" : general(v, spec.kind === "logslider" ? 3 : 4);
+        out.textContent = text;
+        input.setAttribute("aria-valuetext", text);
+      },
+    };
+    input.addEventListener("input", () => { c.show(); onChange(); });
+    controls[key] = c;
+  }
+  return controls;
+}
+function startAtMiddle(controls, overrides) {
+  for (const key in controls) {
+    const c = controls[key], s = c.spec;
+    if (overrides && key in overrides) { c.input.value = String(overrides[key]); }
+    else if (s.kind === "dropdown") { c.input.value = "0"; }
+    else { c.input.value = String(snap((s.min + s.max) / 2, s)); }
+    c.show();
+  }
+}
+function values(controls) {
+  const v = {};
+  for (const k in controls) { v[k] = controls[k].value(); }
+  return v;
+}
+
+// ------------------------------------------------------------------ results as text
+// A result line: <dt>name</dt><dd data-r1="key">text</dd>; the browser tests read data-r1.
+function resultList(root) {
+  const dl = el("dl", { class: "r1-results", "aria-live": "polite" }, root);
+  const rows = {};
+  return {
+    set(key, label, text) {
+      if (!rows[key]) {
+        el("dt", {}, dl, label);
+        rows[key] = el("dd", { "data-r1": key }, dl);
+      }
+      rows[key].textContent = text;
+    },
+    clear() { dl.textContent = ""; for (const k in rows) { delete rows[k]; } },
+  };
+}
+function matrixText(M, d) { return M.map(r => r.map(x => fixed(x + 0, d).padStart(8)).join(" ")).join("\n"); }
+function vecText(v, d) { return "(" + v.map(x => fixed(x + 0, d)).join(", ") + ")"; }
+
+// ------------------------------------------------------------------ drawing
+function svgBox(root, w, h, label) {
+  return el("svg:svg", { class: "r1-figure", viewBox: `0 0 ${w} ${h}`, width: String(w), height: String(h),
+                         role: "img", "aria-label": label }, root);
+}
+// 2D: world (x, y) to pixels with a fixed window.
+function view2d(svg, win, w, h) {
+  const [x0, x1, y0, y1] = win, s = Math.min(w / (x1 - x0), h / (y1 - y0));
+  return { x: x => (x - x0) * s, y: y => h - (y - y0) * s, s: s, svg: svg };
+}
+// 3D: orthographic projection with azimuth/elevation, drag (or arrow keys) to rotate.
+function view3d(svg, w, h, scale, center, onTurn) {
+  const v = { azim: -0.9, elev: 0.5, w: w, h: h, scale: scale, center: center };
+  v.project = p => {
+    const x = p[0] - center[0], y = p[1] - center[1], z = p[2] - center[2];
+    const ca = Math.cos(v.azim), sa = Math.sin(v.azim), ce = Math.cos(v.elev), se = Math.sin(v.elev);
+    const u = -sa * x + ca * y;                       // screen right
+    const up = -se * (ca * x + sa * y) + ce * z;      // screen up
+    return [w / 2 + scale * u, h / 2 - scale * up];
+  };
+  svg.setAttribute("tabindex", "0");
+  svg.setAttribute("aria-roledescription", "3D view, drag or use the arrow keys to turn");
+  let drag = null;
+  svg.addEventListener("pointerdown", e => { drag = [e.clientX, e.clientY]; svg.setPointerCapture(e.pointerId); });
+  svg.addEventListener("pointermove", e => {
+    if (!drag) { return; }
+    v.azim -= (e.clientX - drag[0]) * 0.01;
+    v.elev = Math.max(-1.5, Math.min(1.5, v.elev + (e.clientY - drag[1]) * 0.01));
+    drag = [e.clientX, e.clientY];
+    onTurn();
+  });
+  svg.addEventListener("pointerup", () => { drag = null; });
+  svg.addEventListener("keydown", e => {
+    const turn = { ArrowLeft: [0.1, 0], ArrowRight: [-0.1, 0], ArrowUp: [0, 0.1], ArrowDown: [0, -0.1] }[e.key];
+    if (!turn) { return; }
+    e.preventDefault();
+    v.azim += turn[0];
+    v.elev = Math.max(-1.5, Math.min(1.5, v.elev + turn[1]));
+    onTurn();
+  });
+  return v;
+}
+// A layer of an SVG that is redrawn whole: a <g> emptied on each draw.
+function layer(svg) {
+  const g = el("svg:g", {}, svg);
+  return { g: g, clear() { g.textContent = ""; } };
+}
+function line3(v, g, a, b, cls) {
+  const p = v.project(a), q = v.project(b);
+  el("svg:line", { x1: p[0].toFixed(1), y1: p[1].toFixed(1), x2: q[0].toFixed(1), y2: q[1].toFixed(1), class: cls }, g);
+}
+function poly3(v, g, pts, cls, closed) {
+  const d = pts.map((p, i) => { const q = v.project(p); return (i ? "L" : "M") + q[0].toFixed(1) + " " + q[1].toFixed(1); }).join("");
+  el("svg:path", { d: d + (closed ? "Z" : ""), class: cls }, g);
+}
+function label3(v, g, p, text, cls) {
+  const q = v.project(p);
+  el("svg:text", { x: q[0].toFixed(1), y: q[1].toFixed(1), class: cls || "r1-label" }, g, text);
+}
+function frame3(v, g, T, len, name) {
+  const o = pos(T);
+  ["r1-x", "r1-y", "r1-z"].forEach((cls, k) => {
+    const a = col(T, k), tip = [o[0] + len * a[0], o[1] + len * a[1], o[2] + len * a[2]];
+    line3(v, g, o, tip, "r1-axis " + cls);
+    if (name) { label3(v, g, tip, "xyz"[k] + "_" + name, "r1-label " + cls); }
+  });
+}
+function add(a, b, s) { return [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]]; }
+
+// ------------------------------------------------------------------ the widgets
+const WIDGETS = {};
+
+// Exercise 1: rotation of a convention, and its classified inverse.
+WIDGETS.ex1 = function (root) {
+  const controls = buildControls(root, "ex1", () => update());
+  const res = resultList(root);
+  const svg = svgBox(root, 340, 300, "the fixed frame and the rotated frame");
+  const lay = layer(svg);
+  let last = null;
+  const v3 = view3d(svg, 340, 300, 110, [0, 0, 0], () => draw());
+  function draw() {
+    lay.clear();
+    const I = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]];
+    frame3(v3, lay.g, I, 1.0, "w");
+    if (last) {
+      const T = last.map((r) => [...r, 0]);
+      frame3(v3, lay.g, T, 1.0, "b");
+    }
+    lay.g.querySelectorAll(".r1-axis").forEach((e, i) => { if (i < 3) { e.classList.add("r1-grey"); } });
+  }
+  function update() {
+    const v = values(controls);
+    const [seq, axes] = v.convention;
+    const R = G[`R_${seq}_${axes}`](v.a1, v.a2, v.a3);
+    last = R;
+    res.set("R", "R", matrixText(R, 4));
+    res.set("inverse", "inverse", R1Live.eulerDescribe(R1Live.eulerInverse(R, seq, axes)));
+    draw();
+  }
+  // a regular start away from the exam's data (ZYZ about moving axes, a few steps off 0)
+  const step = G.specs.ex1.a1.step;
+  startAtMiddle(controls, { convention: String(G.specs.ex1.convention.options.findIndex(o => o[1][0] === "ZYZ" && o[1][1] === "moving")),
+                            a1: 6 * step, a2: 9 * step, a3: -4 * step });
+  update();
+  return { update: update, controls: controls };
+};
+
+// Exercise 2: the pose of the rolling cylinder.
+WIDGETS.ex2 = function (root) {
+  const controls = buildControls(root, "ex2", () => update());
+  const res = resultList(root);
+  const svg = svgBox(root, 420, 320, "the cylinder on the ground plane, with its frame");
+  const lay = layer(svg);
+  let T = null, h = 0, r = 0;
+  const v3 = view3d(svg, 420, 320, 50, [0, 0, 0.5], () => draw());
+  function draw() {
+    lay.clear();
+    const g = lay.g;
+    poly3(v3, g, [[-3.5, -3.5, 0], [3.5, -3.5, 0], [3.5, 3.5, 0], [-3.5, 3.5, 0]], "r1-ground", true);
+    frame3(v3, g, [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], 0.8, "w");
+    if (!T) { return; }
+    const o = pos(T), x = col(T, 0), y = col(T, 1), z = col(T, 2);
+    const n = 24, faces = [[], []];
+    for (let k = 0; k < n; k++) {
+      const a = 2 * Math.PI * k / n;
+      for (let f = 0; f < 2; f++) {
+        const c = add(o, z, (f ? 0.5 : -0.5) * h);
+        faces[f].push(add(add(c, x, r * Math.cos(a)), y, r * Math.sin(a)));
+      }
+    }
+    for (let k = 0; k < n; k += 3) { line3(v3, g, faces[0][k], faces[1][k], "r1-body"); }
+    poly3(v3, g, faces[0], "r1-body", true);
+    poly3(v3, g, faces[1], "r1-body", true);
+    line3(v3, g, add(o, z, -0.5 * h), add(add(o, z, -0.5 * h), x, r), "r1-mark");
+    frame3(v3, g, T, Math.max(0.3, 1.5 * r), "c");
+  }
+  function update() {
+    const v = values(controls);
+    h = v.h; r = v.r;
+    T = G.cylinder_pose(v.h, v.r, v.d, v.vartheta, v.varphi);
+    res.set("wTc", "wTc", matrixText(T, 4));
+    draw();
+  }
+  startAtMiddle(controls);
+  update();
+  return { update: update, controls: controls };
+};
+
+// Exercise 3: the PPR robot with its DH frames, and the primary workspace.
+WIDGETS.ex3 = function (root) {
+  const controls = buildControls(root, "ex3", () => update());
+  const res = resultList(root);
+  const W = 420, H = 360;
+  const svg = svgBox(root, W, H, "the PPR robot in the plane (x_w, y_w) and its primary workspace");
+  const view = view2d(svg, [-0.5, 4, -0.5, 3.5], W, H);
+  const lay = layer(svg);
+  const C = G.consts;
+  function P(p) { return `${view.x(p[0]).toFixed(1)} ${view.y(p[1]).toFixed(1)}`; }
+  function update() {
+    const v = values(controls);
+    const q3 = v.q3_deg * Math.PI / 180, L = v.L_;
+    const frames = G.ppr_frames(v.q1_, v.q2_, q3, L);
+    lay.clear();
+    const g = lay.g;
+    // workspace: valid when each range is longer than the arc's extent (the package's check)
+    const okX = v.q2_max - v.q2_min > C.PPR_MIN_RATIO.x * L, okY = v.q1_max - v.q1_min > C.PPR_MIN_RATIO.y * L;
+    if (okX && okY) {
+      const ws = G.ppr_workspace(v.q1_min, v.q1_max, v.q2_min, v.q2_max, L);
+      let d = "M" + P(ws.pieces[0].start);
+      ws.pieces.forEach((p, k) => {
+        if (C.PPR_PIECE_KINDS[k] === "arc") {
+          const sweep = p.end_angle - p.start_angle, rr = (L * view.s).toFixed(1);
+          d += `A${rr} ${rr} 0 ${Math.abs(sweep) > Math.PI ? 1 : 0} ${sweep > 0 ? 0 : 1} ${P(p.end)}`;
+        } else {
+          d += "L" + P(p.end);
+        }
+      });
+      el("svg:path", { d: d + "Z", class: "r1-workspace" }, g);
+      res.set("area", "workspace area [m²]", fixed(ws.area, 4));
+    } else {
+      res.set("area", "workspace area [m²]", "— (needs q_iM − q_im > 2L for each joint)");
+    }
+    // the robot: joint origins O0..O3 and the gripper at P, frames in the plane
+    const o = frames.map(pos);
+    el("svg:path", { d: "M" + P(o[0]) + "L" + P(o[1]) + "L" + P(o[2]) + "L" + P(o[3]), class: "r1-link" }, g);
+    [1, 2].forEach(k => el("svg:rect", { x: (view.x(o[k][0]) - 5).toFixed(1), y: (view.y(o[k][1]) - 5).toFixed(1),
+                                         width: "10", height: "10", class: "r1-joint" }, g));
+    el("svg:circle", { cx: view.x(o[2][0]).toFixed(1), cy: view.y(o[2][1]).toFixed(1), r: "4", class: "r1-joint" }, g);
+    const Te = frames[4], ze = col(Te, 2), ye = col(Te, 1), pe = pos(Te), jaw = 0.09, depth = 0.12;
+    const j1 = add(pe, ye, jaw), j2 = add(pe, ye, -jaw);
+    el("svg:path", { d: "M" + P(add(j1, ze, depth)) + "L" + P(j1) + "L" + P(j2) + "L" + P(add(j2, ze, depth)), class: "r1-gripper" }, g);
+    frames.slice(0, 4).forEach((T, i) => {
+      ["r1-x", "r1-y", "r1-z"].forEach((cls, k) => {
+        const a = col(T, k);
+        if (Math.abs(a[2]) > 0.5) { return; }            // normal to the sheet: not drawn
+        const tip = add(pos(T), a, 0.25);
+        el("svg:line", { x1: view.x(pos(T)[0]).toFixed(1), y1: view.y(pos(T)[1]).toFixed(1),
+                         x2: view.x(tip[0]).toFixed(1), y2: view.y(tip[1]).toFixed(1), class: "r1-axis " + cls }, g);
+      });
+      el("svg:text", { x: (view.x(o[i][0]) + 4).toFixed(1), y: (view.y(o[i][1]) + 14).toFixed(1), class: "r1-label" }, g, "RF" + i);
+    });
+    res.set("p", "P = (p_x, p_y) [m]", vecText([pe[0], pe[1]], 4));
+  }
+  el("svg:path", { d: `M${view.x(-0.5)} ${view.y(0)}H${view.x(4)}M${view.x(0)} ${view.y(-0.5)}V${view.y(3.5)}`, class: "r1-grid" }, svg, undefined);
+  startAtMiddle(controls);
+  update();
+  return { update: update, controls: controls };
+};
+
+// Exercise 4: the gear train's answers.
+WIDGETS.ex4 = function (root) {
+  const controls = buildControls(root, "ex4", () => update());
+  const res = resultList(root);
+  const W = 420, H = 170;
+  const svg = svgBox(root, W, H, "the three gears, to scale, with their senses of rotation");
+  const lay = layer(svg);
+  const C = G.consts;
+  function pulses(counts) {              // transmission.encoder_pulses_per_turn's rounding up, with its rel_tol
+    const nearest = Math.round(counts);
+    return Math.abs(counts - nearest) <= C.PULSES_REL_TOL * counts ? nearest : Math.ceil(counts);
+  }
+  function update() {
+    const v = values(controls);
+    const J_m = v.J_m_1e4 * 1e-4;        // the notebook's slider is in units of 1e-4 kg m^2
+    const a = G.gear_train(v.r_m, v.r_e, v.r_l, J_m, v.tau_m, v.link_resolution);
+    const N = pulses(a.counts);
+    const s = G.gear_speed(v.r_m, v.r_e, v.r_l, v.pulse_rate, N);
+    const shown = [["n_me", a.n_me], ["n_el", a.n_el], ["n", a.n], ["J_l [kg m^2]", a.J_l],
+                   ["ddtheta_l [rad/s^2]", a.ddtheta_l], ["N [pulses/turn]", N],
+                   ["N_e [disc lines]", Math.ceil(N / C.QUADRATURE)],
+                   ["dtheta_m [turns/s]", s.dtheta_m_turns], ["dtheta_m [rad/s]", s.dtheta_m_rad]];
+    for (const [key, value] of shown) { res.set(key, key, general(value, 6)); }
+    // the gears to scale, side by side and meshing
+    lay.clear();
+    const radii = [v.r_m, v.r_e, v.r_l], scale = Math.min((W - 20) / (2 * (radii[0] + radii[1] + radii[2])), (H - 20) / (2 * radii[1]));
+    let x = 10;
+    radii.forEach((r, k) => {
+      x += r * scale;
+      el("svg:circle", { cx: x.toFixed(1), cy: (H / 2).toFixed(1), r: (r * scale).toFixed(1), class: "r1-gear r1-gear" + k }, lay.g);
+      el("svg:text", { x: x.toFixed(1), y: (H / 2 + 4).toFixed(1), class: "r1-label r1-center" }, lay.g,
+         ["motor", "encoder", "link"][k] + (k === 1 ? " ↺" : " ↻"));
+      x += r * scale;
+    });
+  }
+  startAtMiddle(controls);
+  update();
+  return { update: update, controls: controls };
+};
+
+// Exercise 5: the RPPR robot's classified inverse kinematics.
+WIDGETS.ex5 = function (root) {
+  const controls = buildControls(root, "ex5", () => update());
+  const res = resultList(root);
+  const svg = svgBox(root, 420, 340, "the target, the cylinder of WS1(alpha) and the robot at each solution");
+  const lay = layer(svg);
+  let state = null;
+  const v3 = view3d(svg, 420, 340, 45, [0, 0, 2.5], () => draw());
+  function draw() {
+    lay.clear();
+    const g = lay.g;
+    poly3(v3, g, [[-3, -3, 0], [3, -3, 0], [3, 3, 0], [-3, 3, 0]], "r1-ground", true);
+    frame3(v3, g, [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], 0.8, "0");
+    if (!state) { return; }
+    const R = state.radius, circle = z => Array.from({ length: 48 }, (_, k) => [R * Math.cos(k * Math.PI / 24), R * Math.sin(k * Math.PI / 24), z]);
+    poly3(v3, g, circle(0), "r1-ws", true);
+    poly3(v3, g, circle(5.5), "r1-ws", true);
+    state.qs.slice().reverse().forEach((q, k) => {
+      const o = G.rppr_frames(q[0], q[1], q[2], q[3], state.L).map(pos);
+      poly3(v3, g, o, k === state.qs.length - 1 ? "r1-link" : "r1-link r1-faded", false);
+      o.slice(1, -1).forEach(p => { const s = v3.project(p); el("svg:circle", { cx: s[0].toFixed(1), cy: s[1].toFixed(1), r: "3", class: "r1-joint" }, g); });
+    });
+    const t = v3.project(state.target);
+    el("svg:circle", { cx: t[0].toFixed(1), cy: t[1].toFixed(1), r: "4", class: "r1-target" }, g);
+  }
+  function update() {
+    const v = values(controls);
+    const target = [v.p_x, v.p_y, v.p_z, v.alpha_d];
+    const ik = R1Live.rpprInverse(target, v.L_len);
+    const qs = ik.kind === "singular-infinite" ? [0, Math.PI / 2, Math.PI, 3 * Math.PI / 2].map(a => [a, ik.fixed.q2, 0, ik.fixed.q4])
+                                               : ik.solutions;
+    state = { radius: ik.radius, qs: qs, L: v.L_len, target: target.slice(0, 3) };
+    res.set("kind", "class", ik.kind);
+    res.set("summary", "solutions", R1Live.rpprSummary(ik));
+    draw();
+  }
+  startAtMiddle(controls);
+  update();
+  return { update: update, controls: controls };
+};
+
+// ------------------------------------------------------------------ classified inverses
+const R1Live = {
+  widgets: {},
+  format: { fixed: fixed, general: general, expo: expo },
+  // rppr.inverse_kinematics: the class from the generated margin and the package's tol,
+  // the solutions from the generated branch formulas.
+  rpprInverse(target, L, tol) {
+    tol = tol === undefined ? G.consts.RPPR_TOL : tol;
+    const [px, py, pz, alpha] = target;
+    const k = G.rppr_classify(px, py, pz, alpha, L);
+    const base = { radius: k.radius, margin: k.margin, fixed: {}, solutions: [] };
+    if (k.margin < -tol) { return { ...base, kind: "none" }; }
+    if (k.margin <= tol) {
+      if (k.rho + Math.abs(k.c) <= tol) {
+        return { ...base, kind: "singular-infinite", fixed: { q2: k.q2, q3: 0, q4: k.q4 } };
+      }
+      return { ...base, kind: "singular-single", solutions: [[k.q1_single, k.q2, 0, k.q4]] };
+    }
+    return { ...base, kind: "regular", solutions: [G.rppr_branch_plus(px, py, pz, alpha, L), G.rppr_branch_minus(px, py, pz, alpha, L)] };
+  },
+  rpprSummary(ik) {                    // RPPRInverse.summary
+    const f = q => "(" + q.map(x => fixed(x + 0, 4)).join(", ") + ")";
+    if (ik.kind === "regular") { return `regular: q+ = ${f(ik.solutions[0])}, q- = ${f(ik.solutions[1])}`; }
+    if (ik.kind === "singular-single") { return `singular-single: q = ${f(ik.solutions[0])}`; }
+    if (ik.kind === "singular-infinite") {
+      return "singular-infinite: q1 free, " + Object.entries(ik.fixed).map(([n, x]) => `${n} = ${fixed(x + 0, 4)}`).join(", ");
+    }
+    return "none: no solution";
+  },
+  // rotations.euler_from_rotation: relabel (i, j, k) to the canonical XYX / XYZ
+  // by M = P^T R P, evaluate the generated branch formulas, classify with SINGULAR_TOL.
+  eulerInverse(R, sequence, axes, tol) {
+    tol = tol === undefined ? G.consts.SINGULAR_TOL : tol;
+    const seq = axes === "fixed" ? sequence.split("").reverse().join("") : sequence;
+    const idx = seq.split("").map(ch => "XYZ".indexOf(ch)), proper = idx[0] === idx[2];
+    const i = idx[0], j = idx[1], k = proper ? 3 - i - j : idx[2];
+    const eps = [[0, 1, 2], [1, 2, 0], [2, 0, 1]].some(p => p[0] === i && p[1] === j && p[2] === k) ? 1 : -1;
+    const perm = [i, j, k], m = [];
+    for (const r of perm) { for (const c of perm) { m.push(R[r][c]); } }
+    const f = (proper ? G.euler_proper : G.euler_tait_bryan)(...m);
+    const useSum = f.use_sum >= 0;
+    let out;
+    if (f.sigma > tol) {
+      const sols = [f.plus, f.minus].map(([a, b, c]) => {
+        if (useSum) { const d = wrap(f.S - (a + c)) / 2; a += d; c += d; }
+        else { const d = wrap(f.D - (a - c)) / 2; a += d; c -= d; }
+        return [eps * wrap(a), eps * b, eps * wrap(c)];
+      });
+      if (proper && eps < 0) { sols.reverse(); }
+      out = { kind: "regular", sigma: f.sigma, solutions: sols };
+    } else {
+      const middle = proper ? (useSum ? 0 : Math.PI) : eps * (useSum ? Math.PI / 2 : -Math.PI / 2);
+      out = { kind: "singular", sigma: f.sigma, solutions: [], middle: middle,
+              fixed: useSum ? "sum" : "difference", value: eps * (useSum ? f.S : f.D) };
+    }
+    if (axes === "fixed") {
+      out.solutions = out.solutions.map(s => s.slice().reverse());
+      if (out.fixed === "difference") { out.value = -out.value; }
+    }
+    return { ...out, sequence: sequence, axes: axes, tol: tol };
+  },
+  eulerDescribe(sol) {                 // EulerSolution.describe(decimals=4)
+    const f = x => fixed(x + 0, 4), name = `${sol.sequence} (${sol.axes} axes)`;
+    if (sol.kind === "regular") {
+      const s = sol.solutions.map(t => "(" + t.map(f).join(", ") + ")").join("  and  ");
+      return `${name}: regular, sigma = ${f(sol.sigma)}, two solutions ${s} rad`;
+    }
+    const sign = sol.fixed === "sum" ? "+" : "-";
+    return `${name}: singular (sigma = ${expo(sol.sigma, 1)} <= ${general(sol.tol, 6)}), middle angle = ` +
+           `${f(sol.middle)}, only first ${sign} third = ${f(sol.value)} is fixed`;
+  },
+};
+window.R1Live = R1Live;
+
+function start() {
+  document.querySelectorAll(".r1-live[data-widget]").forEach(root => {
+    const name = root.dataset.widget, make = WIDGETS[name];
+    if (!make || !G || !G.specs[name]) { return; }
+    root.querySelector(".r1-live-note").remove();
+    el("p", { class: "r1-live-title" }, root, "Live in your browser: move a control, the results and the figure follow (computed by JavaScript generated from the book's own sympy formulas).");
+    R1Live.widgets[name] = make(root);
+    root.classList.add("r1-ready");
+  });
+}
+if (document.readyState === "loading") { document.addEventListener("DOMContentLoaded", start); } else { start(); }
+})();

@@ -1,0 +1,431 @@
+"""Generate the JavaScript of the book's live widgets from the package's sympy expressions.
+
+    python tools/jsgen.py OUT.js        # write the generated module
+    python tools/jsgen.py --check       # generate, and say how many functions
+
+The static book has no kernel, so its "Play" sections compute in the
+browser. The formulas are not typed a second time in JavaScript: each one is
+built here from the package's own functions called on sympy symbols (the
+same definitions the notebooks evaluate on numbers), then printed with
+sympy's JavaScript code printer (``sympy.printing.jscode``) after common
+subexpression elimination. The classification tolerances are read from the
+package (its named defaults), not copied.
+
+The result is one script that defines ``window.R1GEN`` (an object of plain
+functions, each returning numbers or nested arrays of numbers) and
+``window.R1GEN.specs`` (the controls of each widget: labels, units, ranges,
+steps, read from the chapter's own ipywidgets cell, see :func:`widget_specs`).
+It is a build product: ``_ext/robotics1_live.py`` writes it into the built
+book's ``_static/play/generated/`` on every build; nothing generated is
+committed. ``tests/test_jsgen.py`` evaluates it in Node and compares every
+function with the package.
+"""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import json
+import math
+import pathlib
+import sys
+import types
+
+import numpy as np
+import sympy as sp
+from sympy.printing.jscode import JavascriptCodePrinter
+
+from robotics1 import rotations, rppr, transforms
+from robotics1 import transmission as tr
+from robotics1.dh import DHChain, DHLink, joint_symbols
+from robotics1.workspace import rectangle_arc_workspace
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+BOOK = ROOT / "book"
+
+
+# --------------------------------------------------------------------------- #
+# printing
+# --------------------------------------------------------------------------- #
+class _Printer(JavascriptCodePrinter):
+    """jscode with full float precision and integer powers as products."""
+
+    def __init__(self):
+        super().__init__({"precision": 17})
+
+    def _print_Pow(self, expr):
+        base, exp = expr.args
+        if exp.is_Integer and 2 <= int(exp) <= 3:
+            b = self.parenthesize(base, 100)
+            return "*".join([b] * int(exp))
+        if exp == -1:
+            return f"(1/{self.parenthesize(base, 100)})"
+        return super()._print_Pow(expr)
+
+
+_PRINTER = _Printer()
+
+
+def _flatten(value, out: list):
+    """Leaves of a nested structure of dicts, lists, Matrices and expressions."""
+    if isinstance(value, dict):
+        return {k: _flatten(v, out) for k, v in value.items()}
+    if isinstance(value, sp.MatrixBase):
+        return [[_flatten(value[i, j], out) for j in range(value.cols)] for i in range(value.rows)]
+    if isinstance(value, (list, tuple)):
+        return [_flatten(v, out) for v in value]
+    out.append(sp.sympify(value))
+    return len(out) - 1
+
+
+def _render(shape, names: list[str]) -> str:
+    if isinstance(shape, dict):
+        return "{" + ", ".join(f"{json.dumps(k)}: {_render(v, names)}" for k, v in shape.items()) + "}"
+    if isinstance(shape, list):
+        return "[" + ", ".join(_render(v, names) for v in shape) + "]"
+    return names[shape]
+
+
+def js_function(name: str, args, value) -> str:
+    """``name: function(args) {...}``: the nested structure ``value`` of sympy
+    expressions in the symbols ``args``, with common subexpressions shared."""
+    leaves: list = []
+    shape = _flatten(value, leaves)
+    arg_names = [f"a{i}" for i in range(len(args))]
+    rename = {s: sp.Symbol(n) for s, n in zip(args, arg_names)}
+    leaves = [e.xreplace(rename) for e in leaves]
+    free = set().union(*(e.free_symbols for e in leaves)) - set(rename.values())
+    if free:
+        raise ValueError(f"Expected {name} to depend only on its arguments {list(args)}, "
+                         f"got free symbols {sorted(map(str, free))}.")
+    subs, reduced = sp.cse(leaves, symbols=sp.numbered_symbols("t"), optimizations="basic")
+    lines = [f"  const {s} = {_PRINTER.doprint(e)};" for s, e in subs]
+    outs = []
+    for k, e in enumerate(reduced):
+        lines.append(f"  const o{k} = {_PRINTER.doprint(e)};")
+        outs.append(f"o{k}")
+    body = "\n".join(lines)
+    return (f"{json.dumps(name)}: function ({', '.join(arg_names)}) {{\n"
+            f"  // arguments: {', '.join(map(str, args))}\n{body}\n  return {_render(shape, outs)};\n}}")
+
+
+def _default(func, name: str):
+    """The default of a keyword argument of a package function (its named tolerance)."""
+    return inspect.signature(func).parameters[name].default
+
+
+# --------------------------------------------------------------------------- #
+# the chapters' models, as sympy expressions of the package
+# --------------------------------------------------------------------------- #
+def ex1_functions() -> tuple[list[str], dict]:
+    """Exercise 1: R of every sequence about moving and fixed axes, and the
+    inverse formulas of the two canonical sequences per branch."""
+    a, b, c = sp.symbols("a b c", real=True)
+    out = []
+    for axes in ("moving", "fixed"):
+        for seq in rotations.SEQUENCES:
+            R = rotations.rotation_from_euler(seq, (a, b, c), axes=axes)
+            out.append(js_function(f"R_{seq}_{axes}", (a, b, c), R))
+    # Axis-angle forward (Rodrigues), from the package.
+    rx, ry, rz, th = sp.symbols("r_x r_y r_z theta", real=True)
+    out.append(js_function("R_axis_angle", (rx, ry, rz, th),
+                           rotations.rotation_from_axis_angle((rx, ry, rz), th)))
+    out += euler_branches()
+    consts = {"SINGULAR_TOL": _default(rotations.euler_from_rotation, "tol"),
+              "CHECK_TOL": _default(rotations.euler_from_rotation, "check_tol"),
+              "SEQUENCES": list(rotations.SEQUENCES)}
+    return out, consts
+
+
+def euler_branches() -> list[str]:
+    """The inverse formulas of :func:`robotics1.rotations.euler_from_rotation`
+    for its two canonical sequences, per branch (sign of the square root).
+
+    The package relabels any sequence (i, j, k) to XYX (proper Euler) or XYZ
+    (Tait-Bryan) by a permutation ``M = P^T R P`` and solves that one; these
+    are the formulas of its Notes section, in the entries ``m_rc`` of ``M``:
+    the regularity measure ``sigma``, the sum and difference of the outer
+    angles that stay defined at the singularity (``S``, ``D``), and the
+    triple of each sign. The browser does the relabelling and picks the
+    branch with the package's ``SINGULAR_TOL``. Each generated function is
+    checked against the package for all 24 conventions (tests/test_jsgen.py).
+    """
+    m = sp.Matrix(3, 3, sp.symbols("m0:9", real=True))
+    out = []
+    sigma = sp.sqrt(m[0, 1]**2 + m[0, 2]**2)        # |sin b|, R_x(a) R_y(b) R_x(c)
+    proper = {"sigma": sigma, "use_sum": m[0, 0],
+              "S": sp.atan2(m[2, 1] - m[1, 2], m[1, 1] + m[2, 2]),
+              "D": sp.atan2(m[1, 2] + m[2, 1], m[1, 1] - m[2, 2])}
+    for s, name in ((1, "plus"), (-1, "minus")):
+        proper[name] = [sp.atan2(s * m[1, 0], -s * m[2, 0]), sp.atan2(s * sigma, m[0, 0]),
+                        sp.atan2(s * m[0, 1], s * m[0, 2])]
+    out.append(js_function("euler_proper", tuple(m), proper))
+    sigma = sp.sqrt(m[0, 0]**2 + m[0, 1]**2)        # |cos b|, R_x(a) R_y(b) R_z(c)
+    tait = {"sigma": sigma, "use_sum": m[0, 2],
+            "S": sp.atan2(m[2, 1] + m[1, 0], m[1, 1] - m[2, 0]),
+            "D": sp.atan2(m[2, 1] - m[1, 0], m[1, 1] + m[2, 0])}
+    for s, name in ((1, "plus"), (-1, "minus")):
+        tait[name] = [sp.atan2(-s * m[1, 2], s * m[2, 2]), sp.atan2(m[0, 2], s * sigma),
+                      sp.atan2(-s * m[0, 1], s * m[0, 0])]
+    out.append(js_function("euler_tait_bryan", tuple(m), tait))
+    return out
+
+
+def ex2_functions() -> tuple[list[str], dict]:
+    """Exercise 2: wTc(h, r, d, vartheta, varphi) of the rolling cylinder."""
+    h, r, d = sp.symbols("h r d", positive=True)
+    vt, vp = sp.symbols("vartheta varphi", real=True)
+    ex = BOOK / "exercise2.ipynb"
+    ns = _chapter_functions(ex, ("initial_pose", "rolling", "cylinder_pose"))
+    T = ns["cylinder_pose"](h, r, d, vt, vp)
+    return [js_function("cylinder_pose", (h, r, d, vt, vp), T)], {}
+
+
+def ppr_chain(L):
+    """Exercise 3's robot (Table 2 with wT0 and 3Te), from the chapter's cell."""
+    ns = _chapter_namespace(BOOK / "exercise3.ipynb", "robot = DHChain(")
+    return ns["robot"], ns["L"], ns["q"], ns
+
+
+def ex3_functions() -> tuple[list[str], dict]:
+    """Exercise 3: frames of the PPR robot, and the primary workspace boundary."""
+    robot, L, q, ns = ppr_chain(None)
+    poses = robot.transforms(list(q))
+    out = [js_function("ppr_frames", (*q, L), [sp.Matrix(T) for T in poses])]
+    q1m, q1M, q2m, q2M = sp.symbols("q_1m q_1M q_2m q_2M", real=True)
+    phi_range = tuple(v + sp.pi / 2 for v in (-3 * sp.pi / 4, 0))
+    W = rectangle_arc_workspace((q2m, q2M), (q1m, q1M), L, phi_range)
+    pieces = []
+    for p in W.pieces:
+        piece = {"start": list(p.start), "end": list(p.end)}
+        if p.kind == "arc":
+            piece.update(center=list(p.center), start_angle=p.start_angle, end_angle=p.end_angle)
+        pieces.append(piece)
+    out.append(js_function("ppr_workspace", (q1m, q1M, q2m, q2M, L),
+                           {"pieces": pieces, "area": W.area}))
+    kinds = [p.kind for p in W.pieces]
+    # The size condition of the construction, found from the package itself:
+    # the smallest (range / L) for which rectangle_arc_workspace accepts the data.
+    ratio = {name: _smallest_ratio(phi_range, name) for name in ("x", "y")}
+    return out, {"PPR_PIECE_KINDS": kinds, "PPR_MIN_RATIO": ratio,
+                 "PPR_Q3_RANGE": [float(v) for v in (-3 * sp.pi / 4, 0)]}
+
+
+def _smallest_ratio(phi_range, which: str) -> float:
+    """Bisection on the package's own check: the least (high - low) / L that
+    ``rectangle_arc_workspace`` accepts for the x (q2) or y (q1) range."""
+    lo, hi = 0.0, 10.0
+    a = tuple(float(v) for v in phi_range)
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        span = (0.0, mid) if which == "x" else (0.0, 100.0)
+        other = (0.0, 100.0) if which == "x" else (0.0, mid)
+        try:
+            rectangle_arc_workspace(span, other, 1.0, a)
+            hi = mid
+        except ValueError:
+            lo = mid
+    return hi
+
+
+def ex4_functions() -> tuple[list[str], dict]:
+    """Exercise 4: every answer of the gear train as a function of the data."""
+    ns = _chapter_namespace(BOOK / "exercise4.ipynb", "def results(")
+    names = ns["names"]
+    r_m, r_e, r_l, J_m, tau_m, res, rate = sp.symbols(
+        "r_m r_e r_l J_m tau_m link_resolution pulse_rate", positive=True)
+    train = tr.GearTrain([r_m, r_e, r_l], names=names)
+    n = train.reduction("motor gear", "link gear")
+    n_el = train.reduction("middle gear", "link gear")
+    J_l = tr.matched_link_inertia(J_m, n)
+    # N is an integer (rounded up, see transmission.encoder_pulses_per_turn):
+    # the browser rounds the generated 360 / (n_el res) with the package's rel_tol.
+    counts = 360 / (n_el * res)
+    N = sp.Symbol("N", positive=True)
+    speed_e = tr.speed_from_pulse_rate(rate, N)
+    dtheta_m = train.angle("motor gear", given="middle gear", value=speed_e)
+    out = [js_function("gear_train", (r_m, r_e, r_l, J_m, tau_m, res), {
+        "n_me": train.reduction("motor gear", "middle gear"), "n_el": n_el, "n": n,
+        "J_l": J_l, "ddtheta_l": tr.link_acceleration(tau_m, J_m, J_l, n), "counts": counts}),
+        js_function("gear_speed", (r_m, r_e, r_l, rate, N),
+                    {"dtheta_m_turns": dtheta_m, "dtheta_m_rad": 2 * sp.pi * dtheta_m})]
+    consts = {"PULSES_REL_TOL": _default(tr.encoder_pulses_per_turn, "rel_tol"),
+              "QUADRATURE": _default(tr.disc_lines, "quadrature"),
+              "GEAR_NAMES": list(names)}
+    return out, consts
+
+
+def ex5_functions() -> tuple[list[str], dict]:
+    """Exercise 5: the RPPR task vector, frames, and the inverse per branch."""
+    q = sp.symbols("q1:5", real=True)
+    L = sp.Symbol("L", positive=True)
+    px, py, pz, alpha = sp.symbols("p_x p_y p_z alpha", real=True)
+    chain = rppr.dh_chain(L)
+    out = [js_function("rppr_task", (*q, L), rppr.task_vector(list(q), L)),
+           js_function("rppr_frames", (*q, L), [sp.Matrix(T) for T in chain.transforms(list(q))])]
+    # the quantities that classify (rppr.inverse_kinematics): c = L cos(alpha),
+    # rho = |(p_x, p_y)|, margin = rho - |c|, the fixed q2, q4
+    c_, q2_, q4_ = _backend_c_q2_q4(pz, alpha, L)
+    rho = sp.sqrt(px**2 + py**2)
+    radius = rppr.ws1_radius(alpha, L)
+    y1, x1 = rppr._atan2_args(px, py, c_, 0)
+    target = (px, py, pz, alpha, L)
+    out.append(js_function("rppr_classify", target, {
+        "c": c_, "rho": rho, "margin": rho - radius, "radius": radius,
+        "q2": q2_, "q4": q4_, "q1_single": sp.atan2(y1, x1)}))
+    for sign, name in ((+1, "plus"), (-1, "minus")):
+        out.append(js_function(f"rppr_branch_{name}", target,
+                               list(rppr.branch([px, py, pz, alpha], L, sign))))
+    return out, {"RPPR_TOL": _default(rppr.inverse_kinematics, "tol"), "RPPR_KINDS": list(rppr.KINDS)}
+
+
+def _backend_c_q2_q4(pz, alpha, L):
+    from robotics1._backend import backend
+    return rppr._c_q2_q4(pz, alpha, L, backend(pz, alpha, L))
+
+
+# --------------------------------------------------------------------------- #
+# reading the chapters (the model code and the widget controls live there)
+# --------------------------------------------------------------------------- #
+def _cells(path: pathlib.Path) -> list[str]:
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    return ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
+
+
+class _Anything:
+    """Stands for a name the widget cell uses but the controls do not need."""
+
+    def __call__(self, *a, **k):
+        return _Anything()
+
+    def __getattr__(self, name):
+        return _Anything()
+
+    def __iter__(self):
+        return iter(())
+
+    def __mul__(self, other):
+        return _Anything()
+
+    __rmul__ = __add__ = __radd__ = __sub__ = __rsub__ = __truediv__ = __neg__ = __mul__
+
+
+def _chapter_namespace(path: pathlib.Path, marker: str) -> dict:
+    """Run the chapter's code cells up to and including the first containing
+    ``marker`` (the definitions the model needs), plotting switched off."""
+    import matplotlib
+    matplotlib.use("Agg")
+    ns: dict = {"__name__": "__chapter__"}
+    for src in _cells(path):
+        if src.lstrip().startswith("%"):
+            continue
+        code = "\n".join(line for line in src.splitlines() if not line.lstrip().startswith(("%", "!")))
+        if "plt." in code and marker not in code:
+            continue      # figures and animations: not needed for the model
+        exec(compile(code, str(path), "exec"), ns)
+        if marker in code:
+            return ns
+    raise ValueError(f"Expected a code cell containing {marker!r} in {path.name}, got none.")
+
+
+def _chapter_functions(path: pathlib.Path, names) -> dict:
+    """The chapter's function definitions ``names`` (and its imports), by source."""
+    ns: dict = {"__name__": "__chapter__"}
+    for src in _cells(path):
+        tree = ast.parse(src)
+        keep = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))
+                or (isinstance(n, ast.FunctionDef) and n.name in names)]
+        exec(compile(ast.Module(body=keep, type_ignores=[]), str(path), "exec"), ns)
+    missing = [n for n in names if n not in ns]
+    if missing:
+        raise ValueError(f"Expected {path.name} to define {missing}, got no such function.")
+    return ns
+
+
+def widget_specs(path: pathlib.Path) -> dict:
+    """The controls of the chapter's ipywidgets cell: for each argument of
+    ``interact``, its kind, label (``description``), range, step and options.
+
+    The cell is run with a stand-in ``widgets`` module that records what it
+    is asked to build, so the labels, ranges and steps are the notebook's own.
+    """
+    src = next((s for s in _cells(path) if "widgets.interact(" in s), None)
+    if src is None:
+        raise ValueError(f"Expected an ipywidgets interact cell in {path.name}, got none.")
+    record: dict = {}
+
+    def control(kind):
+        def make(*args, **kwargs):
+            return {"kind": kind, "args": args, **kwargs}
+        return make
+
+    fake = types.SimpleNamespace(
+        FloatSlider=control("slider"), FloatLogSlider=control("logslider"),
+        IntSlider=control("slider"), Dropdown=control("dropdown"),
+        interact=lambda f, **kw: record.update(kw))
+    code = "\n".join(line for line in src.splitlines() if not line.startswith(("import ipywidgets",)))
+    ns: dict = {"np": np, "widgets": fake, "__name__": "__widget__"}
+    from robotics1.rotations import SEQUENCES, scipy_sequence
+    ns.update(SEQUENCES=SEQUENCES, scipy_sequence=scipy_sequence)
+    for _ in range(50):
+        try:
+            exec(compile(code, str(path), "exec"), ns)
+            break
+        except NameError as err:
+            ns[err.name] = _Anything()
+    else:
+        raise ValueError(f"Expected the widget cell of {path.name} to run with stand-ins, got NameErrors.")
+    specs = {}
+    for name, w in record.items():
+        spec = {"kind": w["kind"], "label": w.get("description", name)}
+        if w["kind"] == "dropdown":
+            spec["options"] = [[str(label), list(value) if isinstance(value, tuple) else value]
+                               for label, value in w["options"]]
+        elif w["kind"] == "logslider":
+            spec.update(base=float(w.get("base", 10)), min=float(w.get("min", 0)),
+                        max=float(w.get("max", 4)), step=float(w.get("step", 0.1)))
+        else:
+            spec.update(min=float(w["min"]), max=float(w["max"]), step=float(w.get("step", 0.1)))
+        specs[name] = spec
+    return specs
+
+
+# --------------------------------------------------------------------------- #
+# the module
+# --------------------------------------------------------------------------- #
+GENERATORS = {1: ex1_functions, 2: ex2_functions, 3: ex3_functions, 4: ex4_functions, 5: ex5_functions}
+
+
+def generate(chapters=tuple(GENERATORS)) -> str:
+    """The JavaScript module: ``window.R1GEN`` with the functions, constants and specs."""
+    funcs, consts = [], {}
+    for n in chapters:
+        f, c = GENERATORS[n]()
+        funcs += f
+        consts.update(c)
+    specs = {f"ex{n}": widget_specs(BOOK / f"exercise{n}.ipynb") for n in chapters}
+    head = ("// GENERATED by tools/jsgen.py from the robotics1 package's sympy expressions"
+            " (sympy.printing.jscode). Do not edit: it is rebuilt on every book build.\n")
+    return (head + "(function (root) {\n\"use strict\";\nconst R1GEN = {\n"
+            + ",\n".join(funcs) + "\n};\n"
+            + f"R1GEN.consts = {json.dumps(consts)};\n"
+            + f"R1GEN.specs = {json.dumps(specs)};\n"
+            + "root.R1GEN = R1GEN;\n"
+            + "if (typeof module !== 'undefined') { module.exports = R1GEN; }\n"
+            + "})(typeof window !== 'undefined' ? window : globalThis);\n")
+
+
+def main(argv: list[str]) -> int:
+    text = generate()
+    if argv and argv[0] != "--check":
+        out = pathlib.Path(argv[0])
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text, encoding="utf-8")
+        print(f"wrote {out} ({len(text)} bytes)")
+    else:
+        print(f"{text.count(': function (')} functions, {len(text)} bytes")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
