@@ -57,7 +57,7 @@ class _Printer(JavascriptCodePrinter):
         base, exp = expr.args
         if exp.is_Integer and 2 <= int(exp) <= 3:
             b = self.parenthesize(base, 100)
-            return "*".join([b] * int(exp))
+            return "(" + "*".join([b] * int(exp)) + ")"   # parenthesized: it may sit in a denominator
         if exp == -1:
             return f"(1/{self.parenthesize(base, 100)})"
         return super()._print_Pow(expr)

@@ -425,7 +425,7 @@ WIDGETS.ex5 = function (root) {
 // ------------------------------------------------------------------ classified inverses
 const R1Live = {
   widgets: {},
-  format: { fixed: fixed, general: general, expo: expo },
+  formatGeneral: general,              // exposed for tests/test_jsgen.py
   // rppr.inverse_kinematics: the class from the generated margin and the package's tol,
   // the solutions from the generated branch formulas.
   rpprInverse(target, L, tol) {

@@ -1,0 +1,127 @@
+"""What each live widget must display, computed by the Python package (for the tests).
+
+Shared by ``tests/test_jsgen.py`` (the generated JavaScript in Node) and
+``tests/browser/test_live.py`` (the widgets in the built book). For a
+widget and the values its controls hold, :func:`expected` gives every result
+line the widget shows, formatted as the notebook's widget prints it, from the
+package's own functions (and the chapters' own model code, read by
+``tools/jsgen.py``). :func:`same_text` compares a displayed line with it: the
+words exactly, every number to its printed digits.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib.util
+import math
+import pathlib
+import re
+
+import numpy as np
+
+from robotics1 import rotations, rppr
+from robotics1.workspace import rectangle_arc_workspace
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+@functools.lru_cache(maxsize=None)
+def jsgen():
+    spec = importlib.util.spec_from_file_location("robotics1_jsgen", ROOT / "tools" / "jsgen.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@functools.lru_cache(maxsize=None)
+def generated() -> str:
+    """The generated JavaScript module (generated once per test session)."""
+    return jsgen().generate()
+
+
+@functools.lru_cache(maxsize=None)
+def chapter(n: int) -> dict:
+    """The chapter's model code (its functions and objects), as jsgen reads it."""
+    g = jsgen()
+    book = ROOT / "book"
+    if n == 2:
+        return g._chapter_functions(book / "exercise2.ipynb", ("initial_pose", "rolling", "cylinder_pose"))
+    if n == 3:
+        return g._chapter_namespace(book / "exercise3.ipynb", "robot = DHChain(")
+    if n == 4:
+        return g._chapter_namespace(book / "exercise4.ipynb", "def results(")
+    raise ValueError(f"Expected chapter 2, 3 or 4, got {n!r}.")
+
+
+def matrix_text(M, d: int = 4) -> str:
+    return "\n".join(" ".join(f"{float(x) + 0.0:.{d}f}".rjust(8) for x in row) for row in np.asarray(M, float))
+
+
+def vec_text(v, d: int = 4) -> str:
+    return "(" + ", ".join(f"{float(x) + 0.0:.{d}f}" for x in v) + ")"
+
+
+
+def expected(widget: str, v: dict) -> dict[str, str]:
+    """The result lines (key -> text) the widget must show for control values ``v``."""
+    if widget == "ex1":
+        seq, axes = v["convention"]
+        R = rotations.rotation_from_euler(seq, (v["a1"], v["a2"], v["a3"]), axes=axes)
+        return {"R": matrix_text(R), "inverse": rotations.euler_from_rotation(R, seq, axes=axes).describe(4)}
+    if widget == "ex2":
+        T = chapter(2)["cylinder_pose"](v["h"], v["r"], v["d"], v["vartheta"], v["varphi"])
+        return {"wTc": matrix_text(T)}
+    if widget == "ex3":
+        ns = chapter(3)
+        chain = ns["robot"].subs({ns["L"]: v["L_"]})
+        frames = chain.transforms((v["q1_"], v["q2_"], v["q3_deg"] * math.pi / 180))
+        out = {"p": vec_text(np.asarray(frames[-1], float)[:2, 3])}
+        try:
+            W = rectangle_arc_workspace((v["q2_min"], v["q2_max"]), (v["q1_min"], v["q1_max"]), v["L_"],
+                                        (-math.pi / 4, math.pi / 2))
+            out["area"] = f"{float(W.area):.4f}"
+        except ValueError:
+            out["area"] = "— (needs q_iM − q_im > 2L for each joint)"
+        return out
+    if widget == "ex4":
+        answers = chapter(4)["results"](v["r_m"], v["r_e"], v["r_l"], v["J_m_1e4"] * 1e-4, v["tau_m"],
+                                        v["link_resolution"], v["pulse_rate"])
+        return {key: f"{float(value):.6g}" for key, value in answers.items()}
+    if widget == "ex5":
+        res = rppr.inverse_kinematics((v["p_x"], v["p_y"], v["p_z"], v["alpha_d"]), v["L_len"])
+        return {"kind": res.kind, "summary": res.summary}
+    raise ValueError(f"Expected a widget ex1 ... ex5, got {widget!r}.")
+
+
+NUMBER = re.compile(r"[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+
+
+def _unit(text: str) -> float:
+    """One unit of the last printed digit of a number as printed."""
+    mant, _, exp = text.lower().partition("e")
+    decimals = len(mant.split(".")[1]) if "." in mant else 0
+    unit = 10.0 ** -decimals
+    if exp:
+        unit *= 10.0 ** int(exp)
+    return unit
+
+
+def same_text(shown: str, want: str, ignore_tiny_exponent: bool = True) -> str | None:
+    """None when ``shown`` equals ``want`` in its words and, number by number,
+    to the printed digits (one unit of the last digit: the two sides round
+    the same value computed in two orders of floating-point operations);
+    otherwise what differs. A number printed in e-notation below 1e-9 (the
+    rounding noise of a singular measure such as sigma = 1.2e-17) is only
+    compared as 'tiny'."""
+    a, b = NUMBER.findall(shown), NUMBER.findall(want)
+    if NUMBER.sub("#", shown) != NUMBER.sub("#", want):
+        return f"words differ: shown {shown!r}, package {want!r}"
+    if len(a) != len(b):
+        return f"number count differs: shown {shown!r}, package {want!r}"
+    for x, y in zip(a, b):
+        fx, fy = float(x), float(y)
+        if ignore_tiny_exponent and "e" in x.lower() and abs(fx) < 1e-9 and abs(fy) < 1e-9:
+            continue
+        if abs(fx - fy) > 1.0001 * max(_unit(x), _unit(y)):
+            return f"{x} shown, {y} from the package (in {want!r})"
+    return None
