@@ -231,6 +231,9 @@ def _rppr_targets(rng, n=60):
         R = abs(Lk * math.cos(a))
         targets.append(([R * math.cos(t), R * math.sin(t), 1.0, a], Lk))
         targets.append(([0.0, 0.0, 2.0, math.copysign(math.pi / 2, a)], Lk))
+        for m in (-2.0, -0.5, 0.5, 2.0):   # margin = m * tol: the class turns at the package's tol
+            rho = R + m * rppr.DEFAULT_TOL
+            targets.append(([rho * math.cos(t), rho * math.sin(t), 1.0, a], Lk))
     return targets
 
 

@@ -386,6 +386,11 @@ def widget_specs(path: pathlib.Path) -> dict:
                         max=float(w.get("max", 4)), step=float(w.get("step", 0.1)))
         else:
             spec.update(min=float(w["min"]), max=float(w["max"]), step=float(w.get("step", 0.1)))
+        value = w.get("value")
+        if isinstance(value, (int, float, tuple)) and not isinstance(value, bool):
+            # the notebook's start value (often the exam's data): the tests check
+            # that the live widget starts elsewhere (try first); the runtime ignores it
+            spec["notebook_value"] = list(value) if isinstance(value, tuple) else float(value)
         specs[name] = spec
     return specs
 
