@@ -67,7 +67,10 @@ def expected(widget: str, v: dict) -> dict[str, str]:
     if widget == "ex1":
         seq, axes = v["convention"]
         R = rotations.rotation_from_euler(seq, (v["a1"], v["a2"], v["a3"]), axes=axes)
-        return {"R": matrix_text(R), "inverse": rotations.euler_from_rotation(R, seq, axes=axes).describe(4)}
+        inv = rotations.euler_from_rotation(R, seq, axes=axes)
+        family = (",  ".join(f"t = {t}: {vec_text(inv.family(float(t)))}" for t in (0, 1))
+                  if inv.kind == "singular" else "—")
+        return {"R": matrix_text(R), "inverse": inv.describe(4), "family": family}
     if widget == "ex2":
         T = chapter(2)["cylinder_pose"](v["h"], v["r"], v["d"], v["vartheta"], v["varphi"])
         return {"wTc": matrix_text(T)}

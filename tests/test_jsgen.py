@@ -44,12 +44,13 @@ const out = calls.map(([fn, args]) => {
 });
 process.stdout.write(JSON.stringify(out));
 """
-pytestmark = pytest.mark.skipif(NODE is None, reason="node is not installed")
 
 
 @pytest.fixture(scope="module")
 def node(tmp_path_factory):
     """Evaluate a batch of calls ``[(function name, args), ...]`` in Node."""
+    if NODE is None:
+        pytest.fail("Expected node (./run installs Debian's npm, which brings it), got none on PATH.")
     tmp = tmp_path_factory.mktemp("jsgen")
     gen = tmp / "robotics1.js"
     gen.write_text(ref.generated(), encoding="utf-8")

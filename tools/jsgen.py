@@ -251,7 +251,8 @@ def ex4_functions() -> tuple[list[str], dict]:
                     {"dtheta_m_turns": dtheta_m, "dtheta_m_rad": 2 * sp.pi * dtheta_m})]
     consts = {"PULSES_REL_TOL": _default(tr.encoder_pulses_per_turn, "rel_tol"),
               "QUADRATURE": _default(tr.disc_lines, "quadrature"),
-              "GEAR_NAMES": list(names)}
+              "GEAR_NAMES": list(names),
+              "GEAR_SENSES": [train.sense(name, "motor gear") for name in names]}
     return out, consts
 
 

@@ -228,7 +228,10 @@ WIDGETS.ex1 = function (root) {
     const R = G[`R_${seq}_${axes}`](v.a1, v.a2, v.a3);
     last = R;
     res.set("R", "R", matrixText(R, 4));
-    res.set("inverse", "inverse", R1Live.eulerDescribe(R1Live.eulerInverse(R, seq, axes)));
+    const inv = R1Live.eulerInverse(R, seq, axes);
+    res.set("inverse", "inverse", R1Live.eulerDescribe(inv));
+    res.set("family", "family (singular)", inv.kind === "singular"
+      ? [0, 1].map(t => `t = ${t}: ${vecText(R1Live.eulerFamily(inv, t), 4)}`).join(",  ") : "—");
     draw();
   }
   // a regular start away from the exam's data (ZYZ about moving axes, a few steps off 0)
@@ -246,7 +249,7 @@ WIDGETS.ex2 = function (root) {
   const svg = svgBox(root, 420, 320, "the cylinder on the ground plane, with its frame");
   const lay = layer(svg);
   let T = null, h = 0, r = 0;
-  const v3 = view3d(svg, 420, 320, 50, [0, 0, 0.5], () => draw());
+  const v3 = view3d(svg, 420, 320, 58, [0, 0, 0.4], () => draw());
   function draw() {
     lay.clear();
     const g = lay.g;
@@ -345,7 +348,7 @@ WIDGETS.ex3 = function (root) {
 WIDGETS.ex4 = function (root) {
   const controls = buildControls(root, "ex4", () => update());
   const res = resultList(root);
-  const W = 420, H = 170;
+  const W = 380, H = 190;
   const svg = svgBox(root, W, H, "the three gears, to scale, with their senses of rotation");
   const lay = layer(svg);
   const C = G.consts;
@@ -366,13 +369,14 @@ WIDGETS.ex4 = function (root) {
     for (const [key, value] of shown) { res.set(key, key, general(value, 6)); }
     // the gears to scale, side by side and meshing
     lay.clear();
-    const radii = [v.r_m, v.r_e, v.r_l], scale = Math.min((W - 20) / (2 * (radii[0] + radii[1] + radii[2])), (H - 20) / (2 * radii[1]));
+    const radii = [v.r_m, v.r_e, v.r_l], scale = Math.min((W - 20) / (2 * (radii[0] + radii[1] + radii[2])), (H - 40) / (2 * Math.max(...radii)));
     let x = 10;
     radii.forEach((r, k) => {
       x += r * scale;
-      el("svg:circle", { cx: x.toFixed(1), cy: (H / 2).toFixed(1), r: (r * scale).toFixed(1), class: "r1-gear r1-gear" + k }, lay.g);
-      el("svg:text", { x: x.toFixed(1), y: (H / 2 + 4).toFixed(1), class: "r1-label r1-center" }, lay.g,
-         ["motor", "encoder", "link"][k] + (k === 1 ? " ↺" : " ↻"));
+      el("svg:circle", { cx: x.toFixed(1), cy: (H / 2 - 10).toFixed(1), r: (r * scale).toFixed(1), class: "r1-gear r1-gear" + k }, lay.g);
+      // the package's names and senses of rotation (relative to the motor's, drawn clockwise)
+      el("svg:text", { x: Math.min(W - 45, Math.max(45 + 95 * k, x)).toFixed(1), y: (H / 2 - 10 + r * scale + 14).toFixed(1), class: "r1-label r1-center" }, lay.g,
+         C.GEAR_NAMES[k] + (C.GEAR_SENSES[k] > 0 ? " ↻" : " ↺"));
       x += r * scale;
     });
   }
@@ -388,7 +392,7 @@ WIDGETS.ex5 = function (root) {
   const svg = svgBox(root, 420, 340, "the target, the cylinder of WS1(alpha) and the robot at each solution");
   const lay = layer(svg);
   let state = null;
-  const v3 = view3d(svg, 420, 340, 45, [0, 0, 2.5], () => draw());
+  const v3 = view3d(svg, 420, 340, 44, [0, 0, 2.6], () => draw());
   function draw() {
     lay.clear();
     const g = lay.g;
@@ -398,6 +402,11 @@ WIDGETS.ex5 = function (root) {
     const R = state.radius, circle = z => Array.from({ length: 48 }, (_, k) => [R * Math.cos(k * Math.PI / 24), R * Math.sin(k * Math.PI / 24), z]);
     poly3(v3, g, circle(0), "r1-ws", true);
     poly3(v3, g, circle(5.5), "r1-ws", true);
+    for (let k = 0; k < 8; k++) {       // generators of the cylinder of WS1(alpha)
+      const a = k * Math.PI / 4;
+      line3(v3, g, [R * Math.cos(a), R * Math.sin(a), 0], [R * Math.cos(a), R * Math.sin(a), 5.5], "r1-ws r1-thin");
+    }
+    line3(v3, g, state.target, [state.target[0], state.target[1], 0], "r1-drop");
     state.qs.slice().reverse().forEach((q, k) => {
       const o = G.rppr_frames(q[0], q[1], q[2], q[3], state.L).map(pos);
       poly3(v3, g, o, k === state.qs.length - 1 ? "r1-link" : "r1-link r1-faded", false);
@@ -417,7 +426,8 @@ WIDGETS.ex5 = function (root) {
     res.set("summary", "solutions", R1Live.rpprSummary(ik));
     draw();
   }
-  startAtMiddle(controls);
+  // a regular target away from the exam's four (two solutions drawn)
+  startAtMiddle(controls, { p_x: 1.5, p_y: -1, p_z: 2, alpha_d: snap(Math.PI / 6, G.specs.ex5.alpha_d) });
   update();
   return { update: update, controls: controls };
 };
@@ -482,6 +492,9 @@ const R1Live = {
       if (out.fixed === "difference") { out.value = -out.value; }
     }
     return { ...out, sequence: sequence, axes: axes, tol: tol };
+  },
+  eulerFamily(sol, t) {                // EulerSolution.family(t): (t, middle, third)
+    return [t, sol.middle, wrap(sol.fixed === "sum" ? sol.value - t : t - sol.value)];
   },
   eulerDescribe(sol) {                 // EulerSolution.describe(decimals=4)
     const f = x => fixed(x + 0, 4), name = `${sol.sequence} (${sol.axes} axes)`;
