@@ -22,6 +22,8 @@ import re
 import numpy as np
 import pytest
 
+from book_pages import open_page
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 _spec = importlib.util.spec_from_file_location("live_reference", ROOT / "tests" / "live_reference.py")
 ref = importlib.util.module_from_spec(_spec)
@@ -33,6 +35,24 @@ SAMPLES = 50            # random settings of all the controls at once, per widge
 
 def page_of(widget: str) -> str:
     return f"book/exercise{widget[2:]}"
+
+
+@pytest.fixture(scope="module")
+def widget_page(context, book):
+    """One page per widget, opened once for this file (the tests here move its
+    controls; the other files' shared pages are left alone). The tests of a
+    widget run in this file's order: the start values are read first."""
+    opened = {}
+
+    def get(widget):
+        if widget not in opened:
+            opened[widget] = open_page(context, book, page_of(widget))
+        opened[widget].page.bring_to_front()
+        return opened[widget]
+
+    yield get
+    for visit in opened.values():
+        visit.page.close()
 
 
 READ = """(w) => {
@@ -131,8 +151,22 @@ def special_settings(widget, controls) -> list[dict]:
 
 
 @pytest.mark.parametrize("widget", WIDGETS)
-def test_every_displayed_number_is_the_packages(fresh, widget):
-    visit = fresh(page_of(widget))
+def test_widget_starts_away_from_the_exams_data(widget_page, widget):
+    """Try first: at load the widget does not show the case of the notebook's
+    sliders (the exam's data), so no exam answer is on screen before the reader tries."""
+    page = widget_page(widget).page
+    specs = ref.jsgen().widget_specs(ROOT / "book" / f"exercise{widget[2:]}.ipynb")
+    start = page.evaluate(READ, widget)["values"]
+    nb = {k: s["notebook_value"] for k, s in specs.items() if "notebook_value" in s}
+    if not nb:
+        pytest.skip(f"{widget}: the notebook's sliders start at no number")
+    assert any(not np.allclose(start[k], v) if not isinstance(v, list) else start[k] != v for k, v in nb.items()), \
+        f"{widget} starts at the notebook's (exam's) data {nb}"
+
+
+@pytest.mark.parametrize("widget", WIDGETS)
+def test_every_displayed_number_is_the_packages(widget_page, widget):
+    visit = widget_page(widget)
     page = visit.page
     assert page.evaluate(READ, widget) is not None, f"{widget}: the live widget did not start"
     controls = controls_of(page, widget)
@@ -156,17 +190,20 @@ def test_every_displayed_number_is_the_packages(fresh, widget):
 
 
 @pytest.mark.parametrize("widget", WIDGETS)
-def test_keyboard_operates_every_control(fresh, widget):
+def test_keyboard_operates_every_control(widget_page, widget):
     """Tab to a control, an arrow key moves it one step, and the results follow."""
-    page = fresh(page_of(widget)).page
+    page = widget_page(widget).page
     keys = list(controls_of(page, widget))
     for key in keys:
         sel = f"#r1-{widget}-{key}"
         page.focus(sel)
         assert page.evaluate("(s) => document.activeElement === document.querySelector(s)", sel), key
         before = page.eval_on_selector(sel, "e => e.value")
-        is_max = page.eval_on_selector(sel, "e => e.tagName === 'INPUT' && +e.value >= +e.max - 1e-9 * +e.step")
-        page.keyboard.press("ArrowLeft" if is_max else ("ArrowDown" if key == "convention" else "ArrowRight"))
+        at_end = page.eval_on_selector(sel, """e => e.tagName === 'SELECT' ? e.selectedIndex === e.options.length - 1
+                                                  : +e.value >= +e.max - 1e-9 * +e.step""")
+        is_select = page.eval_on_selector(sel, "e => e.tagName === 'SELECT'")
+        back, forward = ("ArrowUp", "ArrowDown") if is_select else ("ArrowLeft", "ArrowRight")
+        page.keyboard.press(back if at_end else forward)
         after = page.eval_on_selector(sel, "e => e.value")
         assert after != before, f"{widget} {key}: the arrow key did not move the control"
         problems = check_shown(widget, page.evaluate(READ, widget))
@@ -174,8 +211,8 @@ def test_keyboard_operates_every_control(fresh, widget):
 
 
 @pytest.mark.parametrize("widget", WIDGETS)
-def test_controls_have_the_notebooks_visible_labels(fresh, widget):
-    page = fresh(page_of(widget)).page
+def test_controls_have_the_notebooks_visible_labels(widget_page, widget):
+    page = widget_page(widget).page
     specs = ref.jsgen().widget_specs(ROOT / "book" / f"exercise{widget[2:]}.ipynb")
     labels = page.evaluate("""(w) => [...document.querySelectorAll(`.r1-live[data-widget="${w}"] input, .r1-live[data-widget="${w}"] select`)]
         .map(i => { const l = document.querySelector(`label[for="${i.id}"]`);
@@ -186,20 +223,6 @@ def test_controls_have_the_notebooks_visible_labels(fresh, widget):
     figure = page.evaluate("""(w) => { const s = document.querySelector(`.r1-live[data-widget="${w}"] svg`);
         return s && [s.getAttribute('role'), s.getAttribute('aria-label')]; }""", widget)
     assert figure and figure[0] == "img" and figure[1], figure
-
-
-@pytest.mark.parametrize("widget", WIDGETS)
-def test_widget_starts_away_from_the_exams_data(fresh, widget):
-    """Try first: at load the widget does not show the case of the notebook's
-    sliders (the exam's data), so no exam answer is on screen before the reader tries."""
-    page = fresh(page_of(widget)).page
-    specs = ref.jsgen().widget_specs(ROOT / "book" / f"exercise{widget[2:]}.ipynb")
-    start = page.evaluate(READ, widget)["values"]
-    nb = {k: s["notebook_value"] for k, s in specs.items() if "notebook_value" in s}
-    if not nb:
-        pytest.skip(f"{widget}: the notebook's sliders start at no number")
-    assert any(not np.allclose(start[k], v) if not isinstance(v, list) else start[k] != v for k, v in nb.items()), \
-        f"{widget} starts at the notebook's (exam's) data {nb}"
 
 
 @pytest.mark.parametrize("widget", WIDGETS)
