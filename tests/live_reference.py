@@ -40,6 +40,12 @@ def generated() -> str:
 
 
 @functools.lru_cache(maxsize=None)
+def specs(widget: str) -> dict:
+    """The controls of the widget's notebook cell, as jsgen reads them."""
+    return jsgen().widget_specs(ROOT / "book" / f"exercise{widget[2:]}.ipynb")
+
+
+@functools.lru_cache(maxsize=None)
 def chapter(n: int) -> dict:
     """The chapter's model code (its functions and objects), as jsgen reads it."""
     g = jsgen()

@@ -124,7 +124,7 @@ def special_settings(widget, controls) -> list[dict]:
 
     if widget == "ex1":
         cases = []
-        specs = ref.jsgen().widget_specs(ROOT / "book" / "exercise1.ipynb")["convention"]["options"]
+        specs = ref.specs("ex1")["convention"]["options"]
         for k, (_, (seq, _axes)) in enumerate(specs):
             singular = (0.0, math.pi, -math.pi) if seq[0] == seq[2] else (math.pi / 2, -math.pi / 2)
             for mid in singular:
@@ -155,7 +155,7 @@ def test_widget_starts_away_from_the_exams_data(widget_page, widget):
     """Try first: at load the widget does not show the case of the notebook's
     sliders (the exam's data), so no exam answer is on screen before the reader tries."""
     page = widget_page(widget).page
-    specs = ref.jsgen().widget_specs(ROOT / "book" / f"exercise{widget[2:]}.ipynb")
+    specs = ref.specs(widget)
     start = page.evaluate(READ, widget)["values"]
     nb = {k: s["notebook_value"] for k, s in specs.items() if "notebook_value" in s}
     if not nb:
@@ -213,7 +213,7 @@ def test_keyboard_operates_every_control(widget_page, widget):
 @pytest.mark.parametrize("widget", WIDGETS)
 def test_controls_have_the_notebooks_visible_labels(widget_page, widget):
     page = widget_page(widget).page
-    specs = ref.jsgen().widget_specs(ROOT / "book" / f"exercise{widget[2:]}.ipynb")
+    specs = ref.specs(widget)
     labels = page.evaluate("""(w) => [...document.querySelectorAll(`.r1-live[data-widget="${w}"] input, .r1-live[data-widget="${w}"] select`)]
         .map(i => { const l = document.querySelector(`label[for="${i.id}"]`);
                     const r = l && l.getBoundingClientRect();
