@@ -76,7 +76,8 @@ def expected(widget: str, v: dict) -> dict[str, str]:
         inv = rotations.euler_from_rotation(R, seq, axes=axes)
         family = (",  ".join(f"t = {t}: {vec_text(inv.family(float(t)))}" for t in (0, 1))
                   if inv.kind == "singular" else "—")
-        return {"R": matrix_text(R), "inverse": inv.describe(4), "family": family}
+        return {"R": matrix_text(R), "inverse": inv.describe(4), "family": family,
+                "axis_angle": rotations.axis_angle_from_rotation(R).describe(4)}
     if widget == "ex2":
         T = chapter(2)["cylinder_pose"](v["h"], v["r"], v["d"], v["vartheta"], v["varphi"])
         return {"wTc": matrix_text(T)}

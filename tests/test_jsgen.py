@@ -296,3 +296,25 @@ def test_same_text_catches_a_wrong_digit():
     assert ref.same_text("q = (1.0001, 2.5000)", "q = (1.0000, 2.5000)") is None     # one unit: rounding
     assert ref.same_text("q = (1.0002, 2.5000)", "q = (1.0000, 2.5000)") is not None
     assert ref.same_text("regular: 1.0", "none: 1.0") is not None
+
+
+def test_axis_angle_inverse_equals_the_package(node):
+    """Regular, theta = 0 and theta = pi (where the axis comes from r r^T), and near them."""
+    rng = np.random.default_rng(9)
+    cases = []
+    for theta in list(rng.uniform(-math.pi, math.pi, 20)) + [0.0, 1e-12, math.pi, math.pi - 1e-12, 3.0, -3.1]:
+        r = rng.normal(size=3)
+        cases.append(rotations.rotation_from_axis_angle(r / np.linalg.norm(r), theta))
+    cases += [np.eye(3), rotations.rot_z(math.pi), rotations.rot_x(-math.pi), np.diag([1.0, -1.0, -1.0])]
+    got = node([("R1Live.axisAngle", [R.tolist()]) for R in cases])
+    texts = node([("R1Live.axisAngleDescribe", [g]) for g in got])
+    cases_seen = set()
+    for R, js, text in zip(cases, got, texts):
+        py = rotations.axis_angle_from_rotation(R)
+        cases_seen.add(py.case)
+        assert js["case"] == py.case
+        assert math.isclose(js["theta"], py.theta, abs_tol=1e-12)
+        if py.axis is not None:
+            np.testing.assert_allclose(js["axis"], py.axis, atol=1e-9)
+        assert ref.same_text(text, py.describe(4)) is None, (text, py.describe(4))
+    assert cases_seen == {"regular", "theta=0", "theta=pi"}

@@ -131,6 +131,7 @@ def ex1_functions() -> tuple[list[str], dict]:
     out.append(js_function("R_axis_angle", (rx, ry, rz, th),
                            rotations.rotation_from_axis_angle((rx, ry, rz), th)))
     out += euler_branches()
+    out.append(axis_angle_quantities())
     consts = {"SINGULAR_TOL": _default(rotations.euler_from_rotation, "tol"),
               "CHECK_TOL": _default(rotations.euler_from_rotation, "check_tol"),
               "SEQUENCES": list(rotations.SEQUENCES)}
@@ -169,6 +170,21 @@ def euler_branches() -> list[str]:
                       sp.atan2(-s * m[0, 1], s * m[0, 0])]
     out.append(js_function("euler_tait_bryan", tuple(m), tait))
     return out
+
+
+def axis_angle_quantities() -> str:
+    """The quantities of :func:`robotics1.rotations.axis_angle_from_rotation`
+    (its Notes): the skew part ``v`` (``2 sin(theta) r``), ``sin`` and ``cos``
+    of the angle, the angle, and ``r r^T`` from the symmetric part (the axis
+    where ``cos(theta) < 0``). The browser picks the case with the package's
+    ``SINGULAR_TOL`` and the column of ``r r^T`` as the package does."""
+    m = sp.Matrix(3, 3, sp.symbols("m0:9", real=True))
+    v = sp.Matrix([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
+    s = sp.sqrt(v.dot(v)) / 2
+    c = (m.trace() - 1) / 2
+    B = (m + m.T - 2 * c * sp.eye(3)) / (2 * (1 - c))
+    return js_function("axis_angle_parts", tuple(m), {"v": list(v), "s": s, "c": c,
+                                                      "theta": sp.atan2(s, c), "B": B})
 
 
 def ex2_functions() -> tuple[list[str], dict]:

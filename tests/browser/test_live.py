@@ -129,6 +129,9 @@ def special_settings(widget, controls) -> list[dict]:
             singular = (0.0, math.pi, -math.pi) if seq[0] == seq[2] else (math.pi / 2, -math.pi / 2)
             for mid in singular:
                 cases.append({"convention": k, "a1": at("a1", 0.7), "a2": at("a2", mid), "a3": at("a3", -1.2)})
+        # axis-angle's singular cases: R = I (theta = 0) and a half turn (theta = pi)
+        cases.append({"convention": 0, "a1": at("a1", 0), "a2": at("a2", 0), "a3": at("a3", 0)})
+        cases.append({"convention": 0, "a1": at("a1", math.pi), "a2": at("a2", 0), "a3": at("a3", 0)})
         return cases
     if widget == "ex5":
         return [
@@ -171,7 +174,7 @@ def test_every_displayed_number_is_the_packages(widget_page, widget):
     assert page.evaluate(READ, widget) is not None, f"{widget}: the live widget did not start"
     controls = controls_of(page, widget)
     rng = np.random.default_rng(1400 + int(widget[2:]))
-    problems, kinds = [], set()
+    problems, kinds, axis_cases = [], set(), set()
     settings = [random_settings(rng, controls) for _ in range(SAMPLES)] + special_settings(widget, controls)
     for s in settings:
         page.evaluate(SET, [widget, s])
@@ -181,11 +184,14 @@ def test_every_displayed_number_is_the_packages(widget_page, widget):
             kinds.add(state["shown"]["kind"])
         if widget == "ex1":
             kinds.add(re.search(r": (regular|singular)", state["shown"]["inverse"]).group(1))
+            axis_cases.add(re.search(r"^(regular|singular: theta = 0|singular: theta = pi)",
+                                     state["shown"]["axis_angle"]).group(1).replace("singular: theta = ", "theta="))
     assert not problems, f"{len(problems)} of {len(settings)} settings differ:\n" + "\n".join(problems[:10])
     if widget == "ex5":
         assert kinds == {"regular", "singular-infinite", "singular-single", "none"}, kinds
     if widget == "ex1":
         assert kinds == {"regular", "singular"}, kinds
+        assert {"theta=0", "theta=pi"} <= axis_cases, axis_cases
     assert not visit.problems(), "; ".join(visit.problems())
 
 

@@ -230,6 +230,7 @@ WIDGETS.ex1 = function (root) {
     res.set("R", "R", matrixText(R, 4));
     const inv = R1Live.eulerInverse(R, seq, axes);
     res.set("inverse", "inverse", R1Live.eulerDescribe(inv));
+    res.set("axis_angle", "axis-angle", R1Live.axisAngleDescribe(R1Live.axisAngle(R)));
     res.set("family", "family (singular)", inv.kind === "singular"
       ? [0, 1].map(t => `t = ${t}: ${vecText(R1Live.eulerFamily(inv, t), 4)}`).join(",  ") : "—");
     draw();
@@ -492,6 +493,29 @@ const R1Live = {
       if (out.fixed === "difference") { out.value = -out.value; }
     }
     return { ...out, sequence: sequence, axes: axes, tol: tol };
+  },
+  // rotations.axis_angle_from_rotation: the generated quantities, the package's cases and tol
+  axisAngle(R, tol) {
+    tol = tol === undefined ? G.consts.SINGULAR_TOL : tol;
+    const k = G.axis_angle_parts(...R[0], ...R[1], ...R[2]);
+    const unit = r => { const n = Math.hypot(...r); return r.map(x => x / n); };
+    if (k.s <= tol && k.c > 0) { return { kind: "singular", case: "theta=0", theta: 0, axis: null, sin_theta: k.s }; }
+    let r;
+    if (k.c < 0) {
+      const d = [k.B[0][0], k.B[1][1], k.B[2][2]], m = d.indexOf(Math.max(...d));
+      r = unit([k.B[0][m], k.B[1][m], k.B[2][m]].map(x => x / Math.sqrt(k.B[m][m])));
+      if (k.s > tol && r[0] * k.v[0] + r[1] * k.v[1] + r[2] * k.v[2] < 0) { r = r.map(x => -x); }
+    } else {
+      r = unit(k.v.map(x => x / (2 * k.s)));
+    }
+    if (k.s <= tol) { return { kind: "singular", case: "theta=pi", theta: Math.PI, axis: r, sin_theta: k.s }; }
+    return { kind: "regular", case: "regular", theta: k.theta, axis: r, sin_theta: k.s };
+  },
+  axisAngleDescribe(sol) {             // AxisAngleSolution.describe(decimals=4)
+    if (sol.case === "theta=0") { return "singular: theta = 0 (R = I), the axis is undefined"; }
+    const vec = vecText(sol.axis, 4);
+    if (sol.case === "theta=pi") { return `singular: theta = pi, the two opposite axes +-${vec}`; }
+    return `regular: theta = ${fixed(sol.theta, 4)} rad about r = ${vec} (or -theta about -r)`;
   },
   eulerFamily(sol, t) {                // EulerSolution.family(t): (t, middle, third)
     return [t, sol.middle, wrap(sol.fixed === "sum" ? sol.value - t : t - sol.value)];
