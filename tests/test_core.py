@@ -10,7 +10,8 @@ import pytest
 import sympy as sp
 from matplotlib.animation import FuncAnimation
 
-from robotics1._backend import as_real, backend, is_symbolic
+from robotics1._backend import backend, inputs, is_symbolic
+from robotics1.validation import real
 from robotics1.checks import assert_printed
 from robotics1.plotting.animation import to_html
 from robotics1.plotting.gears import GearTrainArtist
@@ -29,9 +30,12 @@ def test_dispatch_follows_the_inputs():
 
 
 @pytest.mark.parametrize("bad", [float("inf"), float("nan"), 1j, "1", None, True, [1.0], sp.oo, sp.I])
-def test_as_real_refuses_what_is_not_a_finite_real(bad):
+def test_real_refuses_what_is_not_a_finite_real(bad):
     with pytest.raises(ValueError, match="Expected x to be a finite real number"):
-        as_real(bad, "x")
+        real(bad, "x")
+    if not isinstance(bad, list):          # a list is a vector for inputs()
+        with pytest.raises(ValueError, match="Expected x"):
+            inputs({"x": bad})
 
 
 def test_assert_printed_tolerance_is_half_a_unit_in_the_last_place():
@@ -66,7 +70,7 @@ def test_animation_player_is_offline_and_deterministic():
 def test_gear_artist_turns_each_gear_with_its_signed_ratio():
     train = GearTrain([0.5, 40, 10])
     fig, ax = plt.subplots()
-    artist = GearTrainArtist(train, ax=ax)
+    artist = GearTrainArtist(ax, train)
     angles = artist.angles_for(0.1)
     assert np.allclose(angles, [2.0, -0.025, 0.1])
     artist.set_angles(angles)
@@ -75,3 +79,16 @@ def test_gear_artist_turns_each_gear_with_its_signed_ratio():
     with pytest.raises(ValueError, match="Expected 3 angles, one per gear"):
         artist.set_angles([0.0, 1.0])
     plt.close(fig)
+
+
+def test_assert_printed_tolerance_is_not_larger_than_half_a_unit():
+    """A value 1.2 half-units off fails: a doubled tolerance would let it pass."""
+    for decimals in (0, 3, 4):
+        half = 0.5 * 10.0 ** -decimals
+        assert_printed(half, 0.0, decimals=decimals)                     # on the edge: passes
+        with pytest.raises(AssertionError, match="does not match the printed"):
+            assert_printed(1.2 * half, 0.0, decimals=decimals)
+        with pytest.raises(AssertionError):
+            assert_printed([0.0, -1.2 * half], [0.0, 0.0], decimals=decimals)
+    with pytest.raises(AssertionError):                                  # the slack is 1e-12, not more
+        assert_printed(0.5e-4 + 1e-11, 0.0, decimals=4)
