@@ -4,8 +4,7 @@ Shared by ``tests/test_jsgen.py`` (the generated JavaScript in Node) and
 ``tests/browser/test_live.py`` (the widgets in the built book). For a
 widget and the values its controls hold, :func:`expected` gives every result
 line the widget shows, formatted as the notebook's widget prints it, from the
-package's own functions (and the chapters' own model code, read by
-``tools/jsgen.py``). :func:`same_text` compares a displayed line with it: the
+package's own functions and models. :func:`same_text` compares a displayed line with it: the
 words exactly, every number to its printed digits.
 """
 
@@ -19,8 +18,10 @@ import re
 
 import numpy as np
 
-from robotics1 import rotations, rppr
-from robotics1.workspace import rectangle_arc_workspace
+from robotics1 import rotations
+from robotics1.models import gear_train, ppr_robot, rolling_cylinder
+from robotics1.models import rppr_robot as rppr
+from robotics1.printing import matrix_text
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -45,31 +46,13 @@ def specs(widget: str) -> dict:
     return jsgen().widget_specs(ROOT / "book" / f"exercise{widget[2:]}.ipynb")
 
 
-@functools.lru_cache(maxsize=None)
-def chapter(n: int) -> dict:
-    """The chapter's model code (its functions and objects), as jsgen reads it."""
-    g = jsgen()
-    book = ROOT / "book"
-    if n == 2:
-        return g._chapter_functions(book / "exercise2.ipynb", ("initial_pose", "rolling", "cylinder_pose"))
-    if n == 3:
-        return g._chapter_namespace(book / "exercise3.ipynb", "robot = DHChain(")
-    if n == 4:
-        return g._chapter_namespace(book / "exercise4.ipynb", "def results(")
-    raise ValueError(f"Expected chapter 2, 3 or 4, got {n!r}.")
-
-
-def matrix_text(M, d: int = 4) -> str:
-    return "\n".join(" ".join(f"{float(x) + 0.0:.{d}f}".rjust(8) for x in row) for row in np.asarray(M, float))
-
-
 def vec_text(v, d: int = 4) -> str:
     return "(" + ", ".join(f"{float(x) + 0.0:.{d}f}" for x in v) + ")"
 
 
-
 def expected(widget: str, v: dict) -> dict[str, str]:
-    """The result lines (key -> text) the widget must show for control values ``v``."""
+    """The result lines (key -> text) the widget must show for control values
+    ``v``, as the notebook's widget prints them, from the package's models."""
     if widget == "ex1":
         seq, axes = v["convention"]
         R = rotations.rotation_from_euler(seq, (v["a1"], v["a2"], v["a3"]), axes=axes)
@@ -79,27 +62,24 @@ def expected(widget: str, v: dict) -> dict[str, str]:
         return {"R": matrix_text(R), "inverse": inv.describe(4), "family": family,
                 "axis_angle": rotations.axis_angle_from_rotation(R).describe(4)}
     if widget == "ex2":
-        T = chapter(2)["cylinder_pose"](v["h"], v["r"], v["d"], v["vartheta"], v["varphi"])
-        return {"wTc": matrix_text(T)}
+        return {"wTc": matrix_text(rolling_cylinder.cylinder_pose(v["h"], v["r"], v["d"], v["vartheta"],
+                                                                   v["varphi"]))}
     if widget == "ex3":
-        ns = chapter(3)
-        chain = ns["robot"].subs({ns["L"]: v["L_"]})
-        frames = chain.transforms((v["q1_"], v["q2_"], v["q3_deg"] * math.pi / 180))
+        frames = ppr_robot.dh_chain(v["L_"]).transforms((v["q1_"], v["q2_"], v["q3_deg"] * math.pi / 180))
         out = {"p": vec_text(np.asarray(frames[-1], float)[:2, 3])}
         try:
-            W = rectangle_arc_workspace((v["q2_min"], v["q2_max"]), (v["q1_min"], v["q1_max"]), v["L_"],
-                                        (-math.pi / 4, math.pi / 2))
+            W = ppr_robot.workspace(v["L_"], (v["q1_min"], v["q1_max"]), (v["q2_min"], v["q2_max"]))
             out["area"] = f"{float(W.area):.4f}"
         except ValueError:
             out["area"] = "— (needs q_iM − q_im > 2L for each joint)"
         return out
     if widget == "ex4":
-        answers = chapter(4)["results"](v["r_m"], v["r_e"], v["r_l"], v["J_m_1e4"] * 1e-4, v["tau_m"],
-                                        v["link_resolution"], v["pulse_rate"])
+        answers = gear_train.answers(v["r_m"], v["r_e"], v["r_l"], v["J_m_1e4"] * 1e-4, v["tau_m"],
+                                     v["link_resolution"], v["pulse_rate"])
         return {key: f"{float(value):.6g}" for key, value in answers.items()}
     if widget == "ex5":
         res = rppr.inverse_kinematics((v["p_x"], v["p_y"], v["p_z"], v["alpha_d"]), v["L_len"])
-        return {"kind": res.kind, "summary": res.summary}
+        return {"kind": res.kind, "summary": res.describe()}
     raise ValueError(f"Expected a widget ex1 ... ex5, got {widget!r}.")
 
 

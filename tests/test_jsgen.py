@@ -19,8 +19,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from robotics1 import rotations, rppr
-from robotics1.workspace import rectangle_arc_workspace
+from robotics1 import rotations
+from robotics1.models import gear_train, ppr_robot, rolling_cylinder
+from robotics1.models import rppr_robot as rppr
 
 import live_reference as ref
 
@@ -133,9 +134,9 @@ def test_euler_inverse_equals_the_package_for_all_24_conventions(node):
         kinds[py.kind] += 1
         if py.kind == "regular":
             np.testing.assert_allclose(js["solutions"], py.solutions, atol=1e-12, err_msg=where)
-            assert math.isclose(js["sigma"], py.sigma, abs_tol=1e-15), where
+            assert math.isclose(js["sigma"], py.measure, abs_tol=1e-15), where
         else:
-            assert (js["fixed"], js["middle"]) == (py.fixed, py.middle), where
+            assert (js["fixed"], js["middle"]) == (py.combination, py.middle), where
             assert math.isclose(js["value"], py.value, abs_tol=1e-12), where
     assert kinds["singular"] >= 24 * 2 and kinds["regular"] >= 24 * 4
 
@@ -153,7 +154,7 @@ def test_euler_inverse_tolerance_decides_like_the_package(node):
 
 
 def test_cylinder_pose(node):
-    f = ref.chapter(2)["cylinder_pose"]
+    f = rolling_cylinder.cylinder_pose
     rng = np.random.default_rng(2)
     cases = [list(rng.uniform([0.1, 0.05, 0, -math.pi, -math.pi], [1, 0.5, 3, math.pi, math.pi]))
              for _ in range(40)]
@@ -162,7 +163,6 @@ def test_cylinder_pose(node):
 
 
 def test_ppr_frames_and_workspace(node):
-    ns = ref.chapter(3)
     rng = np.random.default_rng(3)
     frames_cases, ws_cases = [], []
     for _ in range(40):
@@ -172,11 +172,11 @@ def test_ppr_frames_and_workspace(node):
         ws_cases.append([q1m, q1m + 2 * L + rng.uniform(0.01, 1.5), q2m, q2m + 2 * L + rng.uniform(0.01, 1.5), L])
     got = node([("ppr_frames", c) for c in frames_cases])
     for (q1, q2, q3, L), frames in zip(frames_cases, got):
-        want = ns["robot"].subs({ns["L"]: L}).transforms((q1, q2, q3))
+        want = ppr_robot.dh_chain(L).transforms((q1, q2, q3))
         np.testing.assert_allclose(frames, [np.asarray(T, float) for T in want], atol=1e-13)
     got = node([("ppr_workspace", c) for c in ws_cases])
     for (q1m, q1M, q2m, q2M, L), ws in zip(ws_cases, got):
-        W = rectangle_arc_workspace((q2m, q2M), (q1m, q1M), L, (-math.pi / 4, math.pi / 2))
+        W = ppr_robot.workspace(L, (q1m, q1M), (q2m, q2M))
         assert math.isclose(ws["area"], float(W.area), rel_tol=1e-13)
         assert [p.kind for p in W.pieces] == consts()["PPR_PIECE_KINDS"]
         for js, p in zip(ws["pieces"], W.pieces):
@@ -191,10 +191,10 @@ def test_ppr_size_condition_is_the_packages(node):
     L = 0.5
     for k in (0.999, 1.001):
         for which in ("x", "y"):
-            span = k * ratio[which] * L
-            x, y = ((0.0, span), (0.0, 3.0)) if which == "x" else ((0.0, 3.0), (0.0, span))
+            span = (0.0, k * ratio[which] * L)
+            q1_range, q2_range = ((0.0, 3.0), span) if which == "x" else (span, (0.0, 3.0))
             try:
-                rectangle_arc_workspace(x, y, L, (-math.pi / 4, math.pi / 2))
+                ppr_robot.workspace(L, q1_range, q2_range)
                 built = True
             except ValueError:
                 built = False
@@ -202,7 +202,6 @@ def test_ppr_size_condition_is_the_packages(node):
 
 
 def test_gear_train(node):
-    ns = ref.chapter(4)
     rng = np.random.default_rng(4)
     cases = [dict(r_m=0.5, r_e=40.0, r_l=10.0, J_m_1e4=7.1, tau_m=10.0, link_resolution=0.01, pulse_rate=100.0)]
     for _ in range(40):
@@ -212,7 +211,7 @@ def test_gear_train(node):
     calls = [("gear_train", [c["r_m"], c["r_e"], c["r_l"], c["J_m_1e4"] * 1e-4, c["tau_m"], c["link_resolution"]])
              for c in cases]
     for c, js in zip(cases, node(calls)):
-        want = ns["results"](c["r_m"], c["r_e"], c["r_l"], c["J_m_1e4"] * 1e-4, c["tau_m"],
+        want = gear_train.answers(c["r_m"], c["r_e"], c["r_l"], c["J_m_1e4"] * 1e-4, c["tau_m"],
                              c["link_resolution"], c["pulse_rate"])
         for key, name in (("n_me", "n_me"), ("n_el", "n_el"), ("n", "n"), ("J_l", "J_l [kg m^2]"),
                           ("ddtheta_l", "ddtheta_l [rad/s^2]")):
@@ -255,11 +254,16 @@ def test_rppr_inverse_classification_and_branches(node):
         py = rppr.inverse_kinematics(t, L)
         seen.add(py.kind)
         assert js["kind"] == py.kind, (t, L)
+        # q3 = sqrt(margin (rho + |c|)) is ill-conditioned at the cylinder: one ulp of
+        # rho (hypot in C and in V8) in the margin moves q3 by ulp (rho + |c|) / (2 q3)
+        rho, c = math.hypot(t[0], t[1]), abs(L * math.cos(t[3]))
+        q3 = abs(py.solutions[0][2]) if py.kind == "regular" else 1.0
+        atol = 1e-12 + 4 * np.spacing(max(rho, 1.0)) * (rho + c) / (2 * q3)
         np.testing.assert_allclose(np.reshape(js["solutions"], (-1, 4)) if js["solutions"] else np.zeros((0, 4)),
                                    np.reshape(py.solutions, (-1, 4)) if py.solutions else np.zeros((0, 4)),
-                                   atol=1e-12)
+                                   atol=atol, err_msg=f"{t}, L = {L}, margin {py.measure:.3g}")
         if py.kind == "singular-infinite":
-            assert js["fixed"] == pytest.approx(py.fixed, abs=1e-14)
+            assert js["fixed"] == pytest.approx(dict(py.fixed), abs=1e-14)
     assert seen == set(rppr.KINDS)
 
 
@@ -269,7 +273,7 @@ def test_rppr_summary_text(node):
     iks = node([("R1Live.rpprInverse", [t, L]) for t, L in targets])
     texts = node([("R1Live.rpprSummary", [ik]) for ik in iks])
     for (t, L), text in zip(targets, texts):
-        assert ref.same_text(text, rppr.inverse_kinematics(t, L).summary) is None, (t, L, text)
+        assert ref.same_text(text, rppr.inverse_kinematics(t, L).describe()) is None, (t, L, text)
 
 
 def test_euler_describe_text(node):
@@ -296,6 +300,16 @@ def test_same_text_catches_a_wrong_digit():
     assert ref.same_text("q = (1.0001, 2.5000)", "q = (1.0000, 2.5000)") is None     # one unit: rounding
     assert ref.same_text("q = (1.0002, 2.5000)", "q = (1.0000, 2.5000)") is not None
     assert ref.same_text("regular: 1.0", "none: 1.0") is not None
+
+
+def test_matrix_text_is_the_packages(node):
+    from robotics1.printing import matrix_text
+
+    rng = np.random.default_rng(8)
+    mats = [rng.normal(scale=3, size=(n, n)) for n in (3, 4) for _ in range(10)]
+    mats += [np.eye(4) * -1e-7, np.array([[-0.00004, 10.5, -123.45678], [0, 1, -1], [2, 3, 4]])]
+    for M, text in zip(mats, node([("R1Live.matrixText", [M.tolist(), 4]) for M in mats])):
+        assert ref.same_text(text, matrix_text(M)) is None, (text, matrix_text(M))
 
 
 def test_axis_angle_inverse_equals_the_package(node):

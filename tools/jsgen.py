@@ -35,10 +35,11 @@ import numpy as np
 import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
 
-from robotics1 import rotations, rppr, transforms
+from robotics1 import rotations
 from robotics1 import transmission as tr
-from robotics1.dh import DHChain, DHLink, joint_symbols
-from robotics1.workspace import rectangle_arc_workspace
+from robotics1._backend import backend
+from robotics1.models import gear_train, ppr_robot, rolling_cylinder
+from robotics1.models import rppr_robot as rppr
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BOOK = ROOT / "book"
@@ -61,6 +62,20 @@ class _Printer(JavascriptCodePrinter):
         if exp == -1:
             return f"(1/{self.parenthesize(base, 100)})"
         return super()._print_Pow(expr)
+
+
+    def _print_Hypot(self, expr):
+        return f"Math.hypot({', '.join(self._print(a) for a in expr.args)})"
+
+
+class Hypot(sp.Function):
+    """``sqrt(x^2 + y^2)`` as ``math.hypot`` computes it (printed ``Math.hypot``),
+    where the package uses ``math.hypot`` (no overflow, one rounding)."""
+
+    nargs = 2
+
+    def _eval_rewrite_as_sqrt(self, x, y, **kwargs):
+        return sp.sqrt(x**2 + y**2)
 
 
 _PRINTER = _Printer()
@@ -191,26 +206,18 @@ def ex2_functions() -> tuple[list[str], dict]:
     """Exercise 2: wTc(h, r, d, vartheta, varphi) of the rolling cylinder."""
     h, r, d = sp.symbols("h r d", positive=True)
     vt, vp = sp.symbols("vartheta varphi", real=True)
-    ex = BOOK / "exercise2.ipynb"
-    ns = _chapter_functions(ex, ("initial_pose", "rolling", "cylinder_pose"))
-    T = ns["cylinder_pose"](h, r, d, vt, vp)
+    T = rolling_cylinder.cylinder_pose(h, r, d, vt, vp)
     return [js_function("cylinder_pose", (h, r, d, vt, vp), T)], {}
-
-
-def ppr_chain(L):
-    """Exercise 3's robot (Table 2 with wT0 and 3Te), from the chapter's cell."""
-    ns = _chapter_namespace(BOOK / "exercise3.ipynb", "robot = DHChain(")
-    return ns["robot"], ns["L"], ns["q"], ns
 
 
 def ex3_functions() -> tuple[list[str], dict]:
     """Exercise 3: frames of the PPR robot, and the primary workspace boundary."""
-    robot, L, q, ns = ppr_chain(None)
-    poses = robot.transforms(list(q))
+    L = sp.Symbol("L", positive=True)
+    q = sp.symbols("q1:4", real=True)
+    poses = ppr_robot.dh_chain(L).transforms(list(q))
     out = [js_function("ppr_frames", (*q, L), [sp.Matrix(T) for T in poses])]
     q1m, q1M, q2m, q2M = sp.symbols("q_1m q_1M q_2m q_2M", real=True)
-    phi_range = tuple(v + sp.pi / 2 for v in (-3 * sp.pi / 4, 0))
-    W = rectangle_arc_workspace((q2m, q2M), (q1m, q1M), L, phi_range)
+    W = ppr_robot.workspace(L, (q1m, q1M), (q2m, q2M))
     pieces = []
     for p in W.pieces:
         piece = {"start": list(p.start), "end": list(p.end)}
@@ -221,23 +228,22 @@ def ex3_functions() -> tuple[list[str], dict]:
                            {"pieces": pieces, "area": W.area}))
     kinds = [p.kind for p in W.pieces]
     # The size condition of the construction, found from the package itself:
-    # the smallest (range / L) for which rectangle_arc_workspace accepts the data.
-    ratio = {name: _smallest_ratio(phi_range, name) for name in ("x", "y")}
+    # the smallest (range / L) for which the workspace is constructed.
+    ratio = {name: _smallest_ratio(name) for name in ("x", "y")}
     return out, {"PPR_PIECE_KINDS": kinds, "PPR_MIN_RATIO": ratio,
-                 "PPR_Q3_RANGE": [float(v) for v in (-3 * sp.pi / 4, 0)]}
+                 "PPR_Q3_RANGE": [float(v) for v in ppr_robot.Q3_RANGE]}
 
 
-def _smallest_ratio(phi_range, which: str) -> float:
+def _smallest_ratio(which: str) -> float:
     """Bisection on the package's own check: the least (high - low) / L that
-    ``rectangle_arc_workspace`` accepts for the x (q2) or y (q1) range."""
+    ``ppr_robot.workspace`` accepts for the q2 range (``"x"``) or the q1
+    range (``"y"``), the other range long."""
     lo, hi = 0.0, 10.0
-    a = tuple(float(v) for v in phi_range)
     for _ in range(60):
         mid = (lo + hi) / 2
-        span = (0.0, mid) if which == "x" else (0.0, 100.0)
-        other = (0.0, 100.0) if which == "x" else (0.0, mid)
+        q1_range, q2_range = ((0.0, 100.0), (0.0, mid)) if which == "x" else ((0.0, mid), (0.0, 100.0))
         try:
-            rectangle_arc_workspace(span, other, 1.0, a)
+            ppr_robot.workspace(1.0, q1_range, q2_range)
             hi = mid
         except ValueError:
             lo = mid
@@ -245,30 +251,36 @@ def _smallest_ratio(phi_range, which: str) -> float:
 
 
 def ex4_functions() -> tuple[list[str], dict]:
-    """Exercise 4: every answer of the gear train as a function of the data."""
-    ns = _chapter_namespace(BOOK / "exercise4.ipynb", "def results(")
-    names = ns["names"]
+    """Exercise 4: every answer of the gear train as a function of the data.
+
+    ``gear_train.answers`` composes these same package functions; it cannot
+    run on symbols as a whole because N is an integer (rounded up, see
+    ``transmission.encoder_pulses_per_turn``): the browser rounds the
+    generated ``360 / (n_el res)`` with the package's ``rel_tol``, then the
+    speed is generated as a function of N. tests/test_jsgen.py compares
+    every value with ``gear_train.answers``.
+    """
+    names = gear_train.GEAR_NAMES
+    motor, middle, link = names
     r_m, r_e, r_l, J_m, tau_m, res, rate = sp.symbols(
         "r_m r_e r_l J_m tau_m link_resolution pulse_rate", positive=True)
-    train = tr.GearTrain([r_m, r_e, r_l], names=names)
-    n = train.reduction("motor gear", "link gear")
-    n_el = train.reduction("middle gear", "link gear")
+    train = gear_train.gear_train(r_m, r_e, r_l)
+    n = train.reduction(motor, link)
+    n_el = train.reduction(middle, link)
     J_l = tr.matched_link_inertia(J_m, n)
-    # N is an integer (rounded up, see transmission.encoder_pulses_per_turn):
-    # the browser rounds the generated 360 / (n_el res) with the package's rel_tol.
     counts = 360 / (n_el * res)
     N = sp.Symbol("N", positive=True)
     speed_e = tr.speed_from_pulse_rate(rate, N)
-    dtheta_m = train.angle("motor gear", given="middle gear", value=speed_e)
+    dtheta_m = train.angle(motor, given=middle, value=speed_e)
     out = [js_function("gear_train", (r_m, r_e, r_l, J_m, tau_m, res), {
-        "n_me": train.reduction("motor gear", "middle gear"), "n_el": n_el, "n": n,
+        "n_me": train.reduction(motor, middle), "n_el": n_el, "n": n,
         "J_l": J_l, "ddtheta_l": tr.link_acceleration(tau_m, J_m, J_l, n), "counts": counts}),
         js_function("gear_speed", (r_m, r_e, r_l, rate, N),
                     {"dtheta_m_turns": dtheta_m, "dtheta_m_rad": 2 * sp.pi * dtheta_m})]
     consts = {"PULSES_REL_TOL": _default(tr.encoder_pulses_per_turn, "rel_tol"),
               "QUADRATURE": _default(tr.disc_lines, "quadrature"),
               "GEAR_NAMES": list(names),
-              "GEAR_SENSES": [train.sense(name, "motor gear") for name in names]}
+              "GEAR_SENSES": [train.sense(name, motor) for name in names]}
     return out, consts
 
 
@@ -282,34 +294,35 @@ def ex5_functions() -> tuple[list[str], dict]:
            js_function("rppr_frames", (*q, L), [sp.Matrix(T) for T in chain.transforms(list(q))])]
     # the quantities that classify (rppr.inverse_kinematics): c = L cos(alpha),
     # rho = |(p_x, p_y)|, margin = rho - |c|, the fixed q2, q4
-    c_, q2_, q4_ = _backend_c_q2_q4(pz, alpha, L)
-    rho = sp.sqrt(px**2 + py**2)
-    radius = rppr.ws1_radius(alpha, L)
+    c_, q2_, q4_ = rppr._c_q2_q4(pz, alpha, L, backend(pz, alpha, L))
+    rho = Hypot(px, py)                     # math.hypot(px, py) in the package
+    radius = rppr.ws1_radius(alpha, L)      # |c|
+    margin = rho - radius
     y1, x1 = rppr._atan2_args(px, py, c_, 0)
     target = (px, py, pz, alpha, L)
     out.append(js_function("rppr_classify", target, {
-        "c": c_, "rho": rho, "margin": rho - radius, "radius": radius,
+        "c": c_, "rho": rho, "margin": margin, "radius": radius,
         "q2": q2_, "q4": q4_, "q1_single": sp.atan2(y1, x1)}))
+    # regular: q3 = +-sqrt(q3^2) with q3^2 = rho^2 - c^2 written, as the package
+    # does, as margin * (rho + |c|) (full precision near the cylinder), and q1
+    # from the package's atan2 arguments of eq. (6); the bare formula is
+    # rppr.branch (checked to agree in tests/test_jsgen.py)
     for sign, name in ((+1, "plus"), (-1, "minus")):
+        q3 = sign * sp.sqrt(margin * (rho + radius))
         out.append(js_function(f"rppr_branch_{name}", target,
-                               list(rppr.branch([px, py, pz, alpha], L, sign))))
+                               [sp.atan2(*rppr._atan2_args(px, py, c_, q3)), q2_, q3, q4_]))
     return out, {"RPPR_TOL": _default(rppr.inverse_kinematics, "tol"), "RPPR_KINDS": list(rppr.KINDS)}
 
 
-def _backend_c_q2_q4(pz, alpha, L):
-    from robotics1._backend import backend
-    return rppr._c_q2_q4(pz, alpha, L, backend(pz, alpha, L))
-
-
 # --------------------------------------------------------------------------- #
-# reading the chapters (the model code and the widget controls live there)
+# reading the chapters' widget cells (the controls live there)
 # --------------------------------------------------------------------------- #
 def _cells(path: pathlib.Path) -> list[str]:
     nb = json.loads(path.read_text(encoding="utf-8"))
     return ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
 
 
-class _Anything:
+class _Anything:  # noqa: D101
     """Stands for a name the widget cell uses but the controls do not need."""
 
     def __call__(self, *a, **k):
@@ -325,38 +338,6 @@ class _Anything:
         return _Anything()
 
     __rmul__ = __add__ = __radd__ = __sub__ = __rsub__ = __truediv__ = __neg__ = __mul__
-
-
-def _chapter_namespace(path: pathlib.Path, marker: str) -> dict:
-    """Run the chapter's code cells up to and including the first containing
-    ``marker`` (the definitions the model needs), plotting switched off."""
-    import matplotlib
-    matplotlib.use("Agg")
-    ns: dict = {"__name__": "__chapter__"}
-    for src in _cells(path):
-        if src.lstrip().startswith("%"):
-            continue
-        code = "\n".join(line for line in src.splitlines() if not line.lstrip().startswith(("%", "!")))
-        if "plt." in code and marker not in code:
-            continue      # figures and animations: not needed for the model
-        exec(compile(code, str(path), "exec"), ns)
-        if marker in code:
-            return ns
-    raise ValueError(f"Expected a code cell containing {marker!r} in {path.name}, got none.")
-
-
-def _chapter_functions(path: pathlib.Path, names) -> dict:
-    """The chapter's function definitions ``names`` (and its imports), by source."""
-    ns: dict = {"__name__": "__chapter__"}
-    for src in _cells(path):
-        tree = ast.parse(src)
-        keep = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))
-                or (isinstance(n, ast.FunctionDef) and n.name in names)]
-        exec(compile(ast.Module(body=keep, type_ignores=[]), str(path), "exec"), ns)
-    missing = [n for n in names if n not in ns]
-    if missing:
-        raise ValueError(f"Expected {path.name} to define {missing}, got no such function.")
-    return ns
 
 
 def widget_specs(path: pathlib.Path) -> dict:
@@ -381,9 +362,14 @@ def widget_specs(path: pathlib.Path) -> dict:
         IntSlider=control("slider"), Dropdown=control("dropdown"),
         interact=lambda f, **kw: record.update(kw))
     code = "\n".join(line for line in src.splitlines() if not line.startswith(("import ipywidgets",)))
-    ns: dict = {"np": np, "widgets": fake, "__name__": "__widget__"}
-    from robotics1.rotations import SEQUENCES, scipy_sequence
-    ns.update(SEQUENCES=SEQUENCES, scipy_sequence=scipy_sequence)
+    ns: dict = {"__name__": "__widget__"}
+    for cell in _cells(path):     # the chapter's imports (np, the package's models, ...)
+        tree = ast.parse("\n".join(line for line in cell.splitlines() if not line.lstrip().startswith(("%", "!"))))
+        imports = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))
+                   and not any(a.name.startswith("ipywidgets") for a in n.names)
+                   and not (isinstance(n, ast.ImportFrom) and (n.module or "").startswith(("matplotlib", "ipywidgets")))]
+        exec(compile(ast.Module(body=imports, type_ignores=[]), str(path), "exec"), ns)
+    ns["widgets"] = fake
     for _ in range(50):
         try:
             exec(compile(code, str(path), "exec"), ns)

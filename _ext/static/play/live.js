@@ -129,7 +129,11 @@ function resultList(root) {
     clear() { dl.textContent = ""; for (const k in rows) { delete rows[k]; } },
   };
 }
-function matrixText(M, d) { return M.map(r => r.map(x => fixed(x + 0, d).padStart(8)).join(" ")).join("\n"); }
+// printing.matrix_text: each entry at d decimals in a column of width d + 4 (-0 shown as 0), numpy's brackets
+function matrixText(M, d) {
+  const entry = x => { const t = fixed(x, d); return (/^-0\.0*$/.test(t) ? t.slice(1) : t).padStart(d + 4); };
+  return "[" + M.map(r => "[" + r.map(entry).join(" ") + "]").join("\n ") + "]";
+}
 function vecText(v, d) { return "(" + v.map(x => fixed(x + 0, d)).join(", ") + ")"; }
 
 // ------------------------------------------------------------------ drawing
@@ -437,6 +441,7 @@ WIDGETS.ex5 = function (root) {
 const R1Live = {
   widgets: {},
   formatGeneral: general,              // exposed for tests/test_jsgen.py
+  matrixText: matrixText,
   // rppr.inverse_kinematics: the class from the generated margin and the package's tol,
   // the solutions from the generated branch formulas.
   rpprInverse(target, L, tol) {
