@@ -340,12 +340,43 @@ class _Anything:  # noqa: D101
     __rmul__ = __add__ = __radd__ = __sub__ = __rsub__ = __truediv__ = __neg__ = __mul__
 
 
+def _interact_statements(tree: ast.Module) -> list:
+    """The statements of the widget cell that the ``interact(...)`` call's
+    controls need: the call itself and, transitively, the top-level
+    assignments and definitions of the names its keyword arguments use (not
+    the callback, not the figure). The rest of the cell (drawing) is skipped."""
+    def is_interact(node):
+        return (isinstance(node, ast.Expr) and isinstance(node.value, ast.Call)
+                and isinstance(node.value.func, ast.Attribute) and node.value.func.attr == "interact")
+
+    call = next((n for n in tree.body if is_interact(n)), None)
+    if call is None:
+        raise ValueError("Expected a top-level widgets.interact(...) call in the widget cell, got none.")
+    needed = {n.id for kw in call.value.keywords for n in ast.walk(kw.value) if isinstance(n, ast.Name)}
+    keep = [call]
+    for node in reversed(tree.body[:tree.body.index(call)]):
+        if isinstance(node, (ast.Assign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            defined = {n.id for t in targets for n in ast.walk(t) if isinstance(n, ast.Name)}
+        elif isinstance(node, ast.FunctionDef):
+            defined = {node.name}
+        else:
+            continue
+        if defined & needed:
+            keep.insert(0, node)
+            needed |= {n.id for n in ast.walk(node) if isinstance(n, ast.Name)} - defined
+    return keep
+
+
 def widget_specs(path: pathlib.Path) -> dict:
     """The controls of the chapter's ipywidgets cell: for each argument of
     ``interact``, its kind, label (``description``), range, step and options.
 
-    The cell is run with a stand-in ``widgets`` module that records what it
-    is asked to build, so the labels, ranges and steps are the notebook's own.
+    The ``interact(...)`` call and the statements its controls need are run
+    with a stand-in ``widgets`` module that records what it is asked to
+    build, after the chapter's imports, so the labels, ranges and steps are
+    the notebook's own (a name the controls do not need, such as the start
+    value taken from an earlier result, stands for nothing).
     """
     src = next((s for s in _cells(path) if "widgets.interact(" in s), None)
     if src is None:
@@ -361,7 +392,6 @@ def widget_specs(path: pathlib.Path) -> dict:
         FloatSlider=control("slider"), FloatLogSlider=control("logslider"),
         IntSlider=control("slider"), Dropdown=control("dropdown"),
         interact=lambda f, **kw: record.update(kw))
-    code = "\n".join(line for line in src.splitlines() if not line.startswith(("import ipywidgets",)))
     ns: dict = {"__name__": "__widget__"}
     for cell in _cells(path):     # the chapter's imports (np, the package's models, ...)
         tree = ast.parse("\n".join(line for line in cell.splitlines() if not line.lstrip().startswith(("%", "!"))))
@@ -370,9 +400,10 @@ def widget_specs(path: pathlib.Path) -> dict:
                    and not (isinstance(n, ast.ImportFrom) and (n.module or "").startswith(("matplotlib", "ipywidgets")))]
         exec(compile(ast.Module(body=imports, type_ignores=[]), str(path), "exec"), ns)
     ns["widgets"] = fake
+    code = compile(ast.Module(body=_interact_statements(ast.parse(src)), type_ignores=[]), str(path), "exec")
     for _ in range(50):
         try:
-            exec(compile(code, str(path), "exec"), ns)
+            exec(code, ns)
             break
         except NameError as err:
             ns[err.name] = _Anything()
