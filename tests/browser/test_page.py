@@ -283,7 +283,8 @@ CODE_AND_PROSE = """() => {
         if (seen(pre)) code += pre.textContent.replace(/\\n$/, '').split('\\n').length;
     }
     for (const el of document.querySelectorAll('.bd-article p, .bd-article li > p, .bd-article li:not(:has(p)), .bd-article dd, .bd-article .math.notranslate.nohighlight')) {
-        if (!seen(el) || el.closest('.cell_input, .cell_output, pre, nav, table')) continue;
+        // a live widget's labels and results (.r1-live) are a cell's output, computed in the page, not prose
+        if (!seen(el) || el.closest('.cell_input, .cell_output, .r1-live, pre, nav, table')) continue;
         const lh = parseFloat(getComputedStyle(el).lineHeight) || 24;
         prose += Math.max(1, Math.round(el.getBoundingClientRect().height / lh));
     }
