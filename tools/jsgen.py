@@ -1,0 +1,470 @@
+"""Generate the JavaScript of the book's live widgets from the package's sympy expressions.
+
+    python tools/jsgen.py OUT.js        # write the generated module
+    python tools/jsgen.py --check       # generate, and say how many functions
+
+The static book has no kernel, so its "Play" sections compute in the
+browser. The formulas are not typed a second time in JavaScript: each one is
+built here from the package's own functions called on sympy symbols (the
+same definitions the notebooks evaluate on numbers), then printed with
+sympy's JavaScript code printer (``sympy.printing.jscode``) after common
+subexpression elimination. The classification tolerances are read from the
+package (its named defaults), not copied.
+
+The result is one script that defines ``window.R1GEN`` (an object of plain
+functions, each returning numbers or nested arrays of numbers) and
+``window.R1GEN.specs`` (the controls of each widget: labels, units, ranges,
+steps, read from the chapter's own ipywidgets cell, see :func:`widget_specs`).
+It is a build product: ``_ext/robotics1_live.py`` writes it into the built
+book's ``_static/play/generated/`` on every build; nothing generated is
+committed. ``tests/test_jsgen.py`` evaluates it in Node and compares every
+function with the package.
+"""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import json
+import math
+import pathlib
+import sys
+import types
+
+import numpy as np
+import sympy as sp
+from sympy.printing.jscode import JavascriptCodePrinter
+
+from robotics1 import rotations
+from robotics1 import transmission as tr
+from robotics1._backend import backend
+from robotics1.models import gear_train, ppr_robot, rolling_cylinder
+from robotics1.models import rppr_robot as rppr
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+BOOK = ROOT / "book"
+
+
+# --------------------------------------------------------------------------- #
+# printing
+# --------------------------------------------------------------------------- #
+class _Printer(JavascriptCodePrinter):
+    """jscode with full float precision and integer powers as products."""
+
+    def __init__(self):
+        super().__init__({"precision": 17})
+
+    def _print_Pow(self, expr):
+        base, exp = expr.args
+        if exp.is_Integer and 2 <= int(exp) <= 3:
+            b = self.parenthesize(base, 100)
+            return "(" + "*".join([b] * int(exp)) + ")"   # parenthesized: it may sit in a denominator
+        if exp == -1:
+            return f"(1/{self.parenthesize(base, 100)})"
+        return super()._print_Pow(expr)
+
+
+    def _print_Hypot(self, expr):
+        return f"Math.hypot({', '.join(self._print(a) for a in expr.args)})"
+
+
+class Hypot(sp.Function):
+    """``sqrt(x^2 + y^2)`` as ``math.hypot`` computes it (printed ``Math.hypot``),
+    where the package uses ``math.hypot`` (no overflow, one rounding)."""
+
+    nargs = 2
+
+    def _eval_rewrite_as_sqrt(self, x, y, **kwargs):
+        return sp.sqrt(x**2 + y**2)
+
+
+_PRINTER = _Printer()
+
+
+def _flatten(value, out: list):
+    """Leaves of a nested structure of dicts, lists, Matrices and expressions."""
+    if isinstance(value, dict):
+        return {k: _flatten(v, out) for k, v in value.items()}
+    if isinstance(value, sp.MatrixBase):
+        return [[_flatten(value[i, j], out) for j in range(value.cols)] for i in range(value.rows)]
+    if isinstance(value, (list, tuple)):
+        return [_flatten(v, out) for v in value]
+    out.append(sp.sympify(value))
+    return len(out) - 1
+
+
+def _render(shape, names: list[str]) -> str:
+    if isinstance(shape, dict):
+        return "{" + ", ".join(f"{json.dumps(k)}: {_render(v, names)}" for k, v in shape.items()) + "}"
+    if isinstance(shape, list):
+        return "[" + ", ".join(_render(v, names) for v in shape) + "]"
+    return names[shape]
+
+
+def js_function(name: str, args, value) -> str:
+    """``name: function(args) {...}``: the nested structure ``value`` of sympy
+    expressions in the symbols ``args``, with common subexpressions shared."""
+    leaves: list = []
+    shape = _flatten(value, leaves)
+    arg_names = [f"a{i}" for i in range(len(args))]
+    rename = {s: sp.Symbol(n) for s, n in zip(args, arg_names)}
+    leaves = [e.xreplace(rename) for e in leaves]
+    free = set().union(*(e.free_symbols for e in leaves)) - set(rename.values())
+    if free:
+        raise ValueError(f"Expected {name} to depend only on its arguments {list(args)}, "
+                         f"got free symbols {sorted(map(str, free))}.")
+    subs, reduced = sp.cse(leaves, symbols=sp.numbered_symbols("t"), optimizations="basic")
+    lines = [f"  const {s} = {_PRINTER.doprint(e)};" for s, e in subs]
+    outs = []
+    for k, e in enumerate(reduced):
+        lines.append(f"  const o{k} = {_PRINTER.doprint(e)};")
+        outs.append(f"o{k}")
+    body = "\n".join(lines)
+    return (f"{json.dumps(name)}: function ({', '.join(arg_names)}) {{\n"
+            f"  // arguments: {', '.join(map(str, args))}\n{body}\n  return {_render(shape, outs)};\n}}")
+
+
+def _default(func, name: str):
+    """The default of a keyword argument of a package function (its named tolerance)."""
+    return inspect.signature(func).parameters[name].default
+
+
+# --------------------------------------------------------------------------- #
+# the chapters' models, as sympy expressions of the package
+# --------------------------------------------------------------------------- #
+def ex1_functions() -> tuple[list[str], dict]:
+    """Exercise 1: R of every sequence about moving and fixed axes, and the
+    inverse formulas of the two canonical sequences per branch."""
+    a, b, c = sp.symbols("a b c", real=True)
+    out = []
+    for axes in ("moving", "fixed"):
+        for seq in rotations.SEQUENCES:
+            R = rotations.rotation_from_euler(seq, (a, b, c), axes=axes)
+            out.append(js_function(f"R_{seq}_{axes}", (a, b, c), R))
+    # Axis-angle forward (Rodrigues), from the package.
+    rx, ry, rz, th = sp.symbols("r_x r_y r_z theta", real=True)
+    out.append(js_function("R_axis_angle", (rx, ry, rz, th),
+                           rotations.rotation_from_axis_angle((rx, ry, rz), th)))
+    out += euler_branches()
+    out.append(axis_angle_quantities())
+    consts = {"SINGULAR_TOL": _default(rotations.euler_from_rotation, "tol"),
+              "CHECK_TOL": _default(rotations.euler_from_rotation, "check_tol"),
+              "SEQUENCES": list(rotations.SEQUENCES)}
+    return out, consts
+
+
+def euler_branches() -> list[str]:
+    """The inverse formulas of :func:`robotics1.rotations.euler_from_rotation`
+    for its two canonical sequences, per branch (sign of the square root).
+
+    The package relabels any sequence (i, j, k) to XYX (proper Euler) or XYZ
+    (Tait-Bryan) by a permutation ``M = P^T R P`` and solves that one; these
+    are the formulas of its Notes section, in the entries ``m_rc`` of ``M``:
+    the regularity measure ``sigma``, the sum and difference of the outer
+    angles that stay defined at the singularity (``S``, ``D``), and the
+    triple of each sign. The browser does the relabelling and picks the
+    branch with the package's ``SINGULAR_TOL``. Each generated function is
+    checked against the package for all 24 conventions (tests/test_jsgen.py).
+    """
+    m = sp.Matrix(3, 3, sp.symbols("m0:9", real=True))
+    out = []
+    sigma = sp.sqrt(m[0, 1]**2 + m[0, 2]**2)        # |sin b|, R_x(a) R_y(b) R_x(c)
+    proper = {"sigma": sigma, "use_sum": m[0, 0],
+              "S": sp.atan2(m[2, 1] - m[1, 2], m[1, 1] + m[2, 2]),
+              "D": sp.atan2(m[1, 2] + m[2, 1], m[1, 1] - m[2, 2])}
+    for s, name in ((1, "plus"), (-1, "minus")):
+        proper[name] = [sp.atan2(s * m[1, 0], -s * m[2, 0]), sp.atan2(s * sigma, m[0, 0]),
+                        sp.atan2(s * m[0, 1], s * m[0, 2])]
+    out.append(js_function("euler_proper", tuple(m), proper))
+    sigma = sp.sqrt(m[0, 0]**2 + m[0, 1]**2)        # |cos b|, R_x(a) R_y(b) R_z(c)
+    tait = {"sigma": sigma, "use_sum": m[0, 2],
+            "S": sp.atan2(m[2, 1] + m[1, 0], m[1, 1] - m[2, 0]),
+            "D": sp.atan2(m[2, 1] - m[1, 0], m[1, 1] + m[2, 0])}
+    for s, name in ((1, "plus"), (-1, "minus")):
+        tait[name] = [sp.atan2(-s * m[1, 2], s * m[2, 2]), sp.atan2(m[0, 2], s * sigma),
+                      sp.atan2(-s * m[0, 1], s * m[0, 0])]
+    out.append(js_function("euler_tait_bryan", tuple(m), tait))
+    return out
+
+
+def axis_angle_quantities() -> str:
+    """The quantities of :func:`robotics1.rotations.axis_angle_from_rotation`
+    (its Notes): the skew part ``v`` (``2 sin(theta) r``), ``sin`` and ``cos``
+    of the angle, the angle, and ``r r^T`` from the symmetric part (the axis
+    where ``cos(theta) < 0``). The browser picks the case with the package's
+    ``SINGULAR_TOL`` and the column of ``r r^T`` as the package does."""
+    m = sp.Matrix(3, 3, sp.symbols("m0:9", real=True))
+    v = sp.Matrix([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
+    s = sp.sqrt(v.dot(v)) / 2
+    c = (m.trace() - 1) / 2
+    B = (m + m.T - 2 * c * sp.eye(3)) / (2 * (1 - c))
+    return js_function("axis_angle_parts", tuple(m), {"v": list(v), "s": s, "c": c,
+                                                      "theta": sp.atan2(s, c), "B": B})
+
+
+def ex2_functions() -> tuple[list[str], dict]:
+    """Exercise 2: wTc(h, r, d, vartheta, varphi) of the rolling cylinder."""
+    h, r, d = sp.symbols("h r d", positive=True)
+    vt, vp = sp.symbols("vartheta varphi", real=True)
+    T = rolling_cylinder.cylinder_pose(h, r, d, vt, vp)
+    return [js_function("cylinder_pose", (h, r, d, vt, vp), T)], {}
+
+
+def ex3_functions() -> tuple[list[str], dict]:
+    """Exercise 3: frames of the PPR robot, and the primary workspace boundary."""
+    L = sp.Symbol("L", positive=True)
+    q = sp.symbols("q1:4", real=True)
+    poses = ppr_robot.dh_chain(L).transforms(list(q))
+    out = [js_function("ppr_frames", (*q, L), [sp.Matrix(T) for T in poses])]
+    q1m, q1M, q2m, q2M = sp.symbols("q_1m q_1M q_2m q_2M", real=True)
+    W = ppr_robot.workspace(L, (q1m, q1M), (q2m, q2M))
+    pieces = []
+    for p in W.pieces:
+        piece = {"start": list(p.start), "end": list(p.end)}
+        if p.kind == "arc":
+            piece.update(center=list(p.center), start_angle=p.start_angle, end_angle=p.end_angle)
+        pieces.append(piece)
+    out.append(js_function("ppr_workspace", (q1m, q1M, q2m, q2M, L),
+                           {"pieces": pieces, "area": W.area}))
+    kinds = [p.kind for p in W.pieces]
+    # The size condition of the construction, found from the package itself:
+    # the smallest (range / L) for which the workspace is constructed.
+    ratio = {name: _smallest_ratio(name) for name in ("x", "y")}
+    return out, {"PPR_PIECE_KINDS": kinds, "PPR_MIN_RATIO": ratio,
+                 "PPR_Q3_RANGE": [float(v) for v in ppr_robot.Q3_RANGE]}
+
+
+def _smallest_ratio(which: str) -> float:
+    """Bisection on the package's own check: the least (high - low) / L that
+    ``ppr_robot.workspace`` accepts for the q2 range (``"x"``) or the q1
+    range (``"y"``), the other range long."""
+    lo, hi = 0.0, 10.0
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        q1_range, q2_range = ((0.0, 100.0), (0.0, mid)) if which == "x" else ((0.0, mid), (0.0, 100.0))
+        try:
+            ppr_robot.workspace(1.0, q1_range, q2_range)
+            hi = mid
+        except ValueError:
+            lo = mid
+    return hi
+
+
+def ex4_functions() -> tuple[list[str], dict]:
+    """Exercise 4: every answer of the gear train as a function of the data.
+
+    ``gear_train.answers`` composes these same package functions; it cannot
+    run on symbols as a whole because N is an integer (rounded up, see
+    ``transmission.encoder_pulses_per_turn``): the browser rounds the
+    generated ``360 / (n_el res)`` with the package's ``rel_tol``, then the
+    speed is generated as a function of N. tests/test_jsgen.py compares
+    every value with ``gear_train.answers``.
+    """
+    names = gear_train.GEAR_NAMES
+    motor, middle, link = names
+    r_m, r_e, r_l, J_m, tau_m, res, rate = sp.symbols(
+        "r_m r_e r_l J_m tau_m link_resolution pulse_rate", positive=True)
+    train = gear_train.gear_train(r_m, r_e, r_l)
+    n = train.reduction(motor, link)
+    n_el = train.reduction(middle, link)
+    J_l = tr.matched_link_inertia(J_m, n)
+    counts = 360 / (n_el * res)
+    N = sp.Symbol("N", positive=True)
+    speed_e = tr.speed_from_pulse_rate(rate, N)
+    dtheta_m = train.angle(motor, given=middle, value=speed_e)
+    out = [js_function("gear_train", (r_m, r_e, r_l, J_m, tau_m, res), {
+        "n_me": train.reduction(motor, middle), "n_el": n_el, "n": n,
+        "J_l": J_l, "ddtheta_l": tr.link_acceleration(tau_m, J_m, J_l, n), "counts": counts}),
+        js_function("gear_speed", (r_m, r_e, r_l, rate, N),
+                    {"dtheta_m_turns": dtheta_m, "dtheta_m_rad": 2 * sp.pi * dtheta_m})]
+    consts = {"PULSES_REL_TOL": _default(tr.encoder_pulses_per_turn, "rel_tol"),
+              "QUADRATURE": _default(tr.disc_lines, "quadrature"),
+              "GEAR_NAMES": list(names),
+              "GEAR_SENSES": [train.sense(name, motor) for name in names]}
+    return out, consts
+
+
+def ex5_functions() -> tuple[list[str], dict]:
+    """Exercise 5: the RPPR task vector, frames, and the inverse per branch."""
+    q = sp.symbols("q1:5", real=True)
+    L = sp.Symbol("L", positive=True)
+    px, py, pz, alpha = sp.symbols("p_x p_y p_z alpha", real=True)
+    chain = rppr.dh_chain(L)
+    out = [js_function("rppr_task", (*q, L), rppr.task_vector(list(q), L)),
+           js_function("rppr_frames", (*q, L), [sp.Matrix(T) for T in chain.transforms(list(q))])]
+    # the quantities that classify (rppr.inverse_kinematics): c = L cos(alpha),
+    # rho = |(p_x, p_y)|, margin = rho - |c|, the fixed q2, q4
+    c_, q2_, q4_ = rppr._c_q2_q4(pz, alpha, L, backend(pz, alpha, L))
+    rho = Hypot(px, py)                     # math.hypot(px, py) in the package
+    radius = rppr.ws1_radius(alpha, L)      # |c|
+    margin = rho - radius
+    y1, x1 = rppr._atan2_args(px, py, c_, 0)
+    target = (px, py, pz, alpha, L)
+    out.append(js_function("rppr_classify", target, {
+        "c": c_, "rho": rho, "margin": margin, "radius": radius,
+        "q2": q2_, "q4": q4_, "q1_single": sp.atan2(y1, x1)}))
+    # regular: q3 = +-sqrt(q3^2) with q3^2 = rho^2 - c^2 written, as the package
+    # does, as margin * (rho + |c|) (full precision near the cylinder), and q1
+    # from the package's atan2 arguments of eq. (6); the bare formula is
+    # rppr.branch (checked to agree in tests/test_jsgen.py)
+    for sign, name in ((+1, "plus"), (-1, "minus")):
+        q3 = sign * sp.sqrt(margin * (rho + radius))
+        out.append(js_function(f"rppr_branch_{name}", target,
+                               [sp.atan2(*rppr._atan2_args(px, py, c_, q3)), q2_, q3, q4_]))
+    return out, {"RPPR_TOL": _default(rppr.inverse_kinematics, "tol"), "RPPR_KINDS": list(rppr.KINDS)}
+
+
+# --------------------------------------------------------------------------- #
+# reading the chapters' widget cells (the controls live there)
+# --------------------------------------------------------------------------- #
+def _cells(path: pathlib.Path) -> list[str]:
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    return ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
+
+
+class _Anything:  # noqa: D101
+    """Stands for a name the widget cell uses but the controls do not need."""
+
+    def __call__(self, *a, **k):
+        return _Anything()
+
+    def __getattr__(self, name):
+        return _Anything()
+
+    def __iter__(self):
+        return iter(())
+
+    def __mul__(self, other):
+        return _Anything()
+
+    __rmul__ = __add__ = __radd__ = __sub__ = __rsub__ = __truediv__ = __neg__ = __mul__
+
+
+def _interact_statements(tree: ast.Module) -> list:
+    """The statements of the widget cell that the ``interact(...)`` call's
+    controls need: the call itself and, transitively, the top-level
+    assignments and definitions of the names its keyword arguments use (not
+    the callback, not the figure). The rest of the cell (drawing) is skipped."""
+    def is_interact(node):
+        return (isinstance(node, ast.Expr) and isinstance(node.value, ast.Call)
+                and isinstance(node.value.func, ast.Attribute) and node.value.func.attr == "interact")
+
+    call = next((n for n in tree.body if is_interact(n)), None)
+    if call is None:
+        raise ValueError("Expected a top-level widgets.interact(...) call in the widget cell, got none.")
+    needed = {n.id for kw in call.value.keywords for n in ast.walk(kw.value) if isinstance(n, ast.Name)}
+    keep = [call]
+    for node in reversed(tree.body[:tree.body.index(call)]):
+        if isinstance(node, (ast.Assign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            defined = {n.id for t in targets for n in ast.walk(t) if isinstance(n, ast.Name)}
+        elif isinstance(node, ast.FunctionDef):
+            defined = {node.name}
+        else:
+            continue
+        if defined & needed:
+            keep.insert(0, node)
+            needed |= {n.id for n in ast.walk(node) if isinstance(n, ast.Name)} - defined
+    return keep
+
+
+def widget_specs(path: pathlib.Path) -> dict:
+    """The controls of the chapter's ipywidgets cell: for each argument of
+    ``interact``, its kind, label (``description``), range, step and options.
+
+    The ``interact(...)`` call and the statements its controls need are run
+    with a stand-in ``widgets`` module that records what it is asked to
+    build, after the chapter's imports, so the labels, ranges and steps are
+    the notebook's own (a name the controls do not need, such as the start
+    value taken from an earlier result, stands for nothing).
+    """
+    src = next((s for s in _cells(path) if "widgets.interact(" in s), None)
+    if src is None:
+        raise ValueError(f"Expected an ipywidgets interact cell in {path.name}, got none.")
+    record: dict = {}
+
+    def control(kind):
+        def make(*args, **kwargs):
+            return {"kind": kind, "args": args, **kwargs}
+        return make
+
+    fake = types.SimpleNamespace(
+        FloatSlider=control("slider"), FloatLogSlider=control("logslider"),
+        IntSlider=control("slider"), Dropdown=control("dropdown"),
+        interact=lambda f, **kw: record.update(kw))
+    ns: dict = {"__name__": "__widget__"}
+    for cell in _cells(path):     # the chapter's imports (np, the package's models, ...)
+        tree = ast.parse("\n".join(line for line in cell.splitlines() if not line.lstrip().startswith(("%", "!"))))
+        imports = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))
+                   and not any(a.name.startswith("ipywidgets") for a in n.names)
+                   and not (isinstance(n, ast.ImportFrom) and (n.module or "").startswith(("matplotlib", "ipywidgets")))]
+        exec(compile(ast.Module(body=imports, type_ignores=[]), str(path), "exec"), ns)
+    ns["widgets"] = fake
+    code = compile(ast.Module(body=_interact_statements(ast.parse(src)), type_ignores=[]), str(path), "exec")
+    for _ in range(50):
+        try:
+            exec(code, ns)
+            break
+        except NameError as err:
+            ns[err.name] = _Anything()
+    else:
+        raise ValueError(f"Expected the widget cell of {path.name} to run with stand-ins, got NameErrors.")
+    specs = {}
+    for name, w in record.items():
+        spec = {"kind": w["kind"], "label": w.get("description", name)}
+        if w["kind"] == "dropdown":
+            spec["options"] = [[str(label), list(value) if isinstance(value, tuple) else value]
+                               for label, value in w["options"]]
+        elif w["kind"] == "logslider":
+            spec.update(base=float(w.get("base", 10)), min=float(w.get("min", 0)),
+                        max=float(w.get("max", 4)), step=float(w.get("step", 0.1)))
+        else:
+            spec.update(min=float(w["min"]), max=float(w["max"]), step=float(w.get("step", 0.1)))
+        value = w.get("value")
+        if isinstance(value, (int, float, tuple)) and not isinstance(value, bool):
+            # the notebook's start value (often the exam's data): the tests check
+            # that the live widget starts elsewhere (try first); the runtime ignores it
+            spec["notebook_value"] = list(value) if isinstance(value, tuple) else float(value)
+        specs[name] = spec
+    return specs
+
+
+# --------------------------------------------------------------------------- #
+# the module
+# --------------------------------------------------------------------------- #
+GENERATORS = {1: ex1_functions, 2: ex2_functions, 3: ex3_functions, 4: ex4_functions, 5: ex5_functions}
+
+
+def generate(chapters=tuple(GENERATORS)) -> str:
+    """The JavaScript module: ``window.R1GEN`` with the functions, constants and specs."""
+    funcs, consts = [], {}
+    for n in chapters:
+        f, c = GENERATORS[n]()
+        funcs += f
+        consts.update(c)
+    specs = {f"ex{n}": widget_specs(BOOK / f"exercise{n}.ipynb") for n in chapters}
+    head = ("// GENERATED by tools/jsgen.py from the robotics1 package's sympy expressions"
+            " (sympy.printing.jscode). Do not edit: it is rebuilt on every book build.\n")
+    return (head + "(function (root) {\n\"use strict\";\nconst R1GEN = {\n"
+            + ",\n".join(funcs) + "\n};\n"
+            + f"R1GEN.consts = {json.dumps(consts)};\n"
+            + f"R1GEN.specs = {json.dumps(specs)};\n"
+            + "root.R1GEN = R1GEN;\n"
+            + "if (typeof module !== 'undefined') { module.exports = R1GEN; }\n"
+            + "})(typeof window !== 'undefined' ? window : globalThis);\n")
+
+
+def main(argv: list[str]) -> int:
+    text = generate()
+    if argv and argv[0] != "--check":
+        out = pathlib.Path(argv[0])
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text, encoding="utf-8")
+        print(f"wrote {out} ({len(text)} bytes)")
+    else:
+        print(f"{text.count(': function (')} functions, {len(text)} bytes")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
