@@ -31,8 +31,8 @@ def sanitized(text):
     return text
 
 
-def animation(n=6, caption=lambda k: f"$\\theta = {10 * k}°$ about $z$", dpi=40, interval=100):
-    fig, ax = plt.subplots(figsize=(2, 2), dpi=dpi)
+def animation(n=4, caption=lambda k: f"$\\theta = {10 * k}°$ about $z$", dpi=30, interval=100):
+    fig, ax = plt.subplots(figsize=(1.5, 1.5), dpi=dpi)
     ax.set_xlim(-1, 1)
     ax.set_ylim(-1, 1)
     ax.set_xlabel("$x$")
@@ -66,31 +66,31 @@ def test_pins_do_not_depend_on_the_rasteriser():
     with matplotlib.rc_context(fname=str(PERTURBED_RC)):
         perturbed = to_html(animation())
     frames_default, frames_perturbed = FRAME.findall(default.data), FRAME.findall(perturbed.data)
-    assert len(frames_default) == len(frames_perturbed) == 6
+    assert len(frames_default) == len(frames_perturbed) == 4
     assert all(a != b for a, b in zip(frames_default, frames_perturbed))   # every frame's pixels differ
     assert default.data != perturbed.data
     assert sanitized(default.data) == sanitized(perturbed.data)            # what nbval compares does not
     assert repr(default) == repr(perturbed)
     assert "base64" not in sanitized(default.data).replace("base64,FRAME", "")  # no image byte is left
-    assert sanitized(default.data).count('"data:image/png;base64,FRAME"') == 6  # the frame count is
+    assert sanitized(default.data).count('"data:image/png;base64,FRAME"') == 4  # the frame count is
 
 
 def test_player_ids_follow_the_animations_data_not_its_pixels():
-    a, b = to_html(animation()), to_html(animation(dpi=30))            # other pixels, same animation
+    a, b = to_html(animation()), to_html(animation(dpi=20))            # other pixels, same animation
     assert a.player_id == b.player_id and f"_anim_img{a.player_id}" in a.data
-    others = [to_html(animation(caption=lambda k: f"step {k}")), to_html(animation(n=5)),
+    others = [to_html(animation(caption=lambda k: f"step {k}")), to_html(animation(n=3)),
               to_html(animation(interval=50))]
     ids = {a.player_id} | {o.player_id for o in others}
     assert len(ids) == 4                                              # another animation, another id
 
 
 def test_truncated_animation_is_an_error():
-    with pytest.raises(ValueError, match=r"Expected all 6 frames under embed_limit_mb=0.001, got only 0"):
+    with pytest.raises(ValueError, match=r"Expected all 4 frames under embed_limit_mb=0.001, got only 0"):
         to_html(animation(), embed_limit_mb=0.001)
     anim = animation()
     with pytest.raises(ValueError, match="Expected default_mode"):
         to_html(anim, default_mode="bounce")
-    assert to_html(anim).n_frames == 6
+    assert to_html(anim).n_frames == 4
 
 
 def test_player_id_is_checked():

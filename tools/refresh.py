@@ -4,17 +4,20 @@
     ./run refresh book/exercise4.ipynb # just these
 
 It keeps the diff small: no per-cell timing metadata, no widget state, a fixed
-kernelspec, and cell ids as they were. It stops at the first notebook that
-raises, leaving that notebook unchanged on disk. Read `git diff` afterwards:
-a changed number in a stored output is a changed result.
+kernelspec, and cell ids as they were. Notebooks run side by side, one kernel
+each, on as many processes as cores (JOBS=n to change); a notebook that
+raises is left unchanged on disk and the command fails. Read `git diff`
+afterwards: a changed number in a stored output is a changed result.
 """
 
 from __future__ import annotations
 
+import concurrent.futures
 import os
 import pathlib
 import sys
 import time
+import traceback
 
 import nbformat
 from nbclient import NotebookClient
@@ -54,6 +57,16 @@ def refresh(path: pathlib.Path, timeout: int = 600) -> float:
     return elapsed
 
 
+def _refresh_one(path: pathlib.Path) -> tuple[bool, str]:
+    """Refresh one notebook: (it passed, the line to print). An error is reported, not raised."""
+    name = path.relative_to(ROOT)
+    try:
+        return True, f"refresh: {name} done in {refresh(path):.1f} s"
+    except Exception as e:  # the notebook raised: it stays as it was on disk
+        detail = "".join(traceback.format_exception_only(type(e), e)).strip()
+        return False, f"refresh: {name} FAILED, left unchanged: {detail}"
+
+
 def main(argv: list[str]) -> int:
     os.environ.setdefault("PYTHONHASHSEED", "0")
     paths = [pathlib.Path(p).resolve() for p in argv] or sorted((ROOT / "book").glob("*.ipynb"))
@@ -61,10 +74,14 @@ def main(argv: list[str]) -> int:
         if not path.exists():
             print(f"refresh: no such notebook: {path}", file=sys.stderr)
             return 2
-        print(f"refresh: executing {path.relative_to(ROOT)} ...", flush=True)
-        elapsed = refresh(path)
-        print(f"refresh: {path.relative_to(ROOT)} done in {elapsed:.1f} s", flush=True)
-    return 0
+    jobs = max(1, min(len(paths), int(os.environ.get("JOBS") or os.cpu_count() or 1)))
+    print(f"refresh: executing {len(paths)} notebook(s) on {jobs} process(es) ...", flush=True)
+    failed = False
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
+        for ok, line in pool.map(_refresh_one, paths):
+            print(line, flush=True)
+            failed |= not ok
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

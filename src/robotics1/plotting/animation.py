@@ -22,6 +22,7 @@ works with no network (an open-book exam may have none).
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import pathlib
 import re
@@ -107,6 +108,21 @@ def _labels(fig) -> list[str]:
         if legend is not None:
             out += [t.get_text() for t in legend.get_texts()]
     return out
+
+
+@contextlib.contextmanager
+def _no_idle_draw(canvas):
+    """Skip the canvas draw that ``Animation.save`` requests after each frame update.
+
+    The writer's ``savefig`` draws the whole figure anew for every frame, so
+    the idle draw before it is the same rendering done twice (about half of
+    the time of an animation cell).
+    """
+    canvas.draw_idle = lambda *args, **kwargs: None   # an instance attribute, shadowing the method
+    try:
+        yield
+    finally:
+        del canvas.draw_idle
 
 
 class _CaptionRecorder(HTMLWriter):
@@ -202,7 +218,8 @@ def to_html(anim, default_mode: str = "once", embed_limit_mb: float = 4.0) -> Em
     writer = _CaptionRecorder(fps=1000 / anim._interval, embed_frames=True,
                               default_mode=default_mode, embed_limit=embed_limit_mb)
     # PNG frames: the one image format that tools/nbval_sanitize.cfg replaces.
-    with tempfile.TemporaryDirectory() as tmp, plt.rc_context({"animation.frame_format": "png"}):
+    with tempfile.TemporaryDirectory() as tmp, plt.rc_context({"animation.frame_format": "png"}), \
+            _no_idle_draw(fig.canvas):
         path = pathlib.Path(tmp, "player.html")
         anim.save(str(path), writer=writer)
         html = path.read_text(encoding="utf-8")
