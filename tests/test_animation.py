@@ -98,3 +98,14 @@ def test_player_id_is_checked():
         set_player_id('<img id="_anim_img' + "a" * 32 + '">', "a-b")
     with pytest.raises(ValueError, match="Expected matplotlib's jshtml player"):
         set_player_id("<div></div>", "ab")
+
+
+def test_player_is_accessible():
+    """The player's image has an alt text (the author's, or a default) and its slider a name."""
+    default = to_html(animation(n=2))
+    assert '" alt="An animation of 2 frames (Play, or step through them with the slider)">' in default.data
+    assert default.data.count('aria-label="Frame"') == 1
+    mine = to_html(animation(n=2), alt="A bar turning about z")
+    assert 'alt="A bar turning about z"' in mine.data and mine.player_id != default.player_id
+    with pytest.raises(ValueError, match="Expected an alt text"):
+        to_html(animation(n=2), alt=" ")

@@ -39,7 +39,6 @@ _P2 = "phase 2 (notebook): "
 _PINS = "phase 2 (robotics1.plotting.animation.to_html, see STATUS-page.md): "
 for _ch in CHAPTERS:
     PENDING[("test_axe_no_serious_violations", _ch)] = _PINS + "player image without alt, slider without a label"
-    PENDING[("test_player_controls_named", _ch)] = _PINS + "frame slider without an accessible name"
     PENDING[("test_every_image_has_alt_text", _ch)] = _P2 + "figures without mystnb.image.alt; " + _PINS + "no alt"
     PENDING[("test_figure_text_legible", _ch)] = ("phase 2 (robotics1.plotting): the PNGs carry no "
                                                   "robotics1:min-text-pt chunk")

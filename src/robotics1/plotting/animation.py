@@ -17,13 +17,15 @@ be a result, not pixels, so:
 
 Its buttons used Font Awesome icons from a CDN stylesheet; the stylesheet
 link is dropped and each icon replaced by a Unicode glyph, so the player
-works with no network (an open-book exam may have none).
+works with no network (an open-book exam may have none). Its image gets an
+alt text and its frame slider a name, for screen readers.
 """
 
 from __future__ import annotations
 
 import contextlib
 import hashlib
+import html as html_escape
 import pathlib
 import re
 import tempfile
@@ -31,7 +33,7 @@ import tempfile
 import matplotlib.pyplot as plt
 from matplotlib.animation import HTMLWriter
 
-__all__ = ["to_html", "EmbeddedAnimation", "set_player_id", "offline_jshtml"]
+__all__ = ["to_html", "EmbeddedAnimation", "set_player_id", "offline_jshtml", "accessible_jshtml"]
 
 _UUID = re.compile(r"_anim_img([0-9a-f]{32})")
 _CDN_STYLESHEET = re.compile(r'<link rel="stylesheet"\s+href="https://[^"]*font-awesome[^"]*">\s*')
@@ -83,6 +85,26 @@ def set_player_id(html: str, player_id: str) -> str:
     if not m:
         raise ValueError("Expected matplotlib's jshtml player (an '_anim_img<id>' element), got other HTML.")
     return html.replace(m.group(1), player_id)
+
+
+_IMG = re.compile(r'<img id="_anim_img(\w+)">')
+_SLIDER = 'type="range" class="anim-slider"'
+
+
+def accessible_jshtml(html: str, alt: str) -> str:
+    """Give the player's image an alt text and its frame slider a name.
+
+    Examples
+    --------
+    >>> accessible_jshtml('<img id="_anim_imgab"><input id="s" type="range" class="anim-slider">', 'A "turn"')
+    '<img id="_anim_imgab" alt="A &quot;turn&quot;"><input id="s" type="range" class="anim-slider" aria-label="Frame">'
+    """
+    if not alt.strip():
+        raise ValueError(f"Expected an alt text saying what the animation shows, got {alt!r}.")
+    if len(_IMG.findall(html)) != 1 or html.count(_SLIDER) != 1:
+        raise ValueError("Expected matplotlib's jshtml player (one image, one frame slider), got other HTML.")
+    html = _IMG.sub(lambda m: f'<img id="_anim_img{m.group(1)}" alt="{html_escape.escape(alt)}">', html)
+    return html.replace(_SLIDER, _SLIDER + ' aria-label="Frame"')
 
 
 def _captions(fig) -> str:
@@ -180,7 +202,8 @@ class EmbeddedAnimation:
         return "\n".join(lines)
 
 
-def to_html(anim, default_mode: str = "once", embed_limit_mb: float = 4.0) -> EmbeddedAnimation:
+def to_html(anim, default_mode: str = "once", embed_limit_mb: float = 4.0,
+            alt: str | None = None) -> EmbeddedAnimation:
     """Render ``anim`` offscreen to an embedded JavaScript player.
 
     Parameters
@@ -191,6 +214,11 @@ def to_html(anim, default_mode: str = "once", embed_limit_mb: float = 4.0) -> Em
     embed_limit_mb : float
         Raise ``ValueError`` beyond this size of embedded frames (matplotlib
         would warn and drop frames); keep chapter pages light (under 3 MB).
+    alt : str, optional
+        The player image's alt text: what the animation shows, in a sentence
+        (not the answer it animates to: the alt is read with the solutions
+        closed). By default "An animation of N frames ...", which says
+        nothing of its content.
 
     Returns
     -------
@@ -229,7 +257,9 @@ def to_html(anim, default_mode: str = "once", embed_limit_mb: float = 4.0) -> Em
         raise ValueError(f"Expected all {len(writer.captions)} frames under embed_limit_mb={embed_limit_mb},"
                          f" got only {n_frames} embedded: use fewer frames, a smaller figure or a lower dpi.")
     interval_ms = 1000 // writer.fps   # what matplotlib's player uses
-    identity = repr((n_frames, interval_ms, default_mode, writer.captions, _labels(fig)))
+    if alt is None:
+        alt = f"An animation of {n_frames} frames (Play, or step through them with the slider)"
+    identity = repr((n_frames, interval_ms, default_mode, writer.captions, _labels(fig), alt))
     player_id = hashlib.sha256(identity.encode()).hexdigest()[:32]
-    html = set_player_id(offline_jshtml(html), player_id)
+    html = set_player_id(accessible_jshtml(offline_jshtml(html), alt), player_id)
     return EmbeddedAnimation(html, n_frames, int(interval_ms), default_mode, writer.captions, player_id)
