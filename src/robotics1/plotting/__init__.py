@@ -14,4 +14,13 @@ One API: every artist class takes the axes first (``FrameArtist(ax, ...)``,
 ``set_angles``) method that a ``FuncAnimation`` can drive, returning its
 matplotlib artists; every ``plot_*`` function takes ``ax=None`` as a keyword
 (a new axes when None) and returns the axes.
+
+Importing this package inside IPython (a notebook's kernel) makes figures
+display as PNG that state their smallest font size
+(:func:`~robotics1.plotting.pngmeta.enable_in_ipython`, for the book's
+legibility test): no notebook cell needs to change.
 """
+
+from .pngmeta import enable_in_ipython as _enable_in_ipython
+
+_enable_in_ipython()

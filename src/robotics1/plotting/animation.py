@@ -15,6 +15,11 @@ be a result, not pixels, so:
 * the output's ``text/plain`` part states the result that nbval compares:
   the frame count, the timing and each frame's caption.
 
+Each frame is a 256-colour palette PNG (about 2.5 times smaller than the RGBA
+PNG matplotlib writes; fewer colours discolour the axes) carrying its dpi and
+its smallest font size (:mod:`robotics1.plotting.pngmeta`), so that the
+browser tests can check its text is legible where the page shows it.
+
 Its buttons used Font Awesome icons from a CDN stylesheet; the stylesheet
 link is dropped and each icon replaced by a Unicode glyph, so the player
 works with no network (an open-book exam may have none). Its image gets an
@@ -23,15 +28,19 @@ alt text and its frame slider a name, for screen readers.
 
 from __future__ import annotations
 
+import base64
 import contextlib
 import hashlib
 import html as html_escape
+import io
 import pathlib
 import re
 import tempfile
 
 import matplotlib.pyplot as plt
 from matplotlib.animation import HTMLWriter
+
+from .pngmeta import palette_png, recording_text_sizes
 
 __all__ = ["to_html", "EmbeddedAnimation", "set_player_id", "offline_jshtml", "accessible_jshtml"]
 
@@ -148,15 +157,31 @@ def _no_idle_draw(canvas):
 
 
 class _CaptionRecorder(HTMLWriter):
-    """matplotlib's HTML writer, noting each frame's captions as it saves the frame."""
+    """matplotlib's HTML writer (embedded frames), noting each frame's captions as it saves the frame.
+
+    Each frame is a 256-colour palette PNG (about 2.5 times smaller than
+    matplotlib's RGBA PNG) with its dpi and the smallest font size drawn into
+    it (:data:`robotics1.plotting.pngmeta.FONT_CHUNK`).
+    """
 
     def setup(self, fig, outfile, dpi=None, frame_dir=None):
         self.captions: list[str] = []
         super().setup(fig, outfile, dpi, frame_dir)
 
     def grab_frame(self, **savefig_kwargs):
+        # HTMLWriter.grab_frame's embedded branch, with the frame re-encoded before it counts
         self.captions.append(_captions(self.fig))
-        super().grab_frame(**savefig_kwargs)
+        if self._hit_limit:
+            return
+        buf = io.BytesIO()
+        with recording_text_sizes() as sizes:
+            self.fig.savefig(buf, format="png", dpi=self.dpi, **savefig_kwargs)
+        data64 = base64.encodebytes(palette_png(buf.getvalue(), min_pt=sizes.min())).decode("ascii")
+        self._total_bytes += len(data64)
+        if self._total_bytes >= self._bytes_limit:
+            self._hit_limit = True   # to_html raises: fewer frames embedded than captions
+        else:
+            self._saved_frames.append(data64)
 
 
 class EmbeddedAnimation:
