@@ -37,6 +37,7 @@ import PIL.PngImagePlugin
 __all__ = ["FONT_CHUNK", "min_text_pt", "recording_text_sizes", "add_text_chunk", "png_text",
            "figure_png", "palette_png", "enable_in_ipython"]
 
+#: The key of the PNG ``tEXt`` chunk that holds the smallest font size, in points.
 FONT_CHUNK = "robotics1:min-text-pt"
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
