@@ -40,8 +40,6 @@ _PINS = "phase 2 (robotics1.plotting.animation.to_html, see STATUS-page.md): "
 for _ch in CHAPTERS:
     PENDING[("test_axe_no_serious_violations", _ch)] = _PINS + "player image without alt, slider without a label"
     PENDING[("test_every_image_has_alt_text", _ch)] = _P2 + "figures without mystnb.image.alt; " + _PINS + "no alt"
-    PENDING[("test_figure_text_legible", _ch)] = ("phase 2 (robotics1.plotting): the PNGs carry no "
-                                                  "robotics1:min-text-pt chunk")
     PENDING[("test_each_step_ends_with_a_result_box", _ch)] = _P2 + "no result boxes yet"
     PENDING[("test_no_answer_visible_before_solutions", _ch)] = _P2 + "answers visible with the solutions closed"
 for _n, _why in {"1": "R_in, R_fin, R_if (symbolic) and the ATAN2 line", "2": "the symbolic T_2 and T_3",
@@ -54,6 +52,15 @@ PENDING[("test_answers_are_in_the_solutions", "book/exercise1")] = \
     _P2 + "R_if is not shown whole with 4 decimals (rows 2-3: -0.3624 0.2026 0.9097 0.3598 -0.8700 0.3371)"
 PENDING[("test_answers_are_in_the_solutions", "book/exercise2")] = \
     _P2 + "the final wT_c is not shown whole with 4 decimals (only its first row, partly)"
+# Legibility: every PNG now states its smallest font size (robotics1.plotting.pngmeta); what is
+# still under 11 px at 1280 px, solutions open (measured 22:15, notebook cells to change):
+for _n, _why in {
+        "1": "Fig. E1.2 8 pt at dpi 100 shown 704/890 px: 8.8 px",
+        "2": "the animation 7 pt at dpi 72: 7.0 px; Fig. E2.1 7 pt shown 704/852 px: 8.0 px",
+        "3": "Fig. E3.2 8 pt shown 637/877 px: 8.1 px",
+        "4": "the animation 9 pt at dpi 64: 8.0 px; Fig. E4.2 10 pt shown 704/889 px: 11.0 px (10.997)",
+        "5": "Fig. E5.1 7.5 pt: 10.4 px; Fig. E5.2 7 pt: 9.7 px"}.items():
+    PENDING[("test_figure_text_legible", f"book/exercise{_n}")] = _P2 + _why
 # Exercise 3 (helper lab): result boxes, answers hidden, link transforms one below the other done;
 # what it still waits for is to_html (alt, slider name) and the min-text-pt chunk
 for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
