@@ -439,6 +439,17 @@ def test_one_search_box(at, label, name):
     assert len(boxes) == 1, f"{name} at {label}: {len(boxes)} search boxes visible: {boxes}"
 
 
+@pytest.mark.parametrize("name", PAGES)
+def test_icons_come_from_the_subset(at, name):
+    """The icons come from the book's cut-down font (_static/icons, tools/icons.py): no page
+    loads the theme's full Font Awesome font or fontawesome.js (1.45 MB)."""
+    visit = at("laptop", name)
+    heavy = [u.rsplit("/", 1)[-1] for u in visit.requests
+             if re.search(r"fontawesome\.js|fa-(solid|regular|brands)-\d+\.(woff2?|ttf)", u)]
+    assert not heavy, f"{name} loads {heavy}: an icon is missing from the subset (run tools/icons.py)"
+    assert any("fa-solid-book.woff" in u for u in visit.requests), f"{name}: the icon subset is not used"
+
+
 # ------------------------------------------------------------------ accessibility
 
 @pytest.mark.parametrize("label", WIDTHS)
