@@ -51,10 +51,6 @@ for _n, _why in {"1": "R_in, R_fin, R_if (symbolic) and the ATAN2 line", "2": "t
 for _n in ("1", "2", "4"):
     PENDING[("test_visible_code_lines_not_more_than_prose", f"book/exercise{_n}")] = \
         _P2 + "more visible code lines than prose lines"
-PENDING[("test_answers_are_in_the_solutions", "book/exercise1")] = \
-    _P2 + "R_if is not shown whole with 4 decimals (rows 2-3: -0.3624 0.2026 0.9097 0.3598 -0.8700 0.3371)"
-PENDING[("test_answers_are_in_the_solutions", "book/exercise2")] = \
-    _P2 + "the final wT_c is not shown whole with 4 decimals (only its first row, partly)"
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
@@ -203,7 +199,11 @@ def open_all_solutions(page) -> None:
             .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
         document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
     }""")
-    page.wait_for_timeout(500)   # the 0.3 s fade-in of the toggles
+    # the content fades in (a 0.3 s CSS transition): wait until all of it is fully shown
+    page.wait_for_function("""() => [...document.querySelectorAll('.bd-article .solution, .bd-article .dropdown')]
+        .every(sol => [...sol.children].filter(c => !c.classList.contains('admonition-title'))
+                     .every(c => getComputedStyle(c).opacity === '1' && getComputedStyle(c).visibility !== 'hidden'))""",
+                           timeout=15_000)
 
 
 # ------------------------------------------------------------------ layout
