@@ -51,6 +51,9 @@ for _n, _why in {"1": "R_in, R_fin, R_if (symbolic) and the ATAN2 line", "2": "t
 for _n in ("1", "2", "4"):
     PENDING[("test_visible_code_lines_not_more_than_prose", f"book/exercise{_n}")] = \
         _P2 + "more visible code lines than prose lines"
+for _test in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
+              "test_visible_code_lines_not_more_than_prose"):
+    PENDING.pop((_test, "book/exercise4"), None)   # done (phase 2, helper "page")
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
