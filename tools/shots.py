@@ -20,7 +20,8 @@ sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
 from book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES, settle  # noqa: E402
 
-# SHOTS_WIDTHS=390 ./run shots: one width only
+# SHOTS_WIDTHS=390 ./run shots: one width only; SHOTS_PAGES=book/exercise4,book/intro: those pages
+ONLY = [p for p in os.environ.get("SHOTS_PAGES", "").split(",") if p]
 WIDTHS = tuple(int(w) for w in os.environ.get("SHOTS_WIDTHS", "1280,390").split(","))
 OPEN_ALL = """() => {
     document.querySelectorAll('.bd-article .toggle-hidden > .admonition-title .toggle-button')
@@ -45,7 +46,7 @@ def main(argv: list[str]) -> int:
             for width in WIDTHS:
                 ctx = browser.new_context(offline=True, service_workers="block",
                                           viewport={"width": width, "height": 900})
-                for name in PAGES:
+                for name in [p for p in PAGES if not ONLY or p in ONLY]:
                     page = ctx.new_page()
                     page.route("**/*", lambda r: r.continue_() if r.request.url.startswith(LOCAL_SCHEMES)
                                else r.abort())
