@@ -52,8 +52,9 @@ for _n in ("1", "2", "4"):
     PENDING[("test_visible_code_lines_not_more_than_prose", f"book/exercise{_n}")] = \
         _P2 + "more visible code lines than prose lines"
 for _test in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
-              "test_visible_code_lines_not_more_than_prose"):
-    PENDING.pop((_test, "book/exercise4"), None)   # done (phase 2, helper "page")
+              "test_visible_code_lines_not_more_than_prose", "test_nothing_wider_than_its_column"):
+    for _done in ("book/exercise4", "book/exercise2"):   # done (phase 2, helper "page")
+        PENDING.pop((_test, _done), None)
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
