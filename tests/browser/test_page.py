@@ -55,6 +55,11 @@ for _test in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_b
               "test_visible_code_lines_not_more_than_prose", "test_nothing_wider_than_its_column"):
     for _done in ("book/exercise4", "book/exercise2"):   # done (phase 2, helper "page")
         PENDING.pop((_test, _done), None)
+# Exercise 3 (helper lab): result boxes, answers hidden, link transforms one below the other done;
+# what it still waits for is to_html (alt, slider name) and the min-text-pt chunk
+for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
+               "test_nothing_wider_than_its_column"):
+    del PENDING[(_fixed, "book/exercise3")]
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
@@ -203,7 +208,11 @@ def open_all_solutions(page) -> None:
             .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
         document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
     }""")
-    # the content fades in (a 0.3 s CSS transition): wait until all of it is fully shown
+    # the content fades in (a 0.3 s CSS transition, longer on a loaded machine): until every
+    # finite CSS animation has ended, and all of it is fully shown
+    # (while a fade is at opacity 0, its text is not seen)
+    page.evaluate("""async () => { await Promise.all(document.getAnimations()
+        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
     page.wait_for_function("""() => [...document.querySelectorAll('.bd-article .solution, .bd-article .dropdown')]
         .every(sol => [...sol.children].filter(c => !c.classList.contains('admonition-title'))
                      .every(c => getComputedStyle(c).opacity === '1' && getComputedStyle(c).visibility !== 'hidden'))""",
