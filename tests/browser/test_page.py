@@ -50,10 +50,10 @@ for _n, _why in {"1": "R_in, R_fin, R_if (symbolic) and the ATAN2 line", "2": "t
 for _n in ("1", "2", "4"):
     PENDING[("test_visible_code_lines_not_more_than_prose", f"book/exercise{_n}")] = \
         _P2 + "more visible code lines than prose lines"
-PENDING[("test_answers_are_in_the_solutions", "book/exercise1")] = \
-    _P2 + "R_if is not shown whole with 4 decimals (rows 2-3: -0.3624 0.2026 0.9097 0.3598 -0.8700 0.3371)"
-PENDING[("test_answers_are_in_the_solutions", "book/exercise2")] = \
-    _P2 + "the final wT_c is not shown whole with 4 decimals (only its first row, partly)"
+for _test in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
+              "test_visible_code_lines_not_more_than_prose", "test_nothing_wider_than_its_column"):
+    for _done in ("book/exercise4", "book/exercise2"):   # done (phase 2, helper "page")
+        PENDING.pop((_test, _done), None)
 # Exercise 3 (helper lab): result boxes, answers hidden, link transforms one below the other done;
 # what it still waits for is to_html (alt, slider name) and the min-text-pt chunk
 for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
@@ -207,11 +207,15 @@ def open_all_solutions(page) -> None:
             .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
         document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
     }""")
-    page.wait_for_timeout(500)   # the 0.3 s fade-in of the toggles
-    # ... which on a loaded machine may last longer: until every finite CSS animation has ended
+    # the content fades in (a 0.3 s CSS transition, longer on a loaded machine): until every
+    # finite CSS animation has ended, and all of it is fully shown
     # (while a fade is at opacity 0, its text is not seen)
     page.evaluate("""async () => { await Promise.all(document.getAnimations()
         .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
+    page.wait_for_function("""() => [...document.querySelectorAll('.bd-article .solution, .bd-article .dropdown')]
+        .every(sol => [...sol.children].filter(c => !c.classList.contains('admonition-title'))
+                     .every(c => getComputedStyle(c).opacity === '1' && getComputedStyle(c).visibility !== 'hidden'))""",
+                           timeout=15_000)
 
 
 # ------------------------------------------------------------------ layout
@@ -446,6 +450,17 @@ def test_one_search_box(at, label, name):
         .filter(e => !e.closest('dialog') && e.checkVisibility({checkVisibilityCSS: true, checkOpacity: true})
                      && e.getBoundingClientRect().width > 0).map(e => e.className)""")
     assert len(boxes) == 1, f"{name} at {label}: {len(boxes)} search boxes visible: {boxes}"
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_icons_come_from_the_subset(at, name):
+    """The icons come from the book's cut-down font (_static/icons, tools/icons.py): no page
+    loads the theme's full Font Awesome font or fontawesome.js (1.45 MB)."""
+    visit = at("laptop", name)
+    heavy = [u.rsplit("/", 1)[-1] for u in visit.requests
+             if re.search(r"fontawesome\.js|fa-(solid|regular|brands)-\d+\.(woff2?|ttf)", u)]
+    assert not heavy, f"{name} loads {heavy}: an icon is missing from the subset (run tools/icons.py)"
+    assert any("fa-solid-book.woff" in u for u in visit.requests), f"{name}: the icon subset is not used"
 
 
 # ------------------------------------------------------------------ accessibility
