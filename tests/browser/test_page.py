@@ -204,6 +204,10 @@ def open_all_solutions(page) -> None:
         document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
     }""")
     page.wait_for_timeout(500)   # the 0.3 s fade-in of the toggles
+    # ... which on a loaded machine may last longer: until every finite CSS animation has ended
+    # (while a fade is at opacity 0, its text is not seen)
+    page.evaluate("""async () => { await Promise.all(document.getAnimations()
+        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
 
 
 # ------------------------------------------------------------------ layout
