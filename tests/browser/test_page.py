@@ -46,7 +46,7 @@ for _ch in CHAPTERS:
     PENDING[("test_each_step_ends_with_a_result_box", _ch)] = _P2 + "no result boxes yet"
     PENDING[("test_no_answer_visible_before_solutions", _ch)] = _P2 + "answers visible with the solutions closed"
 for _n, _why in {"1": "R_in, R_fin, R_if (symbolic) and the ATAN2 line", "2": "the symbolic T_2 and T_3",
-                 "3": "the product of the link transforms", "5": "0T4(q), the atan2 solution, the position"}.items():
+                 "3": "the product of the link transforms"}.items():
     PENDING[("test_nothing_wider_than_its_column", f"book/exercise{_n}")] = _P2 + _why + " wider than the column"
 for _n in ("1", "2", "4"):
     PENDING[("test_visible_code_lines_not_more_than_prose", f"book/exercise{_n}")] = \
@@ -55,6 +55,10 @@ PENDING[("test_answers_are_in_the_solutions", "book/exercise1")] = \
     _P2 + "R_if is not shown whole with 4 decimals (rows 2-3: -0.3624 0.2026 0.9097 0.3598 -0.8700 0.3371)"
 PENDING[("test_answers_are_in_the_solutions", "book/exercise2")] = \
     _P2 + "the final wT_c is not shown whole with 4 decimals (only its first row, partly)"
+# Exercise 5 (helper ch5): result boxes and answers hidden done; what it still waits for is to_html
+# (alt, slider name) and the min-text-pt chunk
+for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions"):
+    del PENDING[(_fixed, "book/exercise5")]
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
@@ -83,6 +87,8 @@ ANSWERS = {
 # normalization (no spaces, braces, parentheses, backslashes, \left/\right; lower case).
 ANSWER_TEX = {
     "3": ["lsinq3", "lcosq3"],                       # the direct kinematics q2 - L sin q3, q1 + L cos q3
+    "5": ["s1q3+lc1c4",                              # 0T4: its p_x = s1 q3 + L c1 c4 (c_i = cos q_i)
+          "pylcosalpha+pxq3"],                       # q1 = ATAN2{p_y L cos(alpha) + p_x q3, ...}
 }
 NUMBER = re.compile(r"(?<![\w.])[-−]?\d+(?:[.,]\d+)?(?![\w.])")
 
