@@ -55,6 +55,11 @@ PENDING[("test_answers_are_in_the_solutions", "book/exercise1")] = \
     _P2 + "R_if is not shown whole with 4 decimals (rows 2-3: -0.3624 0.2026 0.9097 0.3598 -0.8700 0.3371)"
 PENDING[("test_answers_are_in_the_solutions", "book/exercise2")] = \
     _P2 + "the final wT_c is not shown whole with 4 decimals (only its first row, partly)"
+# Exercise 1 (helper ch1): result boxes, answers behind solutions, folded code, whole answers
+for _t in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
+           "test_nothing_wider_than_its_column", "test_visible_code_lines_not_more_than_prose",
+           "test_answers_are_in_the_solutions"):
+    PENDING.pop((_t, "book/exercise1"), None)
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
@@ -204,6 +209,10 @@ def open_all_solutions(page) -> None:
         document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
     }""")
     page.wait_for_timeout(500)   # the 0.3 s fade-in of the toggles
+    # ... which takes longer on a loaded machine: wait until no fade is still running
+    page.wait_for_function("""() => document.getAnimations().every(a => a.playState !== 'running')
+        && [...document.querySelectorAll('.bd-article .admonition.toggle:not(.toggle-hidden) > .admonition-title ~ *')]
+            .every(e => getComputedStyle(e).opacity === '1')""")
 
 
 # ------------------------------------------------------------------ layout
