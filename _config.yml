@@ -43,6 +43,10 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  # puts _ext/ on sys.path for the book's own extension robotics1_live
+  # (listed in config.extensions below, like every other extension)
+  local_extensions:
+    robotics1_live: _ext/
   config:
     # The full extension list (it replaces Jupyter Book's default list, so add
     # a new extension HERE, not under `extra_extensions`, which this overrides).
@@ -62,6 +66,7 @@ sphinx:
       - sphinx_exercise
       - sphinx.ext.autodoc
       - sphinx.ext.napoleon
+      - robotics1_live          # _ext/robotics1_live.py: the live Play widgets (see its docstring)
     # MathJax 3 is served by the book itself (no CDN): _static/mathjax is a
     # symlink to node_modules/mathjax, which `./run build` installs with
     # `npm ci` from package-lock.json; Sphinx copies it to _build/html/_static.
@@ -100,7 +105,7 @@ sphinx:
       - [py:class, '[0-9]+']                           # the 3 of "shape (3, 3)"
       - [py:class, '.*[\s"''{}/()\[\]].*']           # prose: "float array", '{"regular", "singular"}'
       - [py:class, '.*\.']                             # a sentence ending in a period
-      - ['py:.*', '(numpy|np|sympy|sp|matplotlib|mpl_toolkits|scipy|IPython)(\..*)?']
+      - ['py:.*', '(numpy|np|sympy|sp|matplotlib|mpl_toolkits|scipy|IPython|ipywidgets)(\..*)?']
     nb_output_stderr: warn      # stderr in a stored output (e.g. a warning) fails the -W build
     nb_merge_streams: true
     numfig: false               # figures keep the exam's numbering (Fig. 1 ... 7), see CONTRIBUTING.md

@@ -60,6 +60,11 @@ for _t in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_befo
            "test_nothing_wider_than_its_column", "test_visible_code_lines_not_more_than_prose",
            "test_answers_are_in_the_solutions"):
     PENDING.pop((_t, "book/exercise1"), None)
+# Exercise 3 (helper lab): result boxes, answers hidden, link transforms one below the other done;
+# what it still waits for is to_html (alt, slider name) and the min-text-pt chunk
+for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
+               "test_nothing_wider_than_its_column"):
+    del PENDING[(_fixed, "book/exercise3")]
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
@@ -209,10 +214,10 @@ def open_all_solutions(page) -> None:
         document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
     }""")
     page.wait_for_timeout(500)   # the 0.3 s fade-in of the toggles
-    # ... which takes longer on a loaded machine: wait until no fade is still running
-    page.wait_for_function("""() => document.getAnimations().every(a => a.playState !== 'running')
-        && [...document.querySelectorAll('.bd-article .admonition.toggle:not(.toggle-hidden) > .admonition-title ~ *')]
-            .every(e => getComputedStyle(e).opacity === '1')""")
+    # ... which on a loaded machine may last longer: until every finite CSS animation has ended
+    # (while a fade is at opacity 0, its text is not seen)
+    page.evaluate("""async () => { await Promise.all(document.getAnimations()
+        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
 
 
 # ------------------------------------------------------------------ layout
@@ -292,7 +297,8 @@ CODE_AND_PROSE = """() => {
         if (seen(pre)) code += pre.textContent.replace(/\\n$/, '').split('\\n').length;
     }
     for (const el of document.querySelectorAll('.bd-article p, .bd-article li > p, .bd-article li:not(:has(p)), .bd-article dd, .bd-article .math.notranslate.nohighlight')) {
-        if (!seen(el) || el.closest('.cell_input, .cell_output, pre, nav, table')) continue;
+        // a live widget's labels and results (.r1-live) are a cell's output, computed in the page, not prose
+        if (!seen(el) || el.closest('.cell_input, .cell_output, .r1-live, pre, nav, table')) continue;
         const lh = parseFloat(getComputedStyle(el).lineHeight) || 24;
         prose += Math.max(1, Math.round(el.getBoundingClientRect().height / lh));
     }
