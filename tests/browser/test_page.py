@@ -54,6 +54,11 @@ for _test in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_b
               "test_visible_code_lines_not_more_than_prose", "test_nothing_wider_than_its_column"):
     for _done in ("book/exercise4", "book/exercise2"):   # done (phase 2, helper "page")
         PENDING.pop((_test, _done), None)
+# Exercise 1 (helper ch1): result boxes, answers behind solutions, folded code, whole answers
+for _t in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
+           "test_nothing_wider_than_its_column", "test_visible_code_lines_not_more_than_prose",
+           "test_answers_are_in_the_solutions"):
+    PENDING.pop((_t, "book/exercise1"), None)
 # Exercise 3 (helper lab): result boxes, answers hidden, link transforms one below the other done;
 # what it still waits for is to_html (alt, slider name) and the min-text-pt chunk
 for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
