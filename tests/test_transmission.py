@@ -106,3 +106,24 @@ def test_encoder_counts_exact_and_float_agree():
 def test_bad_input_is_refused_clearly(call, message):
     with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(".", r"\.")):
         call()
+
+
+def test_gear_names_and_indices_at_their_bounds():
+    train = tr.GearTrain([1.0, 2.0])
+    assert train.names == ("0", "1")
+    assert train.reduction("1", "0") == pytest.approx(0.5) and train.index(1) == 1
+    with pytest.raises(ValueError, match="Expected a gear index 0..1 or a name, got 2"):
+        train.index(2)
+    with pytest.raises(ValueError, match="Expected a gear index 0..1 or a name, got -1"):
+        train.index(-1)
+
+
+def test_encoder_counts_forgive_binary_rounding_only_within_rel_tol():
+    assert 360 / (3.0 * 0.3) > 400                      # 400.00000000000006 in floats
+    assert tr.encoder_pulses_per_turn(0.3, 3.0) == 400
+    assert tr.encoder_pulses_per_turn(0.3, 3.0, rel_tol=0.0) == 401
+    assert tr.encoder_pulses_per_turn(0.01, 0.25) == 144000
+    # 360 / 144 = 2.5 counts: within rel_tol = 0.2 of 2 (inclusive), else rounded up
+    assert tr.encoder_pulses_per_turn(144, 1, rel_tol=0.2) == 2
+    assert tr.encoder_pulses_per_turn(144, 1, rel_tol=0.19) == 3
+    assert tr.encoder_pulses_per_turn(sp.Integer(144), 1) == 3   # exact: ceiling

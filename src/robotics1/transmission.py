@@ -179,7 +179,7 @@ def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9)
     rel_tol : float
         With float data, ``360 / Delta_e`` is rounded up only when it exceeds
         an integer by more than this relative amount, so that binary rounding
-        (144000.00000000003) does not add a count. Default 1e-9.
+        (360 / (3.0 * 0.3) = 400.00000000000006) does not add a count. Default 1e-9.
 
     Returns
     -------
