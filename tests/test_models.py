@@ -135,3 +135,56 @@ def test_q3_keeps_full_precision_near_the_singular_cylinder(margin, L, alpha, di
     q3 = res.solutions[0][2]
     assert abs(mpmath.mpf(q3) - exact) / exact < 4e-16, (margin, q3, exact)
     assert res.measure == pytest.approx(margin, rel=1e-3)
+
+
+# ------------------------------------------------------------ the exam's data
+def test_the_exam_data_are_the_exams():
+    R = sp.Rational
+    assert rolling_cylinder.EXAM == {"h": R(1, 2), "r": R(1, 10), "d": R(3, 2), "vartheta": sp.pi / 3,
+                                     "varphi": -sp.pi / 2}
+    assert gear_train.EXAM == {"r_m": R(1, 2), "r_e": 40, "r_l": 10, "J_m": R(71, 100000), "tau_m": 10,
+                               "link_resolution": R(1, 100), "pulse_rate": 100}
+    assert gear_train.GEAR_NAMES == ("motor gear", "middle gear", "link gear")
+    assert gear_train.gear_train().names == gear_train.GEAR_NAMES
+    assert gear_train.gear_train().radii == (R(1, 2), 40, 10)
+    assert ppr_robot.Q3_RANGE == (-3 * sp.pi / 4, 0)
+    assert ppr_robot.EXAMPLE == {"L": 0.5, "q1_range": (0.5, 2.0), "q2_range": (0.5, 2.5)}
+    assert rppr_robot.EXAM == {"L": R(3, 2), "targets": {"r_d1": (2, 2, 4, -sp.pi / 4), "r_d2": (0, 0, 3, sp.pi / 2),
+                                                         "r_d3": (1, 1, 2, 0), "r_d4": (0, R(3, 2), 4, 0)}}
+
+
+def test_default_cylinder_pose_is_the_printed_one_exactly():
+    T = rolling_cylinder.cylinder_pose()
+    a = -sp.Rational(3, 2) / sp.Rational(1, 10) - sp.pi / 2        # alpha + varphi
+    th = sp.pi / 3
+    expected = sp.Matrix([[-sp.sin(th) * sp.cos(a), sp.sin(th) * sp.sin(a), sp.cos(th),
+                           sp.Rational(1, 4) * sp.cos(th) - sp.Rational(3, 2) * sp.sin(th)],
+                          [sp.cos(th) * sp.cos(a), -sp.cos(th) * sp.sin(a), sp.sin(th),
+                           sp.Rational(1, 4) * sp.sin(th) + sp.Rational(3, 2) * sp.cos(th)],
+                          [sp.sin(a), sp.cos(a), 0, sp.Rational(1, 10)], [0, 0, 0, 1]])
+    assert sp.simplify(T - expected) == sp.zeros(4, 4)
+    assert rolling_cylinder.initial_pose() == sp.Matrix([[0, 0, 1, sp.Rational(1, 4)], [1, 0, 0, 0],
+                                                         [0, 1, 0, sp.Rational(1, 10)], [0, 0, 0, 1]])
+    assert sp.simplify(rolling_cylinder.rolling() - sp.Matrix([[sp.cos(15), sp.sin(15), 0, sp.Rational(3, 2)],
+                                                               [-sp.sin(15), sp.cos(15), 0, 0],
+                                                               [0, 0, 1, 0], [0, 0, 0, 1]])) == sp.zeros(4, 4)
+
+
+def test_ppr_chain_is_table_2_with_the_printed_base_and_tool():
+    L = sp.Symbol("L", positive=True)
+    q1, q2, q3 = sp.symbols("q1:4", real=True)
+    chain = ppr_robot.dh_chain(L)
+    assert chain.table() == sp.Matrix([[-sp.pi / 2, 0, q1, 0], [-sp.pi / 2, 0, q2, -sp.pi / 2], [0, L, 0, q3]])
+    assert chain.joints == ("prismatic", "prismatic", "revolute")
+    assert chain.base == sp.Matrix([[0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 0], [0, 0, 0, 1]])
+    assert chain.tool == sp.Matrix([[0, 0, 1, 0], [0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 0, 1]])
+    p = sp.simplify(chain.fk((q1, q2, q3))[:3, 3])
+    assert sp.simplify(p - sp.Matrix([q2 - L * sp.sin(q3), q1 + L * sp.cos(q3), 0])) == sp.zeros(3, 1)
+    assert ppr_robot.phi_range() == (-sp.pi / 4, sp.pi / 2)
+    assert ppr_robot.to_workspace((q1, q2, q3)) == (q2, q1, q3 + sp.pi / 2)
+    assert ppr_robot.from_workspace((q2, q1, q3 + sp.pi / 2)) == (q1, q2, q3)
+    W = ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 2.5))
+    assert W.x_range == (0.5, 2.5) and W.y_range == (0.5, 2.0)          # u = q2, v = q1
+    with pytest.raises(ValueError, match="Expected the x range to be longer"):
+        ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 1.0))
+    ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 1.0), check_size=False)
