@@ -28,6 +28,11 @@ CASES = [
      {"tau_m": (NAN, "tau_m"), "J_m": (0.0, "J_m"), "J_l": (-1.0, "J_l"), "n": (-2.0, "n")}),
     ("optimal_reduction", tr.optimal_reduction, dict(J_m=1e-3, J_l=0.3),
      {"J_m": (-1.0, "J_m"), "J_l": (0.0, "J_l")}),
+    ("optimal_reduction nan", tr.optimal_reduction, dict(J_m=1e-3, J_l=0.3),
+     {"J_m": (NAN, "J_m"), "J_l": (NAN, "J_l")}),
+    ("matched_link_inertia nan", tr.matched_link_inertia, dict(J_m=1e-3, n=20), {"n": (NAN, "n")}),
+    ("link_acceleration nan", tr.link_acceleration, dict(tau_m=10, J_m=1e-3, J_l=0.3, n=20),
+     {"J_m": (NAN, "J_m"), "J_l": (NAN, "J_l"), "n": (NAN, "n")}),
     ("matched_link_inertia", tr.matched_link_inertia, dict(J_m=1e-3, n=20),
      {"J_m": (NAN, "J_m"), "n": (0.0, "n")}),
     ("matched_link_inertia positive", tr.matched_link_inertia, dict(J_m=1e-3, n=20),
@@ -146,3 +151,18 @@ def test_quadrature_accepts_each_of_1_2_4_and_rounds_up():
 def test_assert_printed_names_the_value():
     with pytest.raises(AssertionError, match=r"^J_l: computed 0.3 does not match"):
         assert_printed(0.3, 0.284, decimals=3, name="J_l")
+
+
+NAN_PARAMS = [(label, fn, good, arg, name) for label, fn, good, arg, bad, name in PARAMS
+              if not (isinstance(bad, float) and math.isnan(bad))
+              and arg not in ("ranges", "x_range", "y_range", "angle_range", "q1_range", "q2_range", "q3_range",
+                              "points")]
+
+
+@pytest.mark.parametrize("label, fn, good, arg, name", NAN_PARAMS, ids=[f"{p[0]}-{p[3]}" for p in NAN_PARAMS])
+def test_nan_in_any_argument_is_named_too(label, fn, good, arg, name):
+    """NaN reaches the one conversion (or the argument's own check) and is named there."""
+    if name.startswith("radius "):
+        name = arg                                           # answers() converts its data first
+    with pytest.raises(ValueError, match=rf"^Expected {re.escape(name)}\b"):
+        fn(**{**good, arg: NAN})

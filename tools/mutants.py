@@ -1,8 +1,8 @@
 """./run mutants [MODULE...]: mutation testing of the numeric modules and the models.
 
 A report, not part of ./run test or CI. It runs mutmut (pinned in requirements.txt;
-its configuration is [tool.mutmut] in pyproject.toml) on the mutants of the
-modules named (default: all of MODULES), then prints, per module and in all, how many mutants the tests killed
+its configuration is [tool.mutmut] in pyproject.toml) on the mutants of each
+module named (default: all of MODULES, in that order), then prints, per module and in all, how many mutants the tests killed
 and lists every survivor by name (``mutmut show NAME`` prints its diff). The
 score is killed / (killed + survived + no tests); a timeout counts as killed
 (the mutant made the tests hang), a mutant not yet checked is counted apart.
@@ -83,11 +83,12 @@ def main(argv: list[str]) -> int:
         print(f"[mutants] re-checking {sum(recheck(m) for m in modules)} survivors", file=sys.stderr)
     jobs = os.environ.get("MUTANT_JOBS", "1")
     mutmut = str(Path(sys.executable).parent / "mutmut")
-    # one mutmut run over the chosen modules' mutants (one collection of
-    # which tests cover which function), its progress line on stderr
-    print(f"[mutants] {', '.join(modules)} ({jobs} worker(s))", file=sys.stderr, flush=True)
-    subprocess.run([mutmut, "run", "--max-children", jobs, *(f"robotics1.{m}.*" for m in modules)], cwd=ROOT,
-                   stdout=sys.stderr, check=False)
+    # one mutmut run per module (mutmut's run over many modules at once
+    # stopped in its clean test run here), its progress on stderr
+    for module in modules:
+        print(f"[mutants] {module} ({jobs} worker(s))", file=sys.stderr, flush=True)
+        subprocess.run([mutmut, "run", "--max-children", jobs, f"robotics1.{module}.*"], cwd=ROOT,
+                       stdout=sys.stderr, check=False)
     total, survivors = Counter(), []
     print(f"\n{'module':28s} {'mutants':>8s} {'killed':>7s} {'survived':>9s} {'no tests':>9s} "
           f"{'unchecked':>9s} {'score':>7s}")

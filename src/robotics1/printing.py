@@ -23,7 +23,7 @@ def matrix_text(M, decimals: int = 4) -> str:
     column of fixed width (``-0.0000`` shown as ``0.0000``)."""
     decimals = integer(decimals, "decimals", minimum=0)
     _, (rows,) = inputs({"M": M}, symbolic=False)
-    A = np.round(np.array(rows, dtype=float), decimals) + 0.0
+    A = np.round(np.array(rows), decimals) + 0.0  # floats already (numeric backend)
     width = decimals + 4
     return np.array2string(A, formatter={"float": lambda x: f"{x:{width}.{decimals}f}"})
 
