@@ -63,3 +63,13 @@ def test_matrix_text_and_print_matrix(capsys):
     assert capsys.readouterr().out == "[[  1.0000]]\n"
     print_matrix([[1.0]], decimals=2)
     assert capsys.readouterr().out == "[[  1.00]]\n"
+
+
+def test_sympy_values_are_evaluated_beyond_double_precision():
+    """30 digits, then one rounding to a double: pi compares equal to math.pi even
+    at a tolerance below one double's spacing."""
+    import math
+    assert_printed(sp.pi, math.pi, decimals=16, slack=0.0)
+    assert_printed(sp.Matrix([[sp.pi, sp.E]]), [[math.pi, math.e]], decimals=16, slack=0.0)
+    with pytest.raises(AssertionError):
+        assert_printed(sp.pi, 3.141592653589792, decimals=16, slack=0.0)

@@ -24,8 +24,7 @@ __all__ = ["assert_printed"]
 
 
 def _to_float_array(x, what: str) -> np.ndarray:
-    if isinstance(x, sp.MatrixBase) or isinstance(x, sp.Basic):
-        x = sp.Matrix(x) if isinstance(x, sp.MatrixBase) else x
+    if isinstance(x, (sp.MatrixBase, sp.Basic)):
         try:
             return np.array(sp.N(x, 30).tolist() if isinstance(x, sp.MatrixBase) else float(sp.N(x, 30)),
                             dtype=float)
@@ -69,7 +68,7 @@ def assert_printed(value, printed, decimals: int, name: str | None = None,
     diff = np.abs(v - p)
     if np.all(diff <= tol):
         return
-    idx = np.unravel_index(int(np.argmax(diff)), diff.shape) if diff.shape else ()
+    idx = np.unravel_index(int(np.argmax(diff)), diff.shape)  # () for a scalar
     where = f"{label}[{', '.join(str(int(i)) for i in idx)}]" if idx else label
     raise AssertionError(
         f"{where}: computed {v[idx]:.6g} does not match the printed {p[idx]:.6g} at {decimals} decimals "
