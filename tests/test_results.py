@@ -73,3 +73,10 @@ def test_describe_and_str():
     assert free.describe(2) == "singular: q1, q5 free, q2 = 1.50, q3 = 0.00"
     assert InverseSolution(kind="none", reason="out").describe() == "none: no solution"
     assert str(InverseSolution(kind="none", reason="out")) == "none: no solution  [out]"
+
+
+def test_the_base_family_checks_then_leaves_the_formula_to_the_problem():
+    with pytest.raises(NotImplementedError):
+        InverseSolution(kind="singular", free=("t",)).family(0.0)
+    with pytest.raises(ValueError, match="Expected t to be a finite real number"):
+        InverseSolution(kind="singular", free=("t",)).family(float("nan"))

@@ -10,7 +10,8 @@ score is killed / (killed + survived + no tests); a timeout counts as killed
 Mutation runs are CPU heavy: one worker by default; MUTANT_JOBS=N for more.
 Results accumulate in mutants/ (gitignored): a second run only checks what
 changed or was not checked; ``--recheck`` checks the survivors again (after
-new tests).
+new tests); ``--report`` prints the report of what has been checked,
+without running anything.
 """
 
 from __future__ import annotations
@@ -73,7 +74,8 @@ def recheck(module: str) -> int:
 
 def main(argv: list[str]) -> int:
     again = "--recheck" in argv
-    argv = [a for a in argv if a != "--recheck"]
+    report_only = "--report" in argv
+    argv = [a for a in argv if a not in ("--recheck", "--report")]
     modules = argv or MODULES
     unknown = [m for m in modules if m not in MODULES]
     if unknown:
@@ -85,7 +87,7 @@ def main(argv: list[str]) -> int:
     mutmut = str(Path(sys.executable).parent / "mutmut")
     # one mutmut run per module (mutmut's run over many modules at once
     # stopped in its clean test run here), its progress on stderr
-    for module in modules:
+    for module in [] if report_only else modules:
         print(f"[mutants] {module} ({jobs} worker(s))", file=sys.stderr, flush=True)
         subprocess.run([mutmut, "run", "--max-children", jobs, f"robotics1.{module}.*"], cwd=ROOT,
                        stdout=sys.stderr, check=False)
