@@ -1,0 +1,92 @@
+"""Solve any data: ``./run solve EXERCISE key=value ... [--json]``.
+
+Prints every answer of one exercise of the midterm of 22 November 2024 for
+the data given, as text (``--decimals``, default 4) or, with ``--json``, as
+one JSON object at full precision. Values are numbers or expressions
+(``pi/6``, ``-3*pi/4``, ``7.1e-4``, ``sqrt(2)/2``); ``axis`` is three of
+them separated by commas. ``--exam`` takes the exam's own data (from
+book/data/midterm-2024-11-22.toml) for every key not given; for ``ex5``
+name the target too (``--exam r_d1``).
+
+Keys:
+  ex1  alpha beta gamma axis theta
+  ex2  h r d vartheta varphi
+  ex3  L q1_min q1_max q2_min q2_max q3_min q3_max
+  ex4  r_m r_e r_l J_m tau_m link_resolution_deg pulse_rate
+  ex5  L p_x p_y p_z alpha
+
+Bad data (a missing or unknown key, a workspace rectangle narrower than 2L,
+a zero axis, a negative radius, ...) print a one-line error naming the datum
+and exit with code 2.
+
+Examples:
+  ./run solve ex1 alpha=pi/2 beta=pi/4 gamma=-pi/4 axis=0,-sqrt(2)/2,sqrt(2)/2 theta=pi/6
+  ./run solve ex5 L=1.5 p_x=2 p_y=2 p_z=4 alpha=-pi/4 --json
+  ./run solve ex4 --exam pulse_rate=250
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+from robotics1 import exam
+
+
+def main(argv: list[str]) -> int:
+    if not argv or argv[0] in ("-h", "--help"):
+        print(__doc__.strip())
+        return 0 if argv else 2
+    exercise, rest = argv[0], argv[1:]
+    as_json, decimals, use_exam, target, data = False, 4, False, None, {}
+    try:
+        k = 0
+        while k < len(rest):
+            arg = rest[k]
+            if arg == "--json":
+                as_json = True
+            elif arg == "--decimals":
+                k += 1
+                decimals = int(rest[k]) if k < len(rest) and rest[k].isdigit() else None
+                if decimals is None or not 0 <= decimals <= 15:
+                    raise exam.DataError("--decimals: expected a whole number 0..15.")
+            elif arg == "--exam":
+                use_exam = True
+                if exercise == "ex5" and k + 1 < len(rest) and "=" not in rest[k + 1] \
+                        and not rest[k + 1].startswith("--"):
+                    k += 1
+                    target = rest[k]
+            elif "=" in arg and not arg.startswith("-"):
+                key, _, value = arg.partition("=")
+                if key in data:
+                    raise exam.DataError(f"{key}: given twice.")
+                data[key] = value
+            else:
+                raise exam.DataError(f"{arg}: expected key=value, --json, --decimals N or --exam "
+                                     f"(see ./run solve --help).")
+            k += 1
+        if exercise not in exam.KEYS:
+            raise exam.DataError(f"exercise: expected one of {', '.join(exam.KEYS)}, got {exercise!r}.")
+        if use_exam:
+            given = data
+            defaults = exam.exam_data(exercise, target or ("r_d1" if exercise == "ex5" else None))
+            if exercise == "ex5" and target is not None and target not in exam.load_data()["ex5"]["targets"]:
+                raise exam.DataError(f"--exam: expected a target r_d1 ... r_d4, got {target!r}.")
+            data = {**defaults, **given}
+        answers = exam.solve(exercise, data)
+    except (exam.DataError, KeyError) as err:
+        message = err.args[0] if isinstance(err, exam.DataError) else f"--exam: unknown target {err}."
+        print(f"./run solve {exercise}: {message}", file=sys.stderr)
+        return 2
+    except ValueError as err:   # the package's own check of the data (named in its message)
+        print(f"./run solve {exercise}: {err}", file=sys.stderr)
+        return 2
+    if as_json:
+        print(json.dumps(answers))
+    else:
+        print(exam.format_text(exercise, answers, decimals))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
