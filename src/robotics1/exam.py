@@ -99,7 +99,7 @@ _MAX_LENGTH = 200   # characters of one value: an expression, not a program
 def parse_value(text, name: str = "value"):
     """An exact sympy number from a number or an arithmetic expression.
 
-    The text is parsed with Python's :mod:`ast` and only numbers, ``+ - * / **``,
+    The text is parsed with Python's ``ast`` module and only numbers, ``+ - * / **``,
     parentheses, the constants ``pi`` and ``e`` and the functions ``sqrt sin
     cos tan asin acos atan atan2 exp log abs`` are accepted (nothing is
     evaluated by Python). A decimal literal is exact: ``"7.1e-4"`` is
