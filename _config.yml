@@ -95,7 +95,7 @@ sphinx:
     numfig: false               # figures keep the exam's numbering (Fig. 1 ... 7), see CONTRIBUTING.md
     exercise_style: solution_follow_exercise   # a solution block is titled just "Solution"
     html_static_path: [_static]
-    html_css_files: [book.css, players.css, practice.css]   # players.css: icons of the animation players
-    html_js_files: [check-answer.js]   # the practice pages' answer boxes (the book's own script, no CDN)
+    html_css_files: [book.css, players.css, practice.css, print.css]   # players.css: icons of the animation players
+    html_js_files: [check-answer.js, print.js]   # practice answer boxes; paper (the book's own, no CDN)
     suppress_warnings: ["mystnb.unknown_mime_type"]
     nb_ipywidgets_js: {}        # widgets have static stand-ins in the HTML; load no widget JS

@@ -1,0 +1,73 @@
+/* The book on paper: before printing (Ctrl+P, or ./run pdf, which calls
+ * robotics1PreparePrint() itself), open every solution, replace each
+ * animation by a strip of a few key frames (first, a third, two thirds,
+ * last) and shrink a displayed formula that is wider than the page. After
+ * printing the page is as it was (solutions closed again). See print.css. */
+(function () {
+  "use strict";
+
+  var opened = [];
+  var KEY_FRAMES = 4;
+
+  function strips() {
+    var players = document.querySelectorAll(".animation");
+    for (var i = 0; i < players.length; i++) {
+      var anim = players[i];
+      if (anim.nextElementSibling && anim.nextElementSibling.classList.contains("print-strip")) { continue; }
+      var img = anim.querySelector("img[id^='_anim_img']");
+      var player = img && window["anim" + img.id.slice("_anim_img".length)];
+      if (!player || !player.frames || !player.frames.length) { continue; }
+      var n = player.frames.length, picks = [];
+      for (var k = 0; k < KEY_FRAMES; k++) {
+        var f = Math.round(k * (n - 1) / (KEY_FRAMES - 1));
+        if (picks.indexOf(f) < 0) { picks.push(f); }
+      }
+      var strip = document.createElement("div");
+      strip.className = "print-strip";
+      picks.forEach(function (f) {
+        var fig = document.createElement("figure");
+        var frame = document.createElement("img");
+        frame.src = player.frames[f].src;
+        frame.alt = "frame " + (f + 1) + " of " + n;
+        var cap = document.createElement("figcaption");
+        cap.textContent = "frame " + (f + 1) + " of " + n;
+        fig.appendChild(frame);
+        fig.appendChild(cap);
+        strip.appendChild(fig);
+      });
+      anim.parentNode.insertBefore(strip, anim.nextSibling);
+    }
+  }
+
+  function openSolutions() {
+    var closed = document.querySelectorAll(".admonition.toggle-hidden");
+    for (var i = 0; i < closed.length; i++) {
+      closed[i].classList.remove("toggle-hidden");
+      opened.push(closed[i]);
+    }
+  }
+
+  function fitFormulas() {
+    var shown = document.querySelectorAll("mjx-container[display='true']");
+    for (var i = 0; i < shown.length; i++) {
+      var m = shown[i], room = m.parentNode.clientWidth, need = m.scrollWidth;
+      m.style.zoom = "";
+      if (room > 0 && need > room) { m.style.zoom = String(Math.floor(100 * room / need) / 100); }
+    }
+  }
+
+  function prepare() {
+    strips();
+    openSolutions();
+    fitFormulas();
+  }
+
+  function restore() {
+    opened.forEach(function (el) { el.classList.add("toggle-hidden"); });
+    opened = [];
+  }
+
+  window.robotics1PreparePrint = prepare;
+  window.addEventListener("beforeprint", prepare);
+  window.addEventListener("afterprint", restore);
+})();
