@@ -11,8 +11,9 @@ The pages are merged with pypdf, numbered "k / N" at the foot (a page-number
 layer printed by the same Chromium), with one bookmark per chapter.
 
 Writes ``_build/pdf/robotics1-midterm-2024-11-22.pdf`` (or ``--out``) from
-``_build/html`` (or ``--html``); ``./run pdf`` builds the book first when
-there is none. Before printing, every page is checked for content wider than
+``_build/html`` (or ``--html``), and a copy into that folder, beside
+``index.html``, where the introduction links it; ``./run pdf`` builds the book
+first when there is none. Before printing, every page is checked for content wider than
 the paper (it would be cut at the margin): any such element stops the tool.
 """
 
@@ -171,6 +172,7 @@ def merge(printed, numbers: bytes, out: pathlib.Path) -> dict:
     for title, start in starts:
         writer.add_outline_item(title=title, page_number=start)
     writer.add_metadata({"/Title": TITLE, "/Author": "The Robotics 1 book authors"})
+    writer.compress_identical_objects(remove_identicals=True, remove_orphans=True)   # shared fonts once
     out.parent.mkdir(parents=True, exist_ok=True)
     with open(out, "wb") as f:
         writer.write(f)
@@ -184,6 +186,8 @@ def make_pdf(html: pathlib.Path = ROOT / "_build" / "html", out: pathlib.Path = 
     t0 = time.perf_counter()
     printed, numbers = print_pages(html, exam_pages(toc))
     info = merge(printed, numbers, out)
+    # a copy beside the book's index.html, where the introduction links it
+    shutil.copyfile(out, html / out.name)
     info["seconds"] = time.perf_counter() - t0
     info["bytes"] = out.stat().st_size
     info["strips"] = sum(f["strips"] for *_, f in printed)
