@@ -77,58 +77,69 @@ OVERFLOW = """() => {
 }"""
 
 
-def print_pages(html: pathlib.Path, pages: list[str]) -> list[tuple[str, str, bytes, dict]]:
-    """Each page printed to PDF bytes: (name, title, bytes, facts)."""
+def print_pages(html: pathlib.Path, pages: list[str], browser=None):
+    """Each page printed to PDF bytes, [(name, title, bytes, facts)], and the page-number layer.
+
+    ``browser``: a playwright Chromium already running (the browser tests
+    pass theirs); by default one is started here."""
+    if browser is not None:
+        return _print_with(browser, html, pages)
     from playwright.sync_api import sync_playwright
 
-    out = []
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=CHROMIUM, args=ARGS, headless=True)
-        context = browser.new_context(offline=True, service_workers="block",
-                                      viewport={"width": A4_CSS_PX, "height": 1123})
-        context.set_default_timeout(TIMEOUT_MS)
-        blocked = []
-
-        def route(r):
-            if r.request.url.startswith(("file:", "data:", "blob:", "about:")):
-                r.continue_()
-            else:
-                blocked.append(r.request.url)
-                r.abort("internetdisconnected")
-
-        context.route("**/*", route)
         try:
-            for name in pages:
-                page = context.new_page()
-                page.goto((html / f"{name}.html").as_uri(), wait_until="load")
-                _settle(page)
-                page.emulate_media(media="print")
-                facts = page.evaluate("""() => {
-                    if (!window.robotics1PreparePrint) return null;
-                    window.robotics1PreparePrint();
-                    return {strips: document.querySelectorAll('.print-strip').length,
-                            animations: document.querySelectorAll('.animation').length,
-                            solutions: document.querySelectorAll('.admonition.solution').length,
-                            closed: document.querySelectorAll('.admonition.toggle-hidden').length};
-                }""")
-                if facts is None:
-                    raise SystemExit(f"{name}: the page has no _static/print.js (rebuild the book: ./run build)")
-                _settle(page)          # the strips' images
-                wide = page.evaluate(OVERFLOW)
-                if wide:
-                    raise SystemExit(f"{name}: content wider than the paper (it would be cut): {wide}")
-                if facts["strips"] != facts["animations"] or facts["closed"]:
-                    raise SystemExit(f"{name}: not ready for paper: {facts}")
-                heading = page.evaluate("() => (document.querySelector('.bd-article h1') || {}).textContent || ''")
-                pdf = page.pdf(format="A4", print_background=True, margin=MARGIN, prefer_css_page_size=True)
-                out.append((name, heading.replace("#", "").strip() or page.title(), pdf, facts))
-                page.close()
-            if blocked:
-                raise SystemExit(f"requests to the network while printing: {blocked[:5]}")
-            numbers = _page_numbers(context, sum(_count(p) for _, _, p, _ in out))
+            return _print_with(browser, html, pages)
         finally:
-            context.close()
             browser.close()
+
+
+def _print_with(browser, html, pages):
+    out = []
+    context = browser.new_context(offline=True, service_workers="block",
+                                  viewport={"width": A4_CSS_PX, "height": 1123})
+    context.set_default_timeout(TIMEOUT_MS)
+    blocked = []
+
+    def route(r):
+        if r.request.url.startswith(("file:", "data:", "blob:", "about:")):
+            r.continue_()
+        else:
+            blocked.append(r.request.url)
+            r.abort("internetdisconnected")
+
+    context.route("**/*", route)
+    try:
+        for name in pages:
+            page = context.new_page()
+            page.goto((html / f"{name}.html").as_uri(), wait_until="load")
+            _settle(page)
+            page.emulate_media(media="print")
+            facts = page.evaluate("""() => {
+                if (!window.robotics1PreparePrint) return null;
+                window.robotics1PreparePrint();
+                return {strips: document.querySelectorAll('.print-strip').length,
+                        animations: document.querySelectorAll('.animation').length,
+                        solutions: document.querySelectorAll('.admonition.solution').length,
+                        closed: document.querySelectorAll('.admonition.toggle-hidden').length};
+            }""")
+            if facts is None:
+                raise SystemExit(f"{name}: the page has no _static/print.js (rebuild the book: ./run build)")
+            _settle(page)          # the strips' images
+            wide = page.evaluate(OVERFLOW)
+            if wide:
+                raise SystemExit(f"{name}: content wider than the paper (it would be cut): {wide}")
+            if facts["strips"] != facts["animations"] or facts["closed"]:
+                raise SystemExit(f"{name}: not ready for paper: {facts}")
+            heading = page.evaluate("() => (document.querySelector('.bd-article h1') || {}).textContent || ''")
+            pdf = page.pdf(format="A4", print_background=True, margin=MARGIN, prefer_css_page_size=True)
+            out.append((name, heading.replace("#", "").strip() or page.title(), pdf, facts))
+            page.close()
+        if blocked:
+            raise SystemExit(f"requests to the network while printing: {blocked[:5]}")
+        numbers = _page_numbers(context, sum(_count(p) for _, _, p, _ in out))
+    finally:
+        context.close()
     return out, numbers
 
 
@@ -172,7 +183,7 @@ def merge(printed, numbers: bytes, out: pathlib.Path) -> dict:
     for title, start in starts:
         writer.add_outline_item(title=title, page_number=start)
     writer.add_metadata({"/Title": TITLE, "/Author": "The Robotics 1 book authors"})
-    writer.compress_identical_objects(remove_identicals=True, remove_orphans=True)   # shared fonts once
+    writer.compress_identical_objects(remove_duplicates=True, remove_unreferenced=True)   # shared fonts once
     out.parent.mkdir(parents=True, exist_ok=True)
     with open(out, "wb") as f:
         writer.write(f)
@@ -180,14 +191,14 @@ def merge(printed, numbers: bytes, out: pathlib.Path) -> dict:
 
 
 def make_pdf(html: pathlib.Path = ROOT / "_build" / "html", out: pathlib.Path = OUT,
-             toc: pathlib.Path = ROOT / "_toc.yml") -> dict:
+             toc: pathlib.Path = ROOT / "_toc.yml", browser=None) -> dict:
     if not (html / "index.html").exists():
         raise SystemExit(f"no built book in {html} (./run build)")
     t0 = time.perf_counter()
-    printed, numbers = print_pages(html, exam_pages(toc))
+    printed, numbers = print_pages(html, exam_pages(toc), browser)
     info = merge(printed, numbers, out)
     # a copy beside the book's index.html, where the introduction links it
-    shutil.copyfile(out, html / out.name)
+    shutil.copyfile(out, html / OUT.name)
     info["seconds"] = time.perf_counter() - t0
     info["bytes"] = out.stat().st_size
     info["strips"] = sum(f["strips"] for *_, f in printed)

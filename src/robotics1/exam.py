@@ -57,7 +57,7 @@ from .rotations import euler_from_rotation, rotation_from_axis_angle, rotation_f
 from .transforms import rotation_transform, transform_from
 from .workspace import rectangle_arc_workspace
 
-__all__ = ["KEYS", "ANSWERS", "DataError", "parse_value", "parse_data", "load_data", "exam_data",
+__all__ = ["KEYS", "ANSWERS", "DataError", "parse_value", "parse_data", "load_data", "exam_data", "exam_values",
            "solve", "ex1", "ex2", "ex3", "ex4", "ex5", "format_text"]
 
 #: The data keys of each exercise, in the order of the exam's text.
@@ -259,6 +259,19 @@ def exam_data(exercise: str, target: str | None = None, path=None) -> dict:
         parts = [p.strip() for p in targets[target].split(",")]
         table.update(zip(("p_x", "p_y", "p_z", "alpha"), parts))
     return table
+
+
+def exam_values(exercise: str, target: str | None = None, path=None) -> dict:
+    """The exam's data of one exercise, parsed exactly (what the chapters use).
+
+    Examples
+    --------
+    >>> exam_values("ex1")["theta"], exam_values("ex4")["J_m"]
+    (pi/6, 71/100000)
+    >>> exam_values("ex5", "r_d1")["alpha"]
+    -pi/4
+    """
+    return parse_data(exercise, exam_data(exercise, target, path))
 
 
 # ------------------------------------------------------------------ checks

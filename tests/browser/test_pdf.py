@@ -33,9 +33,9 @@ ANSWERS = {
 
 
 @pytest.fixture(scope="module")
-def printed(book, tmp_path_factory):
+def printed(book, browser, tmp_path_factory):
     out = tmp_path_factory.mktemp("pdf") / "robotics1-midterm-2024-11-22.pdf"
-    info = pdf_tool.make_pdf(book, out, ROOT / "_toc.yml")
+    info = pdf_tool.make_pdf(book, out, ROOT / "_toc.yml", browser=browser)
     return out, info, PdfReader(out)
 
 
