@@ -371,6 +371,8 @@ def figures(variant: dict, answers: dict, folder: pathlib.Path) -> dict:
         fig = plt.figure(figsize=(4.6, 3.6))
         ax = make_3d_axes(fig.add_subplot(projection="3d"),
                           limits=[(-span, span), (-span, span), (0, max(2.5 * r, 0.3))], elev=24, azim=-58)
+        top = max(2.5 * r, 0.3)
+        ax.set_zticks([0, round(top / 2, 2), round(top, 2)])
         plot_ground(ax)
         plot_frame(np.eye(4), ax=ax, length=0.6 * max(h, 0.3), label="w", colors=("0.5", "0.5", "0.5"),
                    linewidth=1.0)
@@ -660,7 +662,7 @@ def page(variant, exercises, figure_dir: str, title: str | None = None) -> str:
         for role, f, caption, name, k in e.fig_names:
             if role == "statement":
                 out += [f"{{ref}}`Fig. E{e.number}.{k} <{name}>` draws the data.", "",
-                        f"```{{figure}} {figure_dir}/{f}", f":name: {name}", f":width: 360px", "",
+                        f"```{{figure}} {figure_dir}/{f}", f":name: {name}", "",
                         f"Fig. E{e.number}.{k} — {caption}", "```", ""]
         out += ["```{raw} html", _boxes_html(label, e), "```", ""]
         out += [f"```{{solution-start}} {label}", ":class: dropdown", f":label: {label}-solution", "```", "",
@@ -668,7 +670,7 @@ def page(variant, exercises, figure_dir: str, title: str | None = None) -> str:
         for role, f, caption, name, k in e.fig_names:
             if role == "solution":
                 out += [f"{{ref}}`Fig. E{e.number}.{k} <{name}>` shows the result.", "",
-                        f"```{{figure}} {figure_dir}/{f}", f":name: {name}", f":width: 360px", "",
+                        f"```{{figure}} {figure_dir}/{f}", f":name: {name}", "",
                         f"Fig. E{e.number}.{k} — {caption}", "```", ""]
         out += ["Checked by an independent route:", ""] + [f"- {_md_escape(c)}" for c in e.checks] + [""]
         out += ["```{raw} html", _keys_html(label, e), "```", "", "```{solution-end}", "```", ""]
