@@ -348,7 +348,7 @@ def figures(variant: dict, answers: dict, folder: pathlib.Path) -> dict:
     from robotics1.plotting.frames import make_3d_axes, plot_cylinder, plot_frame, plot_ground
     from robotics1.plotting.gears import plot_gear_train
     from robotics1.plotting.robots import plot_boundary
-    from robotics1.transmission import GearTrain
+    from robotics1.models.gear_train import gear_train
 
     d = variant["data"]
     names = {}
@@ -392,8 +392,7 @@ def figures(variant: dict, answers: dict, folder: pathlib.Path) -> dict:
     names["ex3"] = "ex3-workspace.png"
     # Exercise 4 (statement): the gear train with its radii
     fig, ax = plt.subplots(figsize=(5.6, 3.0))
-    train = GearTrain([_f(d["ex4"][k]) for k in ("r_m", "r_e", "r_l")],
-                      names=("motor gear", "middle gear", "link gear"))
+    train = gear_train(*(_f(d["ex4"][k]) for k in ("r_m", "r_e", "r_l")))
     plot_gear_train(train, ax=ax)
     fig.tight_layout()
     _save(fig, folder / "ex4-gears.png")

@@ -51,11 +51,11 @@ import numpy as np
 import sympy as sp
 
 # --- the package's models and topic modules: every formula comes from here ---
-from . import transmission as _tr
-from . import rppr as _rppr
+from .models import gear_train as _gears
+from .models import ppr_robot as _ppr
+from .models import rppr_robot as _rppr
+from .models.rolling_cylinder import cylinder_pose as _cylinder_pose
 from .rotations import euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
-from .transforms import rotation_transform, transform_from
-from .workspace import rectangle_arc_workspace
 
 __all__ = ["KEYS", "ANSWERS", "DataError", "parse_value", "parse_data", "load_data", "exam_data", "exam_values",
            "solve", "ex1", "ex2", "ex3", "ex4", "ex5", "format_text"]
@@ -313,21 +313,12 @@ def ex1(alpha, beta, gamma, axis, theta) -> dict:
     R_if = R_i.T @ R_f
     sol = euler_from_rotation(R_if, "YXY", axes="fixed")
     out = {"R_i": _matrix(R_i), "R_f": _matrix(R_f), "R_if": _matrix(R_if), "kind": sol.kind,
-           "sigma": _f(sol.sigma), "solutions": [[_f(a) for a in s] for s in sol.solutions],
+           "sigma": _f(sol.measure), "solutions": [[_f(a) for a in s] for s in sol.solutions],
            "axis_unit": [_f(c) for c in r]}
     if sol.kind == "singular":
-        combination = "phi + psi" if sol.fixed == "sum" else "phi - psi"
+        combination = "phi + psi" if sol.combination == "sum" else "phi - psi"
         out["fixed"] = {"chi": _f(sol.middle), combination: _f(sol.value)}
     return out
-
-
-def _cylinder_pose(h, r, d, vartheta, varphi):
-    # TEMPORARY (until robotics1.models.rolling_cylinder is merged): the
-    # pose that Exercise 2 derives, T_vartheta @ wTc_in @ T_d @ T_varphi.
-    x_w, y_w, z_w = np.eye(3)
-    wTc_in = transform_from(np.column_stack([y_w, z_w, x_w]), [h / 2, 0, r])
-    T_d = transform_from(rotation_transform("z", -d / r)[:3, :3], [d, 0, 0])
-    return rotation_transform("z", vartheta) @ wTc_in @ T_d @ rotation_transform("z", varphi)
 
 
 def ex2(h, r, d, vartheta, varphi) -> dict:
@@ -357,9 +348,8 @@ def ex3(L, q1_min, q1_max, q2_min, q2_max, q3_min, q3_max) -> dict:
         raise DataError(f"q3_max: expected q3_max >= q3_min, got {_show(q3_max)} < {_show(q3_min)}.")
     if not q3_max - q3_min <= 2 * sp.pi:
         raise DataError(f"q3_max: expected q3_max - q3_min <= 2*pi, got {_show(q3_max - q3_min)}.")
-    # (u, v, phi) = (q2, q1, q3 + pi/2): the link's direction from x_w
-    W = rectangle_arc_workspace((float(q2_min), float(q2_max)), (float(q1_min), float(q1_max)), float(L),
-                                (float(q3_min + sp.pi / 2), float(q3_max + sp.pi / 2)))
+    W = _ppr.workspace(float(L), (float(q1_min), float(q1_max)), (float(q2_min), float(q2_max)),
+                       (float(q3_min), float(q3_max)))
     return {"vertices": [[_f(x), _f(y)] for x, y in W.vertices], "area": _f(W.area),
             "pieces": [p.kind for p in W.pieces], "_boundary": W}
 
@@ -375,19 +365,11 @@ def ex4(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate) -> dict:
         _positive(data, name, what)
     if not pulse_rate >= 0:
         raise DataError(f"pulse_rate: expected a count rate >= 0, got {_show(pulse_rate)}.")
-    train = _tr.GearTrain([r_m, r_e, r_l], names=("motor gear", "middle gear", "link gear"))
-    n_me = train.reduction("motor gear", "middle gear")
-    n_el = train.reduction("middle gear", "link gear")
-    n = train.reduction("motor gear", "link gear")
-    J_l = _tr.matched_link_inertia(J_m, n)
-    ddtheta_l = _tr.link_acceleration(tau_m, J_m, J_l, n)
-    N = _tr.encoder_pulses_per_turn(link_resolution_deg, n_el)
-    N_e = _tr.disc_lines(N, quadrature=4)
-    dtheta_e = _tr.speed_from_pulse_rate(pulse_rate, N)
-    dtheta_m = train.angle("motor gear", given="middle gear", value=dtheta_e)
-    return {"n_me": _f(n_me), "n_el": _f(n_el), "n": _f(n), "J_l": _f(J_l), "ddtheta_l": _f(ddtheta_l),
-            "N": int(N), "N_e": int(N_e), "dtheta_m_turns": _f(dtheta_m),
-            "dtheta_m_rad": _f(2 * sp.pi * dtheta_m)}
+    a = _gears.answers(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate)   # exact data: exact
+    return {"n_me": _f(a["n_me"]), "n_el": _f(a["n_el"]), "n": _f(a["n"]), "J_l": _f(a["J_l [kg m^2]"]),
+            "ddtheta_l": _f(a["ddtheta_l [rad/s^2]"]), "N": int(a["N [pulses/turn]"]),
+            "N_e": int(a["N_e [disc lines]"]), "dtheta_m_turns": _f(a["dtheta_m [turns/s]"]),
+            "dtheta_m_rad": _f(a["dtheta_m [rad/s]"])}
 
 
 def ex5(L, p_x, p_y, p_z, alpha) -> dict:
@@ -395,9 +377,9 @@ def ex5(L, p_x, p_y, p_z, alpha) -> dict:
     robot for the task target ``(p_x, p_y, p_z, alpha)``."""
     _positive(dict(L=L), "L", "the last link's length")
     res = _rppr.inverse_kinematics([float(v) for v in (p_x, p_y, p_z, alpha)], float(L))
-    fixed = {k: _f(v) for k, v in res.fixed.items()} if res.kind == "singular-infinite" else {}
+    fixed = {k: _f(v) for k, v in dict(res.fixed).items()} if res.kind == "singular-infinite" else {}
     return {"kind": res.kind, "solutions": [[_f(v) for v in q] for q in res.solutions], "fixed": fixed,
-            "margin": _f(res.margin), "reason": res.reason}
+            "margin": _f(res.measure), "reason": res.reason}
 
 
 _SOLVERS = {"ex1": ex1, "ex2": ex2, "ex3": ex3, "ex4": ex4, "ex5": ex5}
