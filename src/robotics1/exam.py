@@ -58,6 +58,7 @@ from .models.rolling_cylinder import cylinder_pose as _cylinder_pose
 from .rotations import euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
 
 __all__ = ["KEYS", "ANSWERS", "DataError", "parse_value", "parse_data", "load_data", "exam_data", "exam_values",
+           "exam_targets",
            "solve", "ex1", "ex2", "ex3", "ex4", "ex5", "format_text"]
 
 #: The data keys of each exercise, in the order of the exam's text.
@@ -272,6 +273,18 @@ def exam_values(exercise: str, target: str | None = None, path=None) -> dict:
     -pi/4
     """
     return parse_data(exercise, exam_data(exercise, target, path))
+
+
+def exam_targets(path=None) -> dict:
+    """Exercise 5's four task targets, ``r_d1`` ... ``r_d4`` -> ``(p_x, p_y, p_z, alpha)``, exact.
+
+    Examples
+    --------
+    >>> exam_targets()["r_d2"]
+    (0, 0, 3, pi/2)
+    """
+    targets = load_data(path)["ex5"]["targets"]
+    return {name: _vector(text, name, 4) for name, text in targets.items()}
 
 
 # ------------------------------------------------------------------ checks
