@@ -572,7 +572,8 @@ def build(variant: dict, answers: dict, checks: dict, figs: dict) -> list:
         f"$N_e = \\lceil N/4 \\rceil = {a4['N_e']}$ lines. "
         f"(d) $\\dot\\theta_m = -n_{{me}}\\, \\dot\\theta_e = {a4['dtheta_m_turns']:.4g}$ turns/s "
         f"$= {a4['dtheta_m_rad']:.4g}$ rad/s (the encoder turns against the motor).")
-    e.figures = [("statement", figs["ex4"], "The gear train with these radii (drawn to scale).")]
+    e.figures = [("statement", figs["ex4"], "The gear train with these radii (a gear too small to see is drawn "
+                                          "enlarged, as its label says).")]
     e.boxes = [("J_l", "J_l [kg m²]", a4["J_l"], _decimals_for(a4["J_l"])),
                ("ddtheta_l", "link acceleration [rad/s²]", a4["ddtheta_l"], _decimals_for(a4["ddtheta_l"])),
                ("N", "N [pulses/turn]", float(a4["N"]), 0), ("N_e", "N_e [disc lines]", float(a4["N_e"]), 0),
@@ -661,7 +662,7 @@ def page(variant, exercises, figure_dir: str, title: str | None = None) -> str:
         for role, f, caption, name, k in e.fig_names:
             if role == "statement":
                 out += [f"{{ref}}`Fig. E{e.number}.{k} <{name}>` draws the data.", "",
-                        f"```{{figure}} {figure_dir}/{f}", f":name: {name}", "",
+                        f"```{{figure}} {figure_dir}/{f}", f":name: {name}", f":alt: {ALT[f]}", "",
                         f"Fig. E{e.number}.{k} — {caption}", "```", ""]
         out += ["```{raw} html", _boxes_html(label, e), "```", ""]
         out += [f"```{{solution-start}} {label}", ":class: dropdown", f":label: {label}-solution", "```", "",
@@ -669,11 +670,21 @@ def page(variant, exercises, figure_dir: str, title: str | None = None) -> str:
         for role, f, caption, name, k in e.fig_names:
             if role == "solution":
                 out += [f"{{ref}}`Fig. E{e.number}.{k} <{name}>` shows the result.", "",
-                        f"```{{figure}} {figure_dir}/{f}", f":name: {name}", "",
+                        f"```{{figure}} {figure_dir}/{f}", f":name: {name}", f":alt: {ALT[f]}", "",
                         f"Fig. E{e.number}.{k} — {caption}", "```", ""]
         out += ["Checked by an independent route:", ""] + [f"- {_md_escape(c)}" for c in e.checks] + [""]
         out += ["```{raw} html", _keys_html(label, e), "```", "", "```{solution-end}", "```", ""]
     return "\n".join(out)
+
+
+#: Alt texts of the figures (what each shows, in words), by file name.
+ALT = {"ex1-frames.png": "Three frames in 3D: the world frame in grey, RF_i thin and RF_f thick",
+       "ex2-rest.png": "The cylinder lying on the ground at rest, with its frame RF_c at its centre",
+       "ex2-end.png": "The cylinder in its final pose on the ground, with its frame RF_c",
+       "ex3-workspace.png": "The primary workspace of the PPR robot, its corner points P1, P2, ... labelled, "
+                            "over the dashed rectangle of the prismatic joints",
+       "ex4-gears.png": "Three meshing gears, motor, middle (with the encoder) and link gear, with their radii",
+       "ex5-targets.png": "Top view: each target point with its dashed singular circle of radius L |cos alpha|"}
 
 
 def _md_escape(text: str) -> str:

@@ -144,5 +144,8 @@ def test_solutions_open_and_show_the_answers(fresh, practice_page):
              and f"{float(b['key']):.{b['decimals']}f}" in text]
     assert len(shown) >= len(boxes) // 3, f"{practice_page}: the opened solutions show few of the answers"
     assert page.locator(".bd-article .solution figure img").count() >= 3
+    bare = page.evaluate("""() => [...document.querySelectorAll('.bd-article img')]
+        .filter(img => (img.getAttribute('alt') || '').trim().split(/\\s+/).length < 3).map(img => img.src.slice(-30))""")
+    assert not bare, f"{practice_page}: images without an alt text: {bare}"
     problems = visit.problems()
     assert not problems, f"{practice_page}: " + "; ".join(problems)
