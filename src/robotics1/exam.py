@@ -5,17 +5,13 @@ Each exercise of the midterm of 22 November 2024 is a function of named data
 answer, computed by the package's models and topic modules (no formula is
 written here), as plain numbers, lists and strings (JSON-ready):
 
-====== ============================================= ==========================================
- ex     data                                          answers
-====== ============================================= ==========================================
- ex1    ``alpha beta gamma axis theta``               ``R_i R_f R_if kind sigma solutions``
- ex2    ``h r d vartheta varphi``                     ``wTc``
- ex3    ``L q1_min q1_max q2_min q2_max q3_min        ``vertices area pieces``
-        q3_max``
- ex4    ``r_m r_e r_l J_m tau_m link_resolution_deg   ``n_me n_el n J_l ddtheta_l N N_e
-        pulse_rate``                                  dtheta_m_turns dtheta_m_rad``
- ex5    ``L p_x p_y p_z alpha``                       ``kind solutions fixed``
-====== ============================================= ==========================================
+* ``ex1``: ``alpha beta gamma axis theta`` -> ``R_i R_f R_if kind sigma solutions``;
+* ``ex2``: ``h r d vartheta varphi`` -> ``wTc``;
+* ``ex3``: ``L``, ``q1_min q1_max``, ``q2_min q2_max``, ``q3_min q3_max`` ->
+  ``vertices area pieces``;
+* ``ex4``: ``r_m r_e r_l J_m tau_m``, ``link_resolution_deg``, ``pulse_rate`` ->
+  ``n_me n_el n J_l ddtheta_l N N_e``, ``dtheta_m_turns dtheta_m_rad``;
+* ``ex5``: ``L p_x p_y p_z alpha`` -> ``kind solutions fixed``.
 
 Values are numbers or expressions, parsed exactly and safely by
 :func:`parse_value` (no ``eval``): ``"pi/6"``, ``"-3*pi/4"``, ``"7.1e-4"``
