@@ -115,7 +115,9 @@ sphinx:
     # hidden sidebar toggles took the click handlers from the visible ones,
     # and whose search box duplicated the sidebar's) and without fontawesome.js
     templates_path: [_templates]
-    html_css_files: [book.css, players.css]   # players.css: icons of the animation players
-    html_js_files: [book.js]    # focusable boxes that scroll sideways (see the file)
+    html_css_files: [book.css, players.css, practice.css, print.css]   # players.css: icons of the animation players
+    # book.js: focusable boxes that scroll sideways (see the file); check-answer.js: the
+    # practice pages' answer boxes; print.js: the book on paper (all the book's own, no CDN)
+    html_js_files: [book.js, check-answer.js, print.js]
     suppress_warnings: ["mystnb.unknown_mime_type"]
     nb_ipywidgets_js: {}        # widgets have static stand-ins in the HTML; load no widget JS
