@@ -136,3 +136,23 @@ def open_page(context, book, page_name, query="", wait=True):
     if wait:
         settle(page)
     return visit
+
+
+def open_all_solutions(page) -> None:
+    """Open every solution dropdown and toggle of the page, as a reader who has tried, and wait
+    until their content is fully shown."""
+    page.evaluate("""() => {
+        document.querySelectorAll('.bd-article .solution.toggle-hidden > .admonition-title .toggle-button, '
+                                  + '.bd-article .toggle-hidden > .admonition-title .toggle-button')
+            .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
+        document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
+    }""")
+    # the content fades in (a 0.3 s CSS transition, longer on a loaded machine): until every
+    # finite CSS animation has ended, and all of it is fully shown
+    # (while a fade is at opacity 0, its text is not seen)
+    page.evaluate("""async () => { await Promise.all(document.getAnimations()
+        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
+    page.wait_for_function("""() => [...document.querySelectorAll('.bd-article .solution, .bd-article .dropdown')]
+        .every(sol => [...sol.children].filter(c => !c.classList.contains('admonition-title'))
+                     .every(c => getComputedStyle(c).opacity === '1' && getComputedStyle(c).visibility !== 'hidden'))""",
+                           timeout=15_000)

@@ -22,7 +22,7 @@ import re
 import numpy as np
 import pytest
 
-from book_pages import open_page
+from book_pages import open_all_solutions, open_page
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 _spec = importlib.util.spec_from_file_location("live_reference", ROOT / "tests" / "live_reference.py")
@@ -199,6 +199,7 @@ def test_every_displayed_number_is_the_packages(widget_page, widget):
 def test_keyboard_operates_every_control(widget_page, widget):
     """Tab to a control, an arrow key moves it one step, and the results follow."""
     page = widget_page(widget).page
+    open_all_solutions(page)   # a Play section may sit in a closed solution: the reader opens it first
     keys = list(controls_of(page, widget))
     for key in keys:
         sel = f"#r1-{widget}-{key}"

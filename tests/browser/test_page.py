@@ -22,7 +22,7 @@ import zlib
 
 import pytest
 
-from book_pages import PAGES, ROOT, TIMEOUT_MS, local_path, open_page
+from book_pages import PAGES, ROOT, TIMEOUT_MS, local_path, open_all_solutions, open_page
 
 WIDTHS = {"laptop": 1280, "phone": 390}
 CHAPTERS = [p for p in PAGES if re.fullmatch(r".*exercise\d+", p)]
@@ -35,39 +35,8 @@ AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
 PENDING: dict[tuple[str, str], str] = {}
 
 
-_P2 = "phase 2 (notebook): "
-_PINS = "phase 2 (robotics1.plotting.animation.to_html, see STATUS-page.md): "
 for _ch in CHAPTERS:
-    PENDING[("test_axe_no_serious_violations", _ch)] = _PINS + "player image without alt, slider without a label"
-    PENDING[("test_every_image_has_alt_text", _ch)] = _P2 + "figures without mystnb.image.alt; " + _PINS + "no alt"
-    PENDING[("test_figure_text_legible", _ch)] = ("phase 2 (robotics1.plotting): the PNGs carry no "
-                                                  "robotics1:min-text-pt chunk")
-    PENDING[("test_each_step_ends_with_a_result_box", _ch)] = _P2 + "no result boxes yet"
-    PENDING[("test_no_answer_visible_before_solutions", _ch)] = _P2 + "answers visible with the solutions closed"
-for _n, _why in {"1": "R_in, R_fin, R_if (symbolic) and the ATAN2 line", "2": "the symbolic T_2 and T_3",
-                 "3": "the product of the link transforms"}.items():
-    PENDING[("test_nothing_wider_than_its_column", f"book/exercise{_n}")] = _P2 + _why + " wider than the column"
-for _n in ("1", "2", "4"):
-    PENDING[("test_visible_code_lines_not_more_than_prose", f"book/exercise{_n}")] = \
-        _P2 + "more visible code lines than prose lines"
-for _test in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
-              "test_visible_code_lines_not_more_than_prose", "test_nothing_wider_than_its_column"):
-    for _done in ("book/exercise4", "book/exercise2"):   # done (phase 2, helper "page")
-        PENDING.pop((_test, _done), None)
-# Exercise 1 (helper ch1): result boxes, answers behind solutions, folded code, whole answers
-for _t in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
-           "test_nothing_wider_than_its_column", "test_visible_code_lines_not_more_than_prose",
-           "test_answers_are_in_the_solutions"):
-    PENDING.pop((_t, "book/exercise1"), None)
-# Exercise 3 (helper lab): result boxes, answers hidden, link transforms one below the other done;
-# what it still waits for is to_html (alt, slider name) and the min-text-pt chunk
-for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
-               "test_nothing_wider_than_its_column"):
-    del PENDING[(_fixed, "book/exercise3")]
-# Exercise 5 (helper ch5): result boxes and answers hidden done; what it still waits for is to_html
-# (alt, slider name) and the min-text-pt chunk
-for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions"):
-    del PENDING[(_fixed, "book/exercise5")]
+    PENDING[("test_figure_text_legible", _ch)] = "the PNGs carry no robotics1:min-text-pt chunk yet"
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
@@ -209,24 +178,6 @@ VISIBLE_TEXT = """() => {
     }
     return parts.join('\\n');
 }"""
-
-
-def open_all_solutions(page) -> None:
-    page.evaluate("""() => {
-        document.querySelectorAll('.bd-article .solution.toggle-hidden > .admonition-title .toggle-button, '
-                                  + '.bd-article .toggle-hidden > .admonition-title .toggle-button')
-            .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
-        document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
-    }""")
-    # the content fades in (a 0.3 s CSS transition, longer on a loaded machine): until every
-    # finite CSS animation has ended, and all of it is fully shown
-    # (while a fade is at opacity 0, its text is not seen)
-    page.evaluate("""async () => { await Promise.all(document.getAnimations()
-        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
-    page.wait_for_function("""() => [...document.querySelectorAll('.bd-article .solution, .bd-article .dropdown')]
-        .every(sol => [...sol.children].filter(c => !c.classList.contains('admonition-title'))
-                     .every(c => getComputedStyle(c).opacity === '1' && getComputedStyle(c).visibility !== 'hidden'))""",
-                           timeout=15_000)
 
 
 # ------------------------------------------------------------------ layout
