@@ -22,7 +22,7 @@ import zlib
 
 import pytest
 
-from book_pages import PAGES, ROOT, TIMEOUT_MS, local_path, open_page
+from book_pages import PAGES, ROOT, TIMEOUT_MS, local_path, open_all_solutions, open_page
 
 WIDTHS = {"laptop": 1280, "phone": 390}
 CHAPTERS = [p for p in PAGES if re.fullmatch(r".*exercise\d+", p)]
@@ -35,37 +35,8 @@ AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
 PENDING: dict[tuple[str, str], str] = {}
 
 
-_P2 = "phase 2 (notebook): "
-_PINS = "phase 2 (robotics1.plotting.animation.to_html, see STATUS-page.md): "
 for _ch in CHAPTERS:
-    PENDING[("test_axe_no_serious_violations", _ch)] = _PINS + "player image without alt, slider without a label"
-    PENDING[("test_every_image_has_alt_text", _ch)] = _P2 + "figures without mystnb.image.alt; " + _PINS + "no alt"
-    PENDING[("test_each_step_ends_with_a_result_box", _ch)] = _P2 + "no result boxes yet"
-    PENDING[("test_no_answer_visible_before_solutions", _ch)] = _P2 + "answers visible with the solutions closed"
-for _n, _why in {"1": "R_in, R_fin, R_if (symbolic) and the ATAN2 line", "2": "the symbolic T_2 and T_3",
-                 "3": "the product of the link transforms", "5": "0T4(q), the atan2 solution, the position"}.items():
-    PENDING[("test_nothing_wider_than_its_column", f"book/exercise{_n}")] = _P2 + _why + " wider than the column"
-for _n in ("1", "2", "4"):
-    PENDING[("test_visible_code_lines_not_more_than_prose", f"book/exercise{_n}")] = \
-        _P2 + "more visible code lines than prose lines"
-PENDING[("test_answers_are_in_the_solutions", "book/exercise1")] = \
-    _P2 + "R_if is not shown whole with 4 decimals (rows 2-3: -0.3624 0.2026 0.9097 0.3598 -0.8700 0.3371)"
-PENDING[("test_answers_are_in_the_solutions", "book/exercise2")] = \
-    _P2 + "the final wT_c is not shown whole with 4 decimals (only its first row, partly)"
-# Legibility: every PNG now states its smallest font size (robotics1.plotting.pngmeta); what is
-# still under 11 px at 1280 px, solutions open (measured 22:15, notebook cells to change):
-for _n, _why in {
-        "1": "Fig. E1.2 8 pt at dpi 100 shown 704/890 px: 8.8 px",
-        "2": "the animation 7 pt at dpi 72: 7.0 px; Fig. E2.1 7 pt shown 704/852 px: 8.0 px",
-        "3": "Fig. E3.2 8 pt shown 637/877 px: 8.1 px",
-        "4": "the animation 9 pt at dpi 64: 8.0 px; Fig. E4.2 10 pt shown 704/889 px: 11.0 px (10.997)",
-        "5": "Fig. E5.1 7.5 pt: 10.4 px; Fig. E5.2 7 pt: 9.7 px"}.items():
-    PENDING[("test_figure_text_legible", f"book/exercise{_n}")] = _P2 + _why
-# Exercise 3 (helper lab): result boxes, answers hidden, link transforms one below the other done;
-# what it still waits for is to_html (alt, slider name) and the min-text-pt chunk
-for _fixed in ("test_each_step_ends_with_a_result_box", "test_no_answer_visible_before_solutions",
-               "test_nothing_wider_than_its_column"):
-    del PENDING[(_fixed, "book/exercise3")]
+    PENDING[("test_figure_text_legible", _ch)] = "the PNGs carry no robotics1:min-text-pt chunk yet"
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
@@ -94,6 +65,8 @@ ANSWERS = {
 # normalization (no spaces, braces, parentheses, backslashes, \left/\right; lower case).
 ANSWER_TEX = {
     "3": ["lsinq3", "lcosq3"],                       # the direct kinematics q2 - L sin q3, q1 + L cos q3
+    "5": ["s1q3+lc1c4",                              # 0T4: its p_x = s1 q3 + L c1 c4 (c_i = cos q_i)
+          "pylcosalpha+pxq3"],                       # q1 = ATAN2{p_y L cos(alpha) + p_x q3, ...}
 }
 NUMBER = re.compile(r"(?<![\w.])[-−]?\d+(?:[.,]\d+)?(?![\w.])")
 
@@ -205,20 +178,6 @@ VISIBLE_TEXT = """() => {
     }
     return parts.join('\\n');
 }"""
-
-
-def open_all_solutions(page) -> None:
-    page.evaluate("""() => {
-        document.querySelectorAll('.bd-article .solution.toggle-hidden > .admonition-title .toggle-button, '
-                                  + '.bd-article .toggle-hidden > .admonition-title .toggle-button')
-            .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
-        document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
-    }""")
-    page.wait_for_timeout(500)   # the 0.3 s fade-in of the toggles
-    # ... which on a loaded machine may last longer: until every finite CSS animation has ended
-    # (while a fade is at opacity 0, its text is not seen)
-    page.evaluate("""async () => { await Promise.all(document.getAnimations()
-        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
 
 
 # ------------------------------------------------------------------ layout
@@ -453,6 +412,17 @@ def test_one_search_box(at, label, name):
         .filter(e => !e.closest('dialog') && e.checkVisibility({checkVisibilityCSS: true, checkOpacity: true})
                      && e.getBoundingClientRect().width > 0).map(e => e.className)""")
     assert len(boxes) == 1, f"{name} at {label}: {len(boxes)} search boxes visible: {boxes}"
+
+
+@pytest.mark.parametrize("name", PAGES)
+def test_icons_come_from_the_subset(at, name):
+    """The icons come from the book's cut-down font (_static/icons, tools/icons.py): no page
+    loads the theme's full Font Awesome font or fontawesome.js (1.45 MB)."""
+    visit = at("laptop", name)
+    heavy = [u.rsplit("/", 1)[-1] for u in visit.requests
+             if re.search(r"fontawesome\.js|fa-(solid|regular|brands)-\d+\.(woff2?|ttf)", u)]
+    assert not heavy, f"{name} loads {heavy}: an icon is missing from the subset (run tools/icons.py)"
+    assert any("fa-solid-book.woff" in u for u in visit.requests), f"{name}: the icon subset is not used"
 
 
 # ------------------------------------------------------------------ accessibility
