@@ -413,8 +413,12 @@ def test_navigation_next_and_previous(visits, fresh, book):
         assert not missing, f"{name}: the sidebar lacks {missing}"
     visit = fresh(PAGES[0])
     page = visit.page
+    # each page settles (MathJax, fonts, images) before the next click: a click while a font
+    # is still loading aborts that request (net::ERR_ABORTED), which is no missing file
+    settle(page)
     page.locator("a.right-next").click()
     page.wait_for_url(url_of(book, PAGES[1]), wait_until="domcontentloaded")
+    settle(page)
     page.locator("a.left-prev").click()
     page.wait_for_url(url_of(book, PAGES[0]), wait_until="domcontentloaded")
     settle(page)
