@@ -222,15 +222,13 @@ def test_ex4_other_data_by_arc_lengths():
         assert a["dtheta_m_rad"] == pytest.approx(2 * math.pi * a["dtheta_m_turns"])
 
 
-def fk_rppr(q, L):
-    """The task vector from the DH table (Table 1), product of the four DH matrices, written out here."""
-    def A(alpha, a, d, theta):
-        ca, sa, ct, st = math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta)
-        return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
-                         [0, sa, ca, d], [0, 0, 0, 1]])
-    q1, q2, q3, q4 = q
-    T = A(0, 0, 0, q1) @ A(math.pi / 2, 0, q2, 0) @ A(0, 0, q3, 0) @ A(0, L, 0, q4)
-    return np.array([*T[:3, 3], q4])
+# The task vector from Table 1, the four DH matrices multiplied out by hand: the one written-out
+# route, kept in tools/variant.py (which checks every variant with it), not in the package.
+_spec = importlib.util.spec_from_file_location("variant_tool", pathlib.Path(__file__).resolve().parents[1]
+                                               / "tools" / "variant.py")
+_variant = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_variant)
+fk_rppr = _variant.fk_rppr
 
 
 def test_ex5_other_data_by_forward_kinematics():
