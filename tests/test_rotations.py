@@ -638,8 +638,9 @@ def test_symbolic_check_compares_constant_entries_with_tol():
     assert check_rotation(np.array(R.subs(a, 0.4), dtype=float), tol=1e-3).shape == (3, 3)
 
 
+# plain ids: node ids must survive a command line (mutmut passes them to pytest)
 @pytest.mark.parametrize("bad", [3.0, None, "abc", (1.0, 2.0), [1, 2, 3, 4], np.zeros((2, 2)), (1.0, float("nan"), 0.0)],
-                         ids=repr)
+                         ids=["float", "None", "str", "2-tuple", "4-list", "2x2", "nan"])
 def test_skew_bad_input(bad):
     with pytest.raises(ValueError, match=r"Expected v to hold 3 real numbers|Expected v\[1\] to be a finite real"):
         skew(bad)
