@@ -23,7 +23,9 @@ browser tests can check its text is legible where the page shows it.
 Its buttons used Font Awesome icons from a CDN stylesheet; the stylesheet
 link is dropped and each icon replaced by a Unicode glyph, so the player
 works with no network (an open-book exam may have none). Its image gets an
-alt text and its frame slider a name, for screen readers.
+alt text and its frame slider a name, for screen readers. It starts (and
+decodes its frames) once the page has loaded, not before: decoding every frame
+of every player held back the page's load event by about half a second.
 """
 
 from __future__ import annotations
@@ -42,7 +44,8 @@ from matplotlib.animation import HTMLWriter
 
 from .pngmeta import palette_png, recording_text_sizes
 
-__all__ = ["to_html", "EmbeddedAnimation", "set_player_id", "offline_jshtml", "accessible_jshtml"]
+__all__ = ["to_html", "EmbeddedAnimation", "set_player_id", "offline_jshtml", "accessible_jshtml",
+           "start_after_load"]
 
 _UUID = re.compile(r"_anim_img([0-9a-f]{32})")
 _CDN_STYLESHEET = re.compile(r'<link rel="stylesheet"\s+href="https://[^"]*font-awesome[^"]*">\s*')
@@ -94,6 +97,44 @@ def set_player_id(html: str, player_id: str) -> str:
     if not m:
         raise ValueError("Expected matplotlib's jshtml player (an '_anim_img<id>' element), got other HTML.")
     return html.replace(m.group(1), player_id)
+
+
+# matplotlib's player starts in a zero timeout, before the page's load event
+_START = re.compile(r"/\* set a timeout to make sure all the above elements are created before\s+"
+                    r"the object is initialized\. \*/\s+setTimeout\(function\(\) \{\n(.*?)\n\s*\}, 0\);",
+                    flags=re.DOTALL)
+
+
+def start_after_load(html: str) -> str:
+    """Start matplotlib's player once the page has loaded (at once if it already has).
+
+    matplotlib's player creates an image for each embedded frame as soon as
+    its script runs, and the page's load event waits until all of them are
+    decoded. Started on ``load`` instead, the frames are decoded after the
+    page is shown; in JupyterLab, where an output arrives after the page has
+    loaded, the player starts at once.
+
+    Examples
+    --------
+    >>> html = ("/* set a timeout to make sure all the above elements are created before\\n"
+    ...         "   the object is initialized. */\\n    setTimeout(function() {\\n        go();\\n    }, 0);")
+    >>> print(start_after_load(html))
+    /* start once the page has loaded (its load event does not wait for the frames) */
+        var start = function() {
+            go();
+        };
+        if (document.readyState === "complete") setTimeout(start, 0);
+        else window.addEventListener("load", start);
+    """
+    found = _START.findall(html)
+    if len(found) != 1:
+        raise ValueError(f"Expected matplotlib's jshtml player (one start in a timeout), got {len(found)}.")
+    return _START.sub(lambda m: (
+        # a statement of its own ("var"): the line before it, a frame, ends with no ";"
+        "/* start once the page has loaded (its load event does not wait for the frames) */\n"
+        "    var start = function() {\n" + m.group(1) + "\n    };\n"
+        '    if (document.readyState === "complete") setTimeout(start, 0);\n'
+        '    else window.addEventListener("load", start);'), html)
 
 
 _IMG = re.compile(r'<img id="_anim_img(\w+)">')
@@ -286,5 +327,5 @@ def to_html(anim, default_mode: str = "once", embed_limit_mb: float = 4.0,
         alt = f"An animation of {n_frames} frames (Play, or step through them with the slider)"
     identity = repr((n_frames, interval_ms, default_mode, writer.captions, _labels(fig), alt))
     player_id = hashlib.sha256(identity.encode()).hexdigest()[:32]
-    html = set_player_id(accessible_jshtml(offline_jshtml(html), alt), player_id)
+    html = set_player_id(start_after_load(accessible_jshtml(offline_jshtml(html), alt)), player_id)
     return EmbeddedAnimation(html, n_frames, int(interval_ms), default_mode, writer.captions, player_id)
