@@ -76,11 +76,20 @@ sphinx:
     # tex-mml-chtml.js, which also carries MathML input and the 0.43 MB
     # context menu): TeX input (with autoload, so \boldsymbol etc. load on
     # demand), CommonHTML output, and the hidden MathML that screen readers
-    # read (assistive-mml).
+    # read (assistive-mml), and lazy typesetting (ui/lazy) of the solutions:
+    # a formula inside a solution is typeset when it comes near the screen,
+    # so the hundreds of formulas of the closed solutions cost nothing until
+    # the reader opens one (the page's load event no longer waits for them);
+    # everything else (statements, captions, prose, the API page) is typeset
+    # at once (lazyAlwaysTypeset: every child of a section that is neither a
+    # section nor a solution nor inside one). Before printing, print.js opens the solutions
+    # and has MathJax typeset what is left.
     mathjax_path: mathjax/es5/startup.js
     mathjax3_config:
       loader:
-        load: [input/tex, output/chtml, a11y/assistive-mml]
+        load: [input/tex, output/chtml, a11y/assistive-mml, ui/lazy]
+      options:
+        lazyAlwaysTypeset: [".bd-article section > :not(section, .solution, .solution *)"]
     # The theme's colour mode when the reader has not chosen one (without it,
     # an empty mode logs a console error on every page). Light: the figures
     # are drawn for a light background.

@@ -5,8 +5,10 @@
    must be reachable from the keyboard, or keyboard users cannot scroll it
    (WCAG 2.1.1; axe-core rule "scrollable-region-focusable"). Each such box
    that actually overflows gets tabindex="0" and a label saying what it is;
-   checked again after MathJax has typeset the page and when the window is
-   resized (a box that no longer overflows is taken out of the tab order). */
+   checked again after MathJax has typeset the page, whenever it typesets more
+   (it typesets lazily: a formula when it nears the screen, so those of a
+   solution when the reader opens it) and when the window is resized (a box
+   that no longer overflows is taken out of the tab order). */
 (function () {
   "use strict";
   var SELECTOR = [
@@ -57,6 +59,21 @@
       window.addEventListener("load", mark);
     }
     window.addEventListener("resize", later);
+    var article = document.querySelector(".bd-article");
+    if (article && window.MutationObserver) {
+      new MutationObserver(function (changes) {
+        for (var i = 0; i < changes.length; i++) {
+          for (var j = 0; j < changes[i].addedNodes.length; j++) {
+            var node = changes[i].addedNodes[j];
+            if (node.nodeName === "MJX-MATH" || (node.querySelector && node.querySelector("mjx-math"))) {
+              document.documentElement.removeAttribute("data-book-scroll-checked");
+              later();
+              return;
+            }
+          }
+        }
+      }).observe(article, {childList: true, subtree: true});
+    }
   }
 
   if (document.readyState === "loading") {

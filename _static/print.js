@@ -56,10 +56,17 @@
     }
   }
 
+  /* MathJax typesets lazily (a formula when it nears the screen): once the
+     solutions are open, every formula left is typeset, then fitted. Returns a
+     promise (./run pdf waits for it; on Ctrl+P, MathJax's own "beforeprint"
+     handler, which runs after this one, typesets what is left). */
   function prepare() {
     strips();
     openSolutions();
     fitFormulas();
+    var doc = window.MathJax && MathJax.startup && MathJax.startup.document;
+    if (doc && doc.lazyTypesetAll) { return doc.lazyTypesetAll().then(fitFormulas); }
+    return Promise.resolve();
   }
 
   function restore() {

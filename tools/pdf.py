@@ -30,6 +30,9 @@ import time
 import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests" / "browser"))
+
+from book_pages import settle  # noqa: E402  (the browser tests' wait: MathJax, fonts, images)
 OUT = ROOT / "_build" / "pdf" / "robotics1-midterm-2024-11-22.pdf"
 CHROMIUM = os.environ.get("ROBOTICS1_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
 ARGS = ["--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
@@ -50,17 +53,6 @@ def exam_pages(toc_path: pathlib.Path = ROOT / "_toc.yml") -> list[str]:
     else:
         chapters = [c for c in toc["chapters"] if "exercise" in c["file"]]
     return pages + [str(pathlib.PurePosixPath(c["file"]).with_suffix("")) for c in chapters]
-
-
-def _settle(page):
-    page.wait_for_load_state("load")
-    page.evaluate("""async () => {
-        if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
-        await document.fonts.ready;
-        for (const img of document.images) { img.loading = 'eager'; }
-        await Promise.all([...document.images].map(img => img.complete ? null :
-            new Promise(done => { img.onload = img.onerror = done; })));
-    }""")
 
 
 OVERFLOW = """() => {
@@ -113,11 +105,11 @@ def _print_with(browser, html, pages):
         for name in pages:
             page = context.new_page()
             page.goto((html / f"{name}.html").as_uri(), wait_until="load")
-            _settle(page)
+            settle(page)
             page.emulate_media(media="print")
-            facts = page.evaluate("""() => {
+            facts = page.evaluate("""async () => {
                 if (!window.robotics1PreparePrint) return null;
-                window.robotics1PreparePrint();
+                await window.robotics1PreparePrint();   // solutions open, then every formula typeset
                 return {strips: document.querySelectorAll('.print-strip').length,
                         animations: document.querySelectorAll('.animation').length,
                         solutions: document.querySelectorAll('.admonition.solution').length,
@@ -125,7 +117,7 @@ def _print_with(browser, html, pages):
             }""")
             if facts is None:
                 raise SystemExit(f"{name}: the page has no _static/print.js (rebuild the book: ./run build)")
-            _settle(page)          # the strips' images
+            settle(page)          # the strips' images
             wide = page.evaluate(OVERFLOW)
             if wide:
                 raise SystemExit(f"{name}: content wider than the paper (it would be cut): {wide}")

@@ -156,3 +156,17 @@ def open_all_solutions(page) -> None:
         .every(sol => [...sol.children].filter(c => !c.classList.contains('admonition-title'))
                      .every(c => getComputedStyle(c).opacity === '1' && getComputedStyle(c).visibility !== 'hidden'))""",
                            timeout=15_000)
+    typeset_all(page)
+
+
+def typeset_all(page) -> None:
+    """Typeset every formula of the page now (MathJax typesets lazily, ui/lazy: a formula
+    when it nears the screen), then wait until _static/book.js has marked the wide ones
+    that scroll."""
+    page.evaluate("""async () => {
+        const doc = window.MathJax && MathJax.startup && MathJax.startup.document;
+        if (doc && doc.lazyTypesetAll) { await doc.lazyTypesetAll(); }
+    }""")
+    page.wait_for_function("() => !document.querySelector('.bd-article mjx-lazy')", timeout=15_000)
+    page.wait_for_function("() => document.documentElement.hasAttribute('data-book-scroll-checked')",
+                           timeout=15_000)

@@ -16,9 +16,9 @@ import pytest
 from bs4 import BeautifulSoup
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
-from book_pages import PAGES, ROOT, WEIGHTS, is_chapter, local_path, settle, url_of
+from book_pages import PAGES, ROOT, WEIGHTS, is_chapter, local_path, open_all_solutions, settle, url_of
 
-MAX_PAGE_BYTES = 3_000_000   # a chapter page with the images and animations it embeds or loads
+MAX_PAGE_BYTES = 3_000_000   # a page with everything it loads: its HTML, images, theme, MathJax, fonts
 EXAM_FIGURES = range(1, 8)   # the exam's own figures are Fig. 1 ... Fig. 7
 # Marks of the PDF conversion that must not reach the book (exam README).
 CONVERSION_MARKS = re.compile(r"oldsymbol|(?<![a-z\\])egin\{")
@@ -118,8 +118,16 @@ def test_page_loads_cleanly(visits, page_name):
     assert not problems, f"{page_name}: " + "; ".join(problems)
 
 
-def test_math_is_typeset(visits, book, page_name):
-    page = visits(page_name).page
+def test_math_is_typeset(fresh, book, page_name):
+    """Every formula outside the solutions is typeset when the page has loaded; those inside a
+    solution are typeset lazily (ui/lazy), and all of them once every solution is open; none
+    has an error, and no raw TeX is left in the text."""
+    page = fresh(page_name).page
+    waiting = page.evaluate("""() => [...document.querySelectorAll('.bd-article .math')]
+        .filter(m => !m.closest('.solution') && !m.querySelector('mjx-container mjx-math'))
+        .map(m => m.textContent.slice(0, 80))""")
+    assert not waiting, f"{page_name}: math outside the solutions not typeset at load: {waiting[:5]}"
+    open_all_solutions(page)
     stats = page.evaluate("""() => {
         const maths = [...document.querySelectorAll('.bd-article .math')];
         const article = document.querySelector('.bd-article').cloneNode(true);
@@ -127,8 +135,9 @@ def test_math_is_typeset(visits, book, page_name):
                .forEach(e => e.remove());
         return {
             math: maths.length,
-            typeset: maths.filter(m => m.querySelector('mjx-container')).length,
-            untypeset: maths.filter(m => !m.querySelector('mjx-container')).map(m => m.textContent.slice(0, 80)),
+            // typeset: MathJax's output (mjx-math), not a lazy placeholder (mjx-lazy)
+            typeset: maths.filter(m => m.querySelector('mjx-container mjx-math')).length,
+            untypeset: maths.filter(m => !m.querySelector('mjx-container mjx-math')).map(m => m.textContent.slice(0, 80)),
             errors: [...document.querySelectorAll('mjx-merror')].map(e => e.textContent.slice(0, 80)),
             text: article.innerText,
         };
@@ -152,11 +161,12 @@ def test_every_image_loads(visits, page_name):
 
 
 def test_page_weight(visits, book, page_name):
-    """Each chapter page with the images and animations it embeds or loads stays under 3 MB.
+    """Each page, with everything it loads, stays under 3 MB (issue 11: "in all, shared
+    assets included").
 
     Measured as the bytes on disk of every file the browser read to show the
     page: the page's own (its HTML, with the embedded animation frames, and
-    its images) and, reported alongside, the shared theme, MathJax and fonts.
+    its images) and the shared theme, MathJax and fonts.
     """
     visit = visits(page_name)
     files = {p.resolve() for p in (local_path(u) for u in visit.requests) if p is not None and p.is_file()}
@@ -164,7 +174,8 @@ def test_page_weight(visits, book, page_name):
     own = sum(p.stat().st_size for p in files if static not in p.parents)
     total = sum(p.stat().st_size for p in files)
     WEIGHTS[page_name] = {"own": own, "total": total}
-    assert own < MAX_PAGE_BYTES, f"{page_name}: {own / 1e6:.2f} MB with its images and animations (max 3 MB)"
+    assert total < MAX_PAGE_BYTES, (f"{page_name}: {total / 1e6:.2f} MB in all, {own / 1e6:.2f} MB of it its own "
+                                    "HTML, images and animations (max 3 MB)")
 
 
 def test_figures_numbered_and_captioned(visits, book, page_name):
@@ -344,6 +355,21 @@ def test_solutions_hidden_until_opened(visits, book, page_name):
             f"{page_name}: {sol['name']} does not open when clicked"
     problems = visit.problems()
     assert not problems, f"{page_name}: " + "; ".join(problems)
+
+
+def test_math_of_a_closed_solution_is_typeset_when_opened(fresh):
+    """MathJax typesets the solutions lazily (ui/lazy): a formula inside a closed solution
+    waits as a placeholder, and is typeset when the reader opens the solution and it nears
+    the screen (open_all_solutions, which the other tests use, typesets all at once)."""
+    page = fresh("book/exercise5").page
+    first = ".bd-article .solution.toggle-hidden"
+    counts = """sel => { const s = document.querySelector(sel); const c = [...s.querySelectorAll('mjx-container')];
+                         return [c.length, c.filter(e => e.querySelector('mjx-math')).length]; }"""
+    n, typeset = page.evaluate(counts, first)
+    assert n > 0 and typeset == 0, f"closed solution: {typeset} of {n} formulas typeset before it is opened"
+    page.locator(f"{first} > .admonition-title .toggle-button").first.click()
+    # the formulas near the screen are typeset (those far below it wait until scrolled to)
+    page.wait_for_function(f"() => ({counts})('.bd-article .solution')[1] > 0", timeout=15_000)
 
 
 def test_animations_play(visits, book, page_name):

@@ -175,7 +175,11 @@ VISIBLE_TEXT = """() => {
     if (doc) {
         for (const item of doc.math) {
             const root = item.typesetRoot;
-            if (root && article.contains(root) && seen(root)) parts.push(item.math);
+            // a formula that waits to be typeset (ui/lazy) has no size yet: its place decides
+            const shown = root && (root.querySelector('mjx-lazy')
+                ? root.checkVisibility() && !root.closest('.toggle-hidden, details:not([open]) > :not(summary)')
+                : seen(root));
+            if (root && article.contains(root) && shown) parts.push(item.math);
         }
     }
     for (const img of article.querySelectorAll('img')) {
