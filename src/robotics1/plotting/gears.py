@@ -33,6 +33,9 @@ class GearTrainArtist:
         The toothed outline of each gear.
     spokes : list of matplotlib lines
         The coloured spoke of each gear (shows the turn).
+    labels : list of matplotlib annotations
+        The label of each gear: below it, or, for an end gear beside a
+        larger one, outside the train level with its axle (not on a gear).
     centers : array, shape (n, 2)
     drawn, scale : arrays, shape (n,)
         The drawn radii and their enlargement over the true ones.
@@ -50,11 +53,14 @@ class GearTrainArtist:
         Unit of the radii, for the labels.
     axle_labels : dict, optional
         Extra text at a gear's axle, e.g. ``{"encoder": "encoder"}``.
+    fontsize : float
+        Size of the labels, in points. Default 9.
     """
 
     colors = ("tab:red", "tab:blue", "tab:green", "tab:purple", "tab:orange")
 
-    def __init__(self, ax, train, labels=None, min_fraction=0.1, unit="cm", axle_labels=None):
+    def __init__(self, ax, train, labels=None, min_fraction=0.1, unit="cm", axle_labels=None,
+                 fontsize=9.0):
         self.train = train
         self.ax = ax
         radii = np.array([float(r) for r in train.radii])
@@ -70,7 +76,8 @@ class GearTrainArtist:
         # Offset every other gear by half a tooth so the teeth interleave at the meshes.
         self._phase = [0.0 if i % 2 == 0 else np.pi / t for i, t in enumerate(self.teeth)]
         self._outlines = [_gear_outline(r, t, depth) for r, t in zip(self.drawn, self.teeth)]
-        self.bodies, self.spokes = [], []
+        self.bodies, self.spokes, self.labels = [], [], []
+        last = len(radii) - 1
         for i, (c, outline) in enumerate(zip(self.centers, self._outlines)):
             color = self.colors[i % len(self.colors)]
             body = Polygon(outline + c, closed=True, facecolor=color, alpha=0.25, edgecolor=color, lw=1.2)
@@ -85,10 +92,20 @@ class GearTrainArtist:
                 text = f"{train.names[i]}\n$r$ = {float(train.radii[i]):g} {unit}"
                 if self.scale[i] > 1.0001:
                     text += f"\n(drawn ×{self.scale[i]:.0f})"
-            self.ax.annotate(text, (c[0], -self.drawn[i] - depth), ha="center", va="top", fontsize=9)
+            # below the gear, unless it is an end gear beside a larger one (the label would
+            # lie on that gear): then outside the train, level with the axle
+            beside = i - 1 if i == last else i + 1
+            if last > 0 and i in (0, last) and self.drawn[beside] > self.drawn[i]:
+                side = -1.0 if i == 0 else 1.0
+                self.labels.append(self.ax.annotate(
+                    text, (c[0] + side * (self.drawn[i] + depth), c[1]), ha="right" if i == 0 else "left",
+                    va="center", fontsize=fontsize))
+            else:
+                self.labels.append(self.ax.annotate(text, (c[0], -self.drawn[i] - depth), ha="center",
+                                                    va="top", fontsize=fontsize))
             if axle_labels and train.names[i] in axle_labels:
                 self.ax.annotate(axle_labels[train.names[i]], c, xytext=(c[0], self.drawn[i] + 2 * depth),
-                                 ha="center", fontsize=9,
+                                 ha="center", fontsize=fontsize,
                                  arrowprops=dict(arrowstyle="->", color="0.3"))
         self.ax.set_aspect("equal")
         self.ax.set_xlim(self.centers[0, 0] - self.drawn[0] - 2 * depth,
