@@ -33,13 +33,6 @@ AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
 # ------------------------------------------------------------------ what is not done yet
 # (test, page) -> why it fails today. Remove the entry with the fix (strict xfail).
 PENDING: dict[tuple[str, str], str] = {}
-
-
-# Every PNG states its smallest font size (robotics1.plotting.pngmeta); still under 11 px at
-# 1280 px with the solutions open (measured 22:24; the notebook's figure code must change):
-for _n, _why in {
-        "2": "the animation: 7 pt at dpi 72, shown 1:1 = 7.0 px; Fig. E2.1: 7.3 px"}.items():
-    PENDING[("test_figure_text_legible", f"book/exercise{_n}")] = "figure text under 11 px: " + _why
 PENDING = {k: v for k, v in PENDING.items() if k[1] in PAGES}
 
 
