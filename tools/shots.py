@@ -18,18 +18,11 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
-from book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES, settle  # noqa: E402
+from book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES, open_all_solutions, settle  # noqa: E402
 
 # SHOTS_WIDTHS=390 ./run shots: one width only; SHOTS_PAGES=book/exercise4,book/intro: those pages
 ONLY = [p for p in os.environ.get("SHOTS_PAGES", "").split(",") if p]
 WIDTHS = tuple(int(w) for w in os.environ.get("SHOTS_WIDTHS", "1280,390").split(","))
-OPEN_ALL = """() => {
-    document.querySelectorAll('.bd-article .toggle-hidden > .admonition-title .toggle-button')
-        .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
-    document.querySelectorAll('.bd-article details').forEach(d => { d.open = true; });
-}"""
-
-
 def main(argv: list[str]) -> int:
     html_root = pathlib.Path(argv[0] if argv else ROOT / "_build" / "html").resolve()
     if not (html_root / "index.html").is_file():
@@ -55,8 +48,8 @@ def main(argv: list[str]) -> int:
                     stem = pathlib.PurePosixPath(name).name
                     for state in ("closed", "open"):
                         if state == "open":
-                            page.evaluate(OPEN_ALL)
-                            page.wait_for_timeout(500)   # the toggles fade in
+                            # every solution open and faded in, every formula typeset (lazy MathJax)
+                            open_all_solutions(page)
                         path = out / f"{stem}-{width}-{state}.png"
                         try:   # a long page on a busy machine takes a while
                             page.screenshot(path=str(path), full_page=True, timeout=180_000)
