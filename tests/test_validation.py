@@ -145,3 +145,41 @@ def test_value_range():
             v.value_range(bad, "r")
     with pytest.raises(ValueError, match=r"^Expected r high to be a finite real number"):
         v.value_range((0, float("nan")), "r")
+
+
+def test_real_refuses_infinities_inside_an_expression():
+    """``-oo`` and ``zoo`` inside an expression whose realness sympy cannot decide
+    (``x - oo`` is not ``x + oo``; ``x + zoo`` has no ``oo`` at all)."""
+    for bad in (x - sp.oo, x + sp.zoo, sp.zoo * x):
+        with pytest.raises(ValueError, match=r"^Expected y to be a finite real number, got .*\.$"):
+            v.real(bad, "y")
+
+
+def test_integer_takes_ints_too_large_for_a_float():
+    big = 10 ** 400                                   # float(big) raises OverflowError
+    assert v.integer(big, "n") == big and v.integer(sp.Integer(big), "n", minimum=0) == big
+
+
+def test_matrix_refuses_nested_arrays_numpy_cannot_stack():
+    """np.asarray raises ValueError for rows of different shapes that are arrays."""
+    with pytest.raises(ValueError, match=r"^Expected M to be a 2x2 matrix, got shape None\.$"):
+        v.matrix([np.zeros((2, 2)), np.zeros((2, 3))], "M", (2, 2))
+
+
+def test_matrix_message_names_rows_then_columns():
+    with pytest.raises(ValueError, match=r"^Expected M to be a 2x3 matrix, got shape \(3, 2\)\.$"):
+        v.matrix(np.zeros((3, 2)), "M", (2, 3))
+
+
+def test_refusal_messages_show_the_value_given():
+    with pytest.raises(ValueError, match=r"^Expected p to hold 3 real numbers, got \(1, 2\)\.$"):
+        v.vector((1, 2), "p", 3)
+    with pytest.raises(ValueError, match=r"^Expected r to be a \(low, high\) pair, got 3\.$"):
+        v.value_range(3, "r")
+
+
+def test_vector_refuses_other_types_even_for_zero_components():
+    for bad in (3.0, {1: 2}, "", set()):
+        with pytest.raises(ValueError, match=r"^Expected p to hold 0 real numbers, got "):
+            v.vector(bad, "p", 0)
+    assert v.vector([], "p", 0) == []

@@ -197,7 +197,7 @@ def value_range(value, name: str, strict: bool = False) -> tuple:
     except (TypeError, ValueError) as err:
         raise ValueError(f"Expected {name} to be a (low, high) pair, got {short(value)}.") from err
     lo, hi = real(lo, f"{name} low"), real(hi, f"{name} high")
-    gap = sp.sympify(hi - lo) if isinstance(hi - lo, sp.Basic) else hi - lo
+    gap = hi - lo
     if isinstance(gap, sp.Basic):
         bad = gap.is_positive is False if strict else gap.is_negative is True
     else:
