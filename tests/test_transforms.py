@@ -188,3 +188,36 @@ def test_composition_with_at_mixes_numbers_and_symbols():
     for T in (translation(1.0, 0.0, 0.0) @ translation(d, 0, 0), translation(d, 0, 0) @ translation(1.0, 0.0, 0.0)):
         assert isinstance(T, sp.MatrixBase)
         assert sp.simplify(T[0, 3] - (d + 1)) == 0
+
+
+def test_split_takes_nested_lists_and_names_T():
+    T = [[0, 0, 1, 0.25], [1, 0, 0, 0], [0, 1, 0, 0.1], [0, 0, 0, 1]]   # the exam's wTc_in, typed as lists
+    np.testing.assert_array_equal(rotation_of(T), [[0, 0, 1], [1, 0, 0], [0, 1, 0]])
+    np.testing.assert_array_equal(position_of(T), [0.25, 0, 0.1])
+    for split in (rotation_of, position_of):
+        with pytest.raises(ValueError, match=r"^Expected T to be a 4x4 matrix, got shape \(3, 3\)\.$"):
+            split(np.eye(3))
+
+
+def test_check_transform_last_row_with_symbols():
+    """Free symbols in the last row: accepted when it simplifies to (0, 0, 0, 1), refused
+    with the entries printed otherwise."""
+    a = sp.Symbol("a", real=True)
+    T = sp.eye(4)
+    T[3, 3] = sp.sin(a) ** 2 + sp.cos(a) ** 2
+    assert check_transform(T) == T
+    T = sp.eye(4)
+    T[3, 2] = a
+    with pytest.raises(ValueError, match=r"^Expected the last row of a homogeneous transform to be "
+                                         r"\(0, 0, 0, 1\), got \(0, 0, a, 1\)\.$"):
+        check_transform(T)
+
+
+def test_check_transform_tol_zero_accepts_an_exact_transform():
+    """|deviation| <= tol, so an exact (sympy, no symbols) transform passes even with tol=0."""
+    T = rotation_transform("z", sp.pi / 2) @ translation(sp.Rational(1, 2), sp.sqrt(2), 0)
+    assert check_transform(T, tol=0) == T
+    T[3, 3] = 1 + sp.Rational(1, 10 ** 6)
+    check_transform(T, tol=1e-6)
+    with pytest.raises(ValueError, match=r"got \(0, 0, 0, 1000001/1000000\)"):
+        check_transform(T, tol=1e-7)

@@ -155,11 +155,9 @@ def rotation_transform(axis: str, angle):
 def _is_zero(value, tol):
     """``|value| <= tol`` for numbers; exactly zero (after ``simplify``) for
     expressions with free symbols."""
-    if isinstance(value, sp.Basic):
-        if value.free_symbols:
-            return sp.simplify(value) == 0
-        return abs(float(sp.N(value, 30))) <= tol
-    return abs(float(value)) <= tol
+    if isinstance(value, sp.Basic) and value.free_symbols:
+        return sp.simplify(value) == 0
+    return abs(float(value)) <= tol  # an exact constant: evaluated in double precision, like sp.N(value)
 
 
 def check_transform(T, tol: float = DEFAULT_TOL):
