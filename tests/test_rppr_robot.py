@@ -433,3 +433,73 @@ def test_no_solution_is_missed_scipy_least_squares():
             assert min(d) < 1e-6, (fit.x, res.solutions)
     # the check above must have run: most starts converge (all 120 do with this seed)
     assert total == 120 and converged >= 0.9 * total, (converged, total)
+
+
+# ------------------------------------------------------- mutation-test kills
+def test_boundaries_with_tol_zero():
+    """The classes' inequalities at equality (tol = 0): the exam's r_d4 lies on the
+    cylinder (margin exactly 0, so singular-single, not none or regular), and a
+    target on z0 with alpha = pi/2 has rho + |c| = |c|, so tol = |c| (by hand:
+    1.5 cos(pi/2) in floats) makes it singular-infinite, not none."""
+    res = inverse_kinematics([0, 1.5, 4, 0], L=1.5, tol=0)
+    assert res.kind == "singular-single" and res.measure == 0.0 and res.tol == 0.0
+    tol = abs(1.5 * math.cos(math.pi / 2))                      # 9.18e-17
+    res = inverse_kinematics([0, 0, 3, math.pi / 2], L=1.5, tol=tol)
+    assert res.kind == "singular-infinite" and res.measure == -tol
+    assert in_ws1([0, 1.5, 4], 0.0, 1.5, tol=0) and not in_ws1([0, 1.5 - 1e-12, 4], 0.0, 1.5, tol=0)
+    assert reachable_alpha([0, 1.5, 4], 1.5) == [(-math.pi, math.pi)]   # rho = L: every alpha, one interval
+
+
+def test_result_keeps_L_and_tol():
+    res = inverse_kinematics([2, 2, 4, -math.pi / 4], L=1.5)
+    assert res.L == 1.5 and res.tol == rppr.DEFAULT_TOL == 1e-9
+    assert inverse_kinematics([2, 2, 4, -math.pi / 4], L=1.5, tol=1e-6).tol == 1e-6
+
+
+def test_no_negative_zero_in_solutions():
+    """alpha = -0.0 gives q4 = 0.0 (not -0.0): _py turns -0.0 into 0.0."""
+    for res in (inverse_kinematics([2, 2, 4, -0.0], L=1.5), inverse_kinematics([0, 1.5, 1.5, -0.0], L=1.5)):
+        for q in res.solutions:
+            assert math.copysign(1.0, q[3]) == 1.0 and repr(q[3]) == "0.0"
+
+
+def test_numeric_functions_refuse_a_free_L():
+    L = sp.Symbol("L", positive=True)
+    with pytest.raises(ValueError, match=r"^Expected L to be a number \(not a free symbol\), got L\.$"):
+        inverse_kinematics([2, 2, 4, 0], L)
+    with pytest.raises(ValueError, match=r"^Expected L to be a number \(not a free symbol\), got L\.$"):
+        in_ws1([2, 2, 4], 0.0, L)
+    res = inverse_kinematics([0, 0, 3, math.pi / 2], L=1.5)
+    with pytest.raises(ValueError, match=r"^Expected q1 to be a number \(not a free symbol\), got t\.$"):
+        res.family(sp.Symbol("t"))
+
+
+def test_ws1_radius_is_a_plain_float_for_numbers():
+    r = ws1_radius(math.pi / 3, 1.5)
+    assert type(r) is float and r == pytest.approx(0.75)       # 1.5 cos(60 deg)
+    assert type(ws1_radius(0, 2)) is float
+
+
+def test_branch_messages_in_full():
+    with pytest.raises(ValueError, match=(
+            r"^Expected a target in the regular region p_x\^2 \+ p_y\^2 >= L\^2 cos\^2\(alpha\), "
+            r"got r_d = \[1\.0, 1\.0, 2\.0, 0\.0\] with p_x\^2 \+ p_y\^2 - L\^2 cos\^2\(alpha\) = -0\.25 < 0; "
+            r"use inverse_kinematics, which classifies the target\.$")):
+        branch([1, 1, 2, 0], 1.5)
+    with pytest.raises(ValueError, match=(
+            r"^Expected a target where the regular branch is defined \(atan2 arguments not both 0\), "
+            r"got r_d = \[0, 0, 3, pi/2\] with q3 = 0, atan2\(0, 0\): q1 is undefined; "
+            r"use inverse_kinematics, which classifies the target\.$")):
+        branch([0, 0, 3, sp.pi / 2], sp.Rational(3, 2))
+
+
+def test_branch_atan2_guard_where_sympy_knows_zero_and_where_floats_underflow():
+    """Symbols: the guard asks sympy (is_zero), not for a literal 0. Numbers: with
+    L = 1e-160 at alpha = pi/2, c = L cos(alpha) ~ 6e-177 and c^2 underflows to 0,
+    so p_x = p_y = 0 passes the radicand check and meets atan2(0, 0)."""
+    z = sp.Symbol("z", zero=True)                         # z.is_zero, yet z != 0 as an expression
+    with pytest.raises(ValueError, match=r"^Expected a target where the regular branch is defined"):
+        branch([z, z, 3, sp.pi / 2], sp.Rational(3, 2))
+    for sign in (+1, -1):
+        with pytest.raises(ValueError, match=r"^Expected a target where the regular branch is defined"):
+            branch([0.0, 0.0, 3.0, math.pi / 2], 1e-160, sign)

@@ -496,7 +496,7 @@ def _det(M):
         if M[0, j] == 0:
             continue
         keep = [k for k in range(n) if k != j]
-        minor = M[1:, keep] if hasattr(M, "dtype") else M.extract(list(range(1, n)), keep)
+        minor = M[1:, keep]  # numpy and sympy both take a list of columns
         total = total + (-1) ** j * M[0, j] * _det(minor)
     return total
 
