@@ -497,9 +497,9 @@ def test_branch_atan2_guard_where_sympy_knows_zero_and_where_floats_underflow():
     """Symbols: the guard asks sympy (is_zero), not for a literal 0. Numbers: with
     L = 1e-160 at alpha = pi/2, c = L cos(alpha) ~ 6e-177 and c^2 underflows to 0,
     so p_x = p_y = 0 passes the radicand check and meets atan2(0, 0)."""
-    z = sp.Symbol("z", zero=True)                         # z.is_zero, yet z != 0 as an expression
+    z, a = sp.Symbol("z", zero=True), sp.Symbol("a", real=True)   # z.is_zero, yet z != 0 as an expression
     with pytest.raises(ValueError, match=r"^Expected a target where the regular branch is defined"):
-        branch([z, z, 3, sp.pi / 2], sp.Rational(3, 2))
+        branch([z, 0, 3, a], sp.Rational(3, 2))                    # atan2(z sqrt(...), 3 z cos(a) / 2)
     for sign in (+1, -1):
         with pytest.raises(ValueError, match=r"^Expected a target where the regular branch is defined"):
             branch([0.0, 0.0, 3.0, math.pi / 2], 1e-160, sign)

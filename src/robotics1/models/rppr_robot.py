@@ -353,11 +353,6 @@ class RPPRInverse(InverseSolution):
         return super().describe(decimals)
 
 
-def _py(x) -> float:
-    """A plain Python float (clean reprs), with -0.0 turned into 0.0."""
-    return float(x) + 0.0
-
-
 def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     r"""Classified closed-form inverse kinematics of the RPPR robot.
 
@@ -420,7 +415,6 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     c = float(c)
     rho = math.hypot(px, py)
     margin = rho - abs(c)
-    q2, q4 = _py(q2), _py(q4)
     common = dict(measure=margin, r_d=(px, py, pz, alpha), L=L, tol=tol)
     radius = f"{abs(c):.4g}"
 
@@ -440,7 +434,7 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
                 reason=(f"q3 = 0 and px^2 + py^2 = 0 (target on z0, L cos(alpha) = {c:.2g}): "
                         "q1 is undefined, any value solves"),
                 **common)
-        q1 = _py(math.atan2(py * c, px * c))  # eq. (6) with q3 = 0; rho > 0 and c != 0 here
+        q1 = math.atan2(py * c, px * c)  # eq. (6) with q3 = 0; rho > 0 and c != 0 here
         q = (q1, q2, 0.0, q4)
         return RPPRInverse(
             kind="singular-single", solutions=(q,),
@@ -452,7 +446,7 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     # digits as rho^2 / q3^2 has), while margin = rho - |c| is an exact float
     # difference of the two computed lengths (Sterbenz), so q3 keeps full precision
     q3_abs = math.sqrt(margin * (rho + abs(c)))
-    sols = tuple((_py(NUMERIC.atan2(*_atan2_args(px, py, c, s * q3_abs))), q2, _py(s * q3_abs), q4)
+    sols = tuple((NUMERIC.atan2(*_atan2_args(px, py, c, s * q3_abs)), q2, s * q3_abs, q4)
                  for s in (+1, -1))
     return RPPRInverse(
         kind="regular", solutions=sols,
