@@ -246,3 +246,146 @@ def test_origins_with_free_symbols_says_which():
         num.origins([0.0, 0.0, Q[2]])
     # exact numbers without symbols are fine
     np.testing.assert_allclose(num.origins([0, 0, sp.pi / 2]), num.origins([0.0, 0.0, np.pi / 2]), atol=1e-15)
+
+
+# ------------------------------------------------------- mutation-test kills
+def _translation_L(symbolic_entry=L):
+    T = sp.eye(4)
+    T[0, 3] = symbolic_entry
+    return T
+
+
+ONE_R = [(0, 1, 0, 0, "R")]
+
+
+def test_joint_symbols_of_one_joint():
+    assert joint_symbols(1) == (sp.Symbol("q1", real=True),)
+    assert DHChain(ONE_R).table() == sp.Matrix([[0, 1, 0, sp.Symbol("q1", real=True)]])
+
+
+@pytest.mark.parametrize("bad", [sp.nan, sp.zoo, sp.oo, -sp.oo])
+def test_base_with_an_infinite_entry_is_refused_as_not_finite(bad):
+    with pytest.raises(ValueError, match=r"^Expected base to be a finite 4x4 homogeneous transform, got \[\[1, 0, 0, "
+                                         + f"{bad}".replace("+", r"\+").replace("-", r"\-") + r"\], "):
+        DHChain(ONE_R, base=_translation_L(bad))
+
+
+def test_base_and_tool_shape_and_type_messages():
+    with pytest.raises(ValueError, match=r"^Expected base to be a 4x4 homogeneous transform, got shape \(3, 3\)\.$"):
+        DHChain(ONE_R, base=sp.eye(3))
+    with pytest.raises(ValueError, match=r"^Expected tool to be a 4x4 homogeneous transform, got 'abc'\.$"):
+        DHChain(ONE_R, tool="abc")
+    with pytest.raises(ValueError, match=r"^Expected base to be a real 4x4 homogeneous transform, "
+                                         r"got \[\[1, 0, 0, I\], \[0, 1, 0, 0\], "):
+        DHChain(ONE_R, base=_translation_L(sp.I))
+    with pytest.raises(ValueError, match=r"^Expected at least one DH link, got an empty table\.$"):
+        DHChain([])
+
+
+def test_base_as_nested_lists_with_a_symbol_stays_symbolic():
+    chain = DHChain(ONE_R, base=_translation_L().tolist())
+    assert isinstance(chain.base, sp.MatrixBase) and chain.has_free_symbols
+    assert chain.fk([0])[0, 3] == L + 1
+
+
+def test_numeric_base_is_a_float_array_and_becomes_sympy_for_symbols():
+    base = np.eye(4, dtype=int)
+    base[1, 3] = 2
+    chain = DHChain(ONE_R, base=base, tool=base.tolist())
+    assert chain.base.dtype == float and chain.tool.dtype == float
+    q1, = joint_symbols(1)
+    poses = chain.transforms([q1])
+    assert all(isinstance(T, sp.MatrixBase) for T in poses)
+    # wTe = Ty(2) Rz(q1) Tx(1) Ty(2), by hand
+    expected = sp.Matrix([[sp.cos(q1), -sp.sin(q1), 0, sp.cos(q1) - 2 * sp.sin(q1)],
+                          [sp.sin(q1), sp.cos(q1), 0, 2 + sp.sin(q1) + 2 * sp.cos(q1)],
+                          [0, 0, 1, 0], [0, 0, 0, 1]])
+    assert sp.simplify(poses[-1] - expected) == sp.zeros(4, 4)
+    np.testing.assert_allclose(chain.fk([0.0]), np.array(expected.subs(q1, 0), dtype=float), atol=1e-15)
+
+
+def test_chain_is_symbolic_when_only_the_base_or_only_the_tool_has_a_symbol():
+    for kwargs in ({"base": _translation_L()}, {"tool": _translation_L()}):
+        chain = DHChain(ONE_R, **kwargs)
+        assert chain.has_free_symbols
+        assert sp.simplify(chain.fk([0.0])[0, 3] - (L + 1)) == 0
+        with pytest.raises(ValueError, match=r"^Expected numeric joint values and a numeric table for origins\(\), "
+                                             r"got free symbols L; substitute them first \(DHChain\.subs\)\.$"):
+            chain.origins([0.0])
+
+
+def test_symbolic_last_row_checks():
+    """With free symbols: the last row exactly (0, 0, 0, 1), so tol = 0 still accepts it, and a
+    numeric entry off it (no symbol in it) is refused."""
+    DHChain(ONE_R, base=_translation_L(), tol=0)
+    bad = _translation_L()
+    bad[3, 3] = 2
+    with pytest.raises(ValueError, match=r"^Expected base to be a rigid homogeneous transform with last row "
+                                         r"\(0, 0, 0, 1\), got \(0, 0, 0, 2\)\.$"):
+        DHChain(ONE_R, base=bad)
+
+
+def test_tool_is_checked_with_the_chains_tol():
+    tool = np.eye(4)
+    tool[:3, :3] = np.round(rot_z(0.3), 4)                      # a rotation typed at 4 decimals
+    DHChain(ONE_R, tool=tool, tol=1e-3)
+    with pytest.raises(ValueError, match=r"^Expected tool to be a rigid homogeneous transform"):
+        DHChain(ONE_R, tool=tool)
+
+
+def test_repr_names_the_joints():
+    assert repr(DHChain(TABLE2)) == "DHChain(PPR, n=3)"
+    assert repr(DHChain(ONE_R)) == "DHChain(R, n=1)"
+
+
+def test_table_and_markdown_take_joint_values():
+    chain = DHChain([(0, 1, 0, 0, "R"), (sp.pi / 2, 0, 0, 0, "P")])
+    x = sp.Symbol("x")
+    assert chain.table([sp.Rational(1, 2), x]) == sp.Matrix([[0, 1, 0, sp.Rational(1, 2)], [sp.pi / 2, 0, x, 0]])
+    assert chain.to_markdown([sp.Rational(1, 2), x]) == (
+        "| $i$ | $\\alpha_i$ | $a_i$ | $d_i$ | $\\theta_i$ |\n"
+        "|---|---|---|---|---|\n"
+        "| 1 | $0$ | $1$ | $0$ | $\\frac{1}{2}$ |\n"
+        "| 2 | $\\frac{\\pi}{2}$ | $0$ | $x$ | $0$ |")
+
+
+def test_fk_and_transforms_simplify_only_when_asked():
+    """Planar 2R: the product form unless simplify=True, then cos(q1 + q2); numbers
+    ignore simplify; with a tool, wTn stays wTn."""
+    q1, q2 = joint_symbols(2)
+    chain = DHChain([(0, 1, 0, 0, "R"), (0, 1, 0, 0, "R")], tool=_translation_L(1))
+    product = -sp.sin(q1) * sp.sin(q2) + sp.cos(q1) * sp.cos(q2)
+    assert chain.fk([q1, q2])[0, 0] == product and chain.transforms([q1, q2])[2][0, 0] == product
+    assert chain.transforms([q1, q2])[0] == sp.eye(4) and isinstance(chain.transforms([q1, q2])[0], sp.MatrixBase)
+    assert chain.fk([q1, q2], simplify=True)[0, 0] == sp.cos(q1 + q2)
+    poses = chain.transforms([q1, q2], simplify=True)
+    assert poses[1] == dh_matrix(0, 1, 0, q1)
+    assert poses[2][0, 3] == sp.cos(q1) + sp.cos(q1 + q2)                  # wT2, without the tool
+    assert poses[3][0, 3] == sp.cos(q1) + 2 * sp.cos(q1 + q2)              # wTe = wT2 Tx(1)
+    np.testing.assert_allclose(chain.fk([0.0, 0.0], simplify=True)[:3, 3], [3, 0, 0])
+
+
+def test_link_transform_index_checks():
+    chain = DHChain(TABLE2).subs({L: 1})
+    np.testing.assert_allclose(chain.link_transform(1, 0.5), dh_product(-np.pi / 2, 0, 0.5, 0), atol=1e-15)
+    for bad in (True, 1.5, 0, 4, "1"):
+        with pytest.raises(ValueError, match=r"^Expected a link index i in 1\.\.3, got "):
+            chain.link_transform(bad, 0.0)
+
+
+def test_link_parameters_default_to_q_zero_and_exact():
+    link = DHLink(0, 1, sp.Rational(1, 2), sp.pi / 4, "R")
+    assert link.parameters() == (0, 1, sp.Rational(1, 2), sp.pi / 4)
+    assert DHLink(0, 1, 0, 0, "P").exact_parameters() == (0, 1, 0, 0)
+    exact = DHLink(0, 1, 0, 0, "P").exact_parameters(2)
+    assert exact == (0, 1, 2, 0) and all(isinstance(v, sp.Integer) for v in exact)
+
+
+def test_link_names_q_in_its_messages():
+    link = DHLink(0, L, 0, 0, "R")
+    for call in (link.exact_parameters, link.transform):
+        with pytest.raises(ValueError, match=r"^Expected q to be a finite real number, got nan\.$"):
+            call(float("nan"))
+    with pytest.raises(ValueError, match=r"^Expected numeric link parameters for a numeric transform, got DHLink\(.*\); "
+                                         r"substitute the symbols first \(DHChain\.subs\)\.$"):
+        link.transform(0.1, symbolic=False)

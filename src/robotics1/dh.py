@@ -387,15 +387,15 @@ class DHChain:
     def _convert(self, T, symbolic: bool):
         if T is None:
             return None
-        if symbolic:
-            return T if isinstance(T, sp.MatrixBase) else sp.Matrix(inputs({"T": T}, symbolic=True)[1][0])
-        return np.asarray(T, dtype=float) if not isinstance(T, sp.MatrixBase) else np.array(T.evalf(), dtype=float)
+        # T comes from _as_transform: a sympy Matrix or a float array
+        return sp.Matrix(T) if symbolic else np.asarray(T, dtype=float)
 
     def link_transform(self, i: int, q_i):
         """:math:`{}^{i-1}A_i(q_i)` for the 1-based link index ``i``."""
         if not isinstance(i, (int, np.integer)) or isinstance(i, bool) or not 1 <= i <= self.n:
             raise ValueError(f"Expected a link index i in 1..{self.n}, got {i!r}.")
-        return self.links[i - 1].transform(q_i, symbolic=self._symbolic([q_i]) or None)
+        # a free symbol in the base/tool makes the chain symbolic; otherwise the link decides from q_i
+        return self.links[i - 1].transform(q_i, symbolic=self.has_free_symbols or None)
 
     def transforms(self, q, simplify: bool = False):
         """Poses in the world frame of every frame, for drawing.
