@@ -675,3 +675,72 @@ def test_near_singular_matrices_from_scipy_quaternions(seq, axes, offset):
             for triple in sol.solutions:
                 back = Rotation.from_euler(scipy_sequence(seq, axes), triple).as_matrix()
                 assert max_err(back, R) < 1e-14, (triple, max_err(back, R))
+
+
+# ------------------------------------------------------- mutation-test kills
+def test_axis_angle_results_carry_measure_tol_fixed_and_free():
+    """|sin theta| as the measure, the tol given, theta among the fixed values,
+    in each of the three cases (values by hand: sin 0.5; 0; 0)."""
+    sol = axis_angle_from_rotation(rot_x(0.5), tol=1e-8)
+    assert sol.measure == pytest.approx(math.sin(0.5), abs=1e-15) and sol.tol == 1e-8
+    assert sol.fixed == (("theta", pytest.approx(0.5, abs=1e-15)),) and sol.free == ()
+    sol = axis_angle_from_rotation(np.eye(3), tol=1e-8)
+    assert (sol.measure, sol.tol, sol.fixed, sol.free) == (0.0, 1e-8, (("theta", 0.0),), ("r",))
+    sol = axis_angle_from_rotation(np.diag([-1.0, -1.0, 1.0]), tol=1e-8)
+    assert (sol.measure, sol.tol, sol.fixed, sol.free) == (0.0, 1e-8, (("theta", math.pi),), ())
+
+
+def test_axis_angle_tol_zero_and_check_tol():
+    """sin theta = 0 exactly is singular even with tol = 0 (theta = pi about z);
+    check_tol reaches check_rotation, and the axis from a rounded matrix is a unit vector."""
+    sol = axis_angle_from_rotation(np.diag([-1.0, -1.0, 1.0]), tol=0)
+    assert sol.case == "theta=pi" and sol.solutions == ((0.0, 0.0, 1.0, math.pi), (0.0, 0.0, -1.0, math.pi))
+    R = np.round(Rotation.from_rotvec([0.0, 0.0, 3.0]).as_matrix(), 4)      # theta = 3 about z, 4 decimals
+    with pytest.raises(ValueError, match="orthonormal"):
+        axis_angle_from_rotation(R)
+    sol = axis_angle_from_rotation(R, check_tol=1e-3)
+    assert np.linalg.norm(sol.axis) == pytest.approx(1.0, abs=1e-15)
+    np.testing.assert_allclose(sol.axis, [0, 0, 1], atol=1e-4)
+
+
+def test_axis_angle_family_checks_r():
+    sol = axis_angle_from_rotation(np.eye(3))
+    got = sol.family((sp.Integer(0), 1, 0))
+    assert got == (0.0, 1.0, 0.0, 0.0) and all(type(v) is float for v in got)
+    with pytest.raises(ValueError, match=r"^Expected r to be a unit vector, got \|r\| = 1\.41421\.$"):
+        sol.family((1, 1, 0))
+    with pytest.raises(ValueError, match=r"^Expected r to hold 3 real numbers, got \(1, 0\)\.$"):
+        sol.family((1, 0))
+    with pytest.raises(ValueError, match=r"^Expected r\[0\] to be a number \(not a free symbol\), got x\.$"):
+        sol.family((sp.Symbol("x"), 0, 0))
+
+
+def test_axis_angle_solution_has_no_negative_zero_in_the_axis():
+    sol = AxisAngleSolution(kind="regular", theta=0.5, axis=(-0.0, 0.0, 1.0), solutions=((0.0, 0.0, 1.0, 0.5),))
+    assert repr(sol.axis) == "(0.0, 0.0, 1.0)"
+
+
+def test_euler_result_fields():
+    sol = euler_from_rotation(Rotation.from_euler("ZYZ", [0.1, 0.2, 0.3]).as_matrix(), "ZYZ", tol=1e-6)
+    assert sol.kind == "regular" and sol.tol == 1e-6
+    sol = euler_from_rotation(np.eye(3), "ZYZ")
+    assert sol.kind == "singular" and sol.free == ("first",)
+
+
+def test_check_rotation_symbolic_messages_and_tol_zero():
+    a = sp.Symbol("a", real=True)
+    check_rotation(rot_z(a), tol=0)                         # R^T R - I simplifies to exact zeros
+    with pytest.raises(ValueError, match=r"^Expected R to be a 3x3 matrix, got shape \(2, 2\)\.$"):
+        check_rotation(sp.Matrix([[a, 0], [0, 1]]))
+    with pytest.raises(ValueError, match=r"^Expected R\^T R = I \(orthonormal\), got a matrix for which sympy "
+                                         r"cannot show it\.$"):
+        check_rotation(sp.diag(1, 1, a))
+
+
+def test_bad_sequence_and_axes_messages_in_full():
+    with pytest.raises(ValueError, match=r"^Expected axes to be 'moving' \(Euler angles, about the current axes\) or "
+                                         r"'fixed' \(RPY angles, about the axes of the initial frame\), got 'x'\.$"):
+        rotation_from_euler("ZYZ", [0, 0, 0], axes="x")
+    with pytest.raises(ValueError, match=r"^Expected sequence to be 3 letters from x, y, z with no two consecutive "
+                                         r"equal \(one of XYX, XYZ, .*, ZYZ; case does not matter\), got 'ZZY'\.$"):
+        rotation_from_euler("ZZY", [0, 0, 0])

@@ -224,7 +224,7 @@ def _vanishes(value, tol: float) -> bool:
     """A simplified sympy entry is zero: exactly when it has free symbols,
     within ``tol`` when it is a constant (float rounding of numeric entries)."""
     if value.free_symbols:
-        return value == 0
+        return False  # an expression with free symbols is not the literal 0
     try:
         number = complex(sp.N(value, 30))
     except TypeError:  # zoo, or a value sympy cannot evaluate
@@ -466,7 +466,7 @@ def _solve_moving(A: np.ndarray, seq: str, tol: float):
     idx = ["XYZ".index(ch) for ch in seq]
     proper = idx[0] == idx[2]
     i, j = idx[0], idx[1]
-    k = 3 - i - j if proper else idx[2]
+    k = 3 - i - j  # the third axis: the one not in (i, j); idx[2] for Tait-Bryan
     eps = _parity(i, j, k)
     perm = [i, j, k]
     M = A[np.ix_(perm, perm)]
@@ -799,10 +799,9 @@ def axis_angle_from_rotation(R, tol: float = SINGULAR_TOL, check_tol: float = CH
                                  measure=s, tol=tol,
                                  reason=f"|sin theta| = {s:.1e} <= tol = {tol:g} and cos theta > 0: R = I")
     if c < 0:
-        B = (A + A.T - 2 * c * np.eye(3)) / (2 * (1 - c))  # r r^T
+        B = A + A.T - 2 * c * np.eye(3)  # 2 (1 - c) r r^T: a positive multiple of r r^T
         m = int(np.argmax(np.diag(B)))
-        r = B[:, m] / math.sqrt(B[m, m])
-        r = r / np.linalg.norm(r)
+        r = B[:, m] / np.linalg.norm(B[:, m])  # column m is r_m r (times that multiple)
         if s > tol and float(r @ v) < 0:
             r = -r
     else:
