@@ -688,6 +688,9 @@ def test_axis_angle_results_carry_measure_tol_fixed_and_free():
     assert (sol.measure, sol.tol, sol.fixed, sol.free) == (0.0, 1e-8, (("theta", 0.0),), ("r",))
     sol = axis_angle_from_rotation(np.diag([-1.0, -1.0, 1.0]), tol=1e-8)
     assert (sol.measure, sol.tol, sol.fixed, sol.free) == (0.0, 1e-8, (("theta", math.pi),), ())
+    for theta in (1e-12, math.pi - 1e-12):                  # singular within tol, |sin theta| = 1e-12 > 0
+        sol = axis_angle_from_rotation(rot_x(theta), tol=1e-8)
+        assert sol.kind == "singular" and sol.measure == pytest.approx(1e-12, rel=1e-3, abs=0)
 
 
 def test_axis_angle_tol_zero_and_check_tol():
@@ -695,12 +698,12 @@ def test_axis_angle_tol_zero_and_check_tol():
     check_tol reaches check_rotation, and the axis from a rounded matrix is a unit vector."""
     sol = axis_angle_from_rotation(np.diag([-1.0, -1.0, 1.0]), tol=0)
     assert sol.case == "theta=pi" and sol.solutions == ((0.0, 0.0, 1.0, math.pi), (0.0, 0.0, -1.0, math.pi))
-    R = np.round(Rotation.from_rotvec([0.0, 0.0, 3.0]).as_matrix(), 4)      # theta = 3 about z, 4 decimals
+    R = np.round(Rotation.from_rotvec([1.0, 2.0, 2.0]).as_matrix(), 4)      # theta = 3 about (1, 2, 2)/3
     with pytest.raises(ValueError, match="orthonormal"):
         axis_angle_from_rotation(R)
     sol = axis_angle_from_rotation(R, check_tol=1e-3)
     assert np.linalg.norm(sol.axis) == pytest.approx(1.0, abs=1e-15)
-    np.testing.assert_allclose(sol.axis, [0, 0, 1], atol=1e-4)
+    np.testing.assert_allclose(sol.axis, np.array([1, 2, 2]) / 3, atol=1e-3)
 
 
 def test_axis_angle_family_checks_r():
