@@ -747,3 +747,25 @@ def test_bad_sequence_and_axes_messages_in_full():
     with pytest.raises(ValueError, match=r"^Expected sequence to be 3 letters from x, y, z with no two consecutive "
                                          r"equal \(one of XYX, XYZ, .*, ZYZ; case does not matter\), got 'ZZY'\.$"):
         rotation_from_euler("ZZY", [0, 0, 0])
+
+
+def test_check_rotation_det_messages():
+    a = sp.Symbol("a", real=True)
+    with pytest.raises(ValueError, match=r"^Expected det R = \+1 \(a rotation\), got a matrix for which sympy "
+                                         r"cannot show it\.$"):
+        check_rotation(rot_z(a) * sp.diag(1, 1, -1))          # orthonormal, det = -1
+    with pytest.raises(ValueError, match=r"^Expected det R = \+1 \(a rotation\), got det R = -0\.5 \(a reflection\)\.$"):
+        check_rotation(np.diag([1.0, 1.0, -0.5]))             # |det + 1| = 0.5: still called a reflection
+    for d in (-0.2, -2.0):                                    # det < 0 but far from -1: not orthonormal
+        with pytest.raises(ValueError, match=r"^Expected R to be orthonormal"):
+            check_rotation(np.diag([1.0, 1.0, d]))
+    # a float rotation whose det is off 1 by more than its R^T R - I (numpy's rounding, searched for)
+    for seed in range(200):
+        A = Rotation.random(random_state=seed).as_matrix()
+        err, det = float(np.max(np.abs(A.T @ A - np.eye(3)))), float(np.linalg.det(A))
+        if abs(det - 1) > err:
+            break
+    else:
+        pytest.skip("no float rotation with |det - 1| > max|R^T R - I| among 200")
+    with pytest.raises(ValueError, match=r"^Expected det R = \+1 \(a rotation\), got det R = 1\.$"):
+        check_rotation(A, tol=(err + abs(det - 1)) / 2)

@@ -284,7 +284,7 @@ def check_rotation(R, tol: float = CHECK_TOL):
         return R
     A = _numeric_matrix(R)
     det = float(np.linalg.det(A))
-    if det < 0 and abs(det + 1) <= 0.5:
+    if abs(det + 1) <= 0.5:  # det in [-1.5, -0.5]: a reflection, perhaps rounded
         raise ValueError(f"Expected det R = +1 (a rotation), got det R = {det:.6g} (a reflection).")
     err = float(np.max(np.abs(A.T @ A - np.eye(3))))
     if err > tol:
