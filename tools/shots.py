@@ -23,6 +23,8 @@ from book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES, open_all_s
 # SHOTS_WIDTHS=390 ./run shots: one width only; SHOTS_PAGES=book/exercise4,book/intro: those pages
 ONLY = [p for p in os.environ.get("SHOTS_PAGES", "").split(",") if p]
 WIDTHS = tuple(int(w) for w in os.environ.get("SHOTS_WIDTHS", "1280,390").split(","))
+
+
 def main(argv: list[str]) -> int:
     html_root = pathlib.Path(argv[0] if argv else ROOT / "_build" / "html").resolve()
     if not (html_root / "index.html").is_file():
