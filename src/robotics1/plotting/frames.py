@@ -41,7 +41,7 @@ from matplotlib.colors import to_rgba
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from ..transforms import check_transform
-from ..validation import choice, integer, number, positive
+from ..validation import choice, integer, number, positive, vector
 
 __all__ = [
     "AXIS_COLORS",
@@ -90,6 +90,13 @@ def pose_array(T, tol: float = DRAW_TOL) -> np.ndarray:
 def positive_size(value, name: str) -> float:
     """A drawn size: a positive number, as a float (``ValueError`` otherwise)."""
     return positive(number(value, name), name)
+
+
+def _per_axis(value, name: str) -> np.ndarray:
+    """One positive size for each of x, y and z: a number for all three, or three numbers."""
+    if isinstance(value, numbers.Real) and not isinstance(value, bool):
+        return np.full(3, positive_size(value, name))
+    return np.array([positive_size(v, f"{name}[{k}]") for k, v in enumerate(vector(value, name, 3))])
 
 
 def _limits(limits):
@@ -164,8 +171,9 @@ class FrameArtist:
     ax : matplotlib 3D axes
     T : pose, optional
         4x4 transform or 3x3 rotation; identity by default.
-    length : float
-        Length of each drawn axis, in data units.
+    length : float or three floats
+        Length of each drawn axis, in data units: one for all, or one per
+        axis (x, y, z), e.g. a world frame whose axes reach past a body.
     label : str, optional
         The frame's name: ``"c"`` labels the axes :math:`x_c, y_c, z_c`
         (a LaTeX subscript such as ``"in"`` or ``"0"`` works too).
@@ -175,39 +183,86 @@ class FrameArtist:
     fontsize : float
     origin : bool
         Also mark the origin with a dot.
+    label_at : float or three floats, optional
+        Distance from the origin of each axis label, in data units (default
+        1.15 times the axis's length: a little past its tip).
+    names : bool
+        Label the axes (with ``label``); False leaves them unnamed, e.g. a
+        world frame in a box whose axes are already named.
+    origin_label : bool
+        Also label the origin :math:`O_{label}` (needs ``label``), below and
+        right of the point.
+    origin_offset : three floats
+        Where the origin's label sits, from the origin along the frame's
+        own axes (data units), e.g. to keep it off a body drawn there.
+    clip : bool
+        Hide what leaves the axes' limits (matplotlib's ``axlim_clip``), for
+        a view that follows a moving body.
 
     Attributes
     ----------
     T : array, shape (4, 4)
         The pose drawn now.
+    lengths : array, shape (3,)
+        The drawn length of each axis (``length`` is their largest).
     lines : list of 3 matplotlib lines
         The x, y and z axes (also :meth:`axis_line`).
-    texts : list of 3 matplotlib texts, or empty without a label
+    texts : list of 3 matplotlib texts, or empty without a label or names
         Their labels (also :meth:`axis_label`).
     dot : matplotlib line or None
         The origin.
+    origin_text : matplotlib text or None
+        The origin's label.
+
+    Examples
+    --------
+    A world frame whose x axis is drawn longer, with its origin named:
+
+    >>> ax = make_3d_axes(limits=1.0)
+    >>> world = FrameArtist(ax, length=(0.7, 0.3, 0.3), label="w", origin_label=True,
+    ...                     origin_offset=(0, -0.05, 0))
+    >>> bool(np.allclose(world.axis_label("x").get_position_3d(), [1.15 * 0.7, 0, 0]))
+    True
+    >>> world.origin_text.get_text()
+    '  $O_{w}$'
+    >>> bool(np.allclose(world.origin_text.get_position_3d(), [0, -0.05, 0]))
+    True
+    >>> plt.close("all")
     """
 
-    def __init__(self, ax, T=None, length: float = 1.0, label: str | None = None, linewidth: float = 2.0,
-                 colors=AXIS_COLORS, fontsize: float = 10.0, origin: bool = True):
+    def __init__(self, ax, T=None, length=1.0, label: str | None = None, linewidth: float = 2.0,
+                 colors=AXIS_COLORS, fontsize: float = 10.0, origin: bool = True, label_at=None,
+                 names: bool = True, origin_label: bool = False, origin_offset=(0.0, 0.0, 0.0),
+                 clip: bool = False):
         self.ax = ax
-        self.length = positive_size(length, "length")
+        self.lengths = _per_axis(length, "length")
+        self.length = float(self.lengths.max())
+        self.label_at = 1.15 * self.lengths if label_at is None else _per_axis(label_at, "label_at")
         if len(colors) != 3:
             raise ValueError(f"Expected three colours (x, y, z), got {colors!r}.")
-        self.lines = [ax.plot([0, 0], [0, 0], [0, 0], color=c, lw=linewidth, solid_capstyle="round")[0]
+        if origin_label and label is None:
+            raise ValueError("Expected a label to name the origin with (origin_label=True), got label=None.")
+        self.origin_offset = np.array(vector(origin_offset, "origin_offset", 3), dtype=float)
+        clip = bool(clip)
+        self.lines = [ax.plot([0, 0], [0, 0], [0, 0], color=c, lw=linewidth, solid_capstyle="round",
+                              axlim_clip=clip)[0]
                       for c in colors]
         self.texts = []
-        if label is not None:
+        if label is not None and names:
             self.texts = [ax.text(0, 0, 0, f"${n}_{{{label}}}$", color=c, fontsize=fontsize,
-                                  ha="center", va="center")
+                                  ha="center", va="center", axlim_clip=clip)
                           for n, c in zip("xyz", colors)]
-        self.dot = ax.plot([0], [0], [0], "o", color="k", ms=2.5)[0] if origin else None
+        self.dot = ax.plot([0], [0], [0], "o", color="k", ms=2.5, axlim_clip=clip)[0] if origin else None
+        self.origin_text = None
+        if origin_label:
+            self.origin_text = ax.text(0, 0, 0, f"  $O_{{{label}}}$", fontsize=fontsize, va="top",
+                                       axlim_clip=clip)
         self.set_data(np.eye(4) if T is None else T)
 
     @property
     def artists(self):
         """Every matplotlib artist of the frame (for ``FuncAnimation(blit=...)``)."""
-        return [*self.lines, *self.texts, *([self.dot] if self.dot is not None else [])]
+        return [*self.lines, *self.texts, *(a for a in (self.dot, self.origin_text) if a is not None)]
 
     def axis_line(self, axis: str):
         """The line drawn for ``axis`` ("x", "y" or "z")."""
@@ -216,7 +271,8 @@ class FrameArtist:
     def axis_label(self, axis: str):
         """The label of ``axis`` ("x", "y" or "z"); ``ValueError`` for a frame drawn without labels."""
         if not self.texts:
-            raise ValueError("Expected a frame drawn with a label, got label=None.")
+            raise ValueError("Expected a frame drawn with its axes named (a label and names=True), "
+                             "got none.")
         return self.texts["xyz".index(choice(axis, "axis", ("x", "y", "z")))]
 
     def set_data(self, T):
@@ -224,12 +280,15 @@ class FrameArtist:
         self.T = pose_array(T)
         o, R = self.T[:3, 3], self.T[:3, :3]
         for k, line in enumerate(self.lines):
-            tip = o + self.length * R[:, k]
-            line.set_data_3d([o[0], tip[0]], [o[1], tip[1]], [o[2], tip[2]])
+            tip = o + self.lengths[k] * R[:, k]
+            # arrays, not lists: matplotlib's axlim_clip (clip=True) needs them
+            line.set_data_3d(*np.column_stack([o, tip]))
         for k, text in enumerate(self.texts):
-            text.set_position_3d(o + 1.15 * self.length * R[:, k])
+            text.set_position_3d(o + self.label_at[k] * R[:, k])
         if self.dot is not None:
-            self.dot.set_data_3d([o[0]], [o[1]], [o[2]])
+            self.dot.set_data_3d(*o[:, None])
+        if self.origin_text is not None:
+            self.origin_text.set_position_3d(o + R @ self.origin_offset)
         return self.artists
 
 

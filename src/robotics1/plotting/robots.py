@@ -44,7 +44,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle, Polygon
 
-from ..validation import choice
+from ..validation import choice, number
 from .frames import AXIS_COLORS, CylinderArtist, FrameArtist, make_3d_axes, positive_size
 
 __all__ = ["PLANES", "FrameArtist2D", "RobotArtist2D", "plot_robot_2d", "RobotArtist3D", "plot_robot_3d",
@@ -122,6 +122,10 @@ class FrameArtist2D:
     length : float
         Drawn length of an axis.
     fontsize, zorder : float
+    label_side : float
+        How far each in-plane axis's label sits to the left of the axis
+        (data units, seen from its origin): 0 puts it on the axis's line
+        past the tip; a little more keeps it off a link drawn along the axis.
 
     Attributes
     ----------
@@ -134,8 +138,10 @@ class FrameArtist2D:
         The circle and the dot/cross of an axis normal to the sheet.
     """
 
-    def __init__(self, ax, name: str, e1, e2, length: float, fontsize: float = 9.0, zorder: float = 7):
+    def __init__(self, ax, name: str, e1, e2, length: float, fontsize: float = 9.0, zorder: float = 7,
+                 label_side: float = 0.0):
         self.name = str(name)
+        self.label_side = number(label_side, "label_side")
         self.e1, self.e2 = np.asarray(e1, dtype=float), np.asarray(e2, dtype=float)
         self.normal = np.cross(self.e1, self.e2)
         self.length = positive_size(length, "length")
@@ -181,7 +187,8 @@ class FrameArtist2D:
                 self.lines[k].set_data([o[0], tip[0]], [o[1], tip[1]])
                 self.dots[k].set_data([], [])
                 self.marks[k].set_data([], [])
-                self.texts[k].set_position(o + 1.3 * self.length * a2)
+                left = np.array([-a2[1], a2[0]]) / np.linalg.norm(a2)
+                self.texts[k].set_position(o + 1.3 * self.length * a2 + self.label_side * left)
         return self.artists
 
 
@@ -212,6 +219,9 @@ class RobotArtist2D:
         ``world_length`` long (default 0.7 ``frame_length``, so that it stays
         apart from a DH frame at the same origin).
     fontsize : float
+    label_side : float
+        Each frame's in-plane axis labels that far to the left of their axis
+        (:class:`FrameArtist2D`), e.g. off the links drawn along the axes.
 
     Attributes
     ----------
@@ -229,7 +239,7 @@ class RobotArtist2D:
     def __init__(self, ax, chain, q, plane: str = "xy", frames: bool = True, frame_length: float = 0.25,
                  joint_size: float = 0.12, labels=None, gripper=None, world: bool = False,
                  fontsize: float = 9.0, link_color=LINK_COLOR, joint_color=JOINT_COLOR, zorder: float = 3,
-                 world_length: float | None = None):
+                 world_length: float | None = None, label_side: float = 0.0):
         if plane not in PLANES:
             raise ValueError(f"Expected plane to be one of {sorted(PLANES)}, got {plane!r}.")
         self.ax, self.chain, self.plane = ax, chain, plane
@@ -264,7 +274,7 @@ class RobotArtist2D:
                                                                                                 "world_length")
         self.frames = {name: FrameArtist2D(ax, name, self.e1, self.e2,
                                            self.world_length if name == "w" else self.frame_length,
-                                           fontsize=fontsize, zorder=z + 4)
+                                           fontsize=fontsize, zorder=z + 4, label_side=label_side)
                        for name in shown}
         ax.set_aspect("equal")
         self.set_data(q)
@@ -458,12 +468,17 @@ def plot_robot_3d(chain, q, ax=None, limits=None, **kwargs):
 
 # =============================================================== workspace
 def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fill: bool = True,
-                  color="tab:olive", n_arc: int = 80, fontsize: float = 9.0, centers: bool = False):
+                  color="tab:olive", n_arc: int = 80, fontsize: float = 9.0, centers: bool = False,
+                  label_distance=0.05):
     """Draw a :class:`robotics1.workspace.WorkspaceBoundary` (numeric) and
     return ``ax``: the filled region, segments solid, arcs dashed-free in a
     second colour, and its corners labelled ``P1, P2, ...`` in order.
 
-    ``centers=True`` also marks the arcs' centres (the rectangle corners)."""
+    ``centers=True`` also marks the arcs' centres (the rectangle corners).
+    Each corner's label sits outward from the region's middle, at
+    ``label_distance`` times the region's size from the corner; a mapping
+    ``{k: distance}`` moves the labels of the corners ``P_k`` it names (the
+    others keep the default 0.05), e.g. off a robot drawn at a corner."""
     if ax is None:
         _, ax = plt.subplots(figsize=(5, 4))
     W = boundary.evalf()
@@ -477,13 +492,27 @@ def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fil
             ax.plot(*p.center, "+", color="tab:brown", ms=7, zorder=2)
     if labels:
         V = np.array(W.vertices)
+        distance = _label_distances(label_distance, len(V))
         mid = poly[:-1].mean(axis=0)
         span = np.ptp(poly, axis=0).max()
         for k, v in enumerate(V, start=1):
             d = v - mid
             d = d / max(np.linalg.norm(d), 1e-12)
             ax.plot(*v, "o", color="k", ms=3.5, zorder=3)
-            ax.annotate(f"${prefix}_{{{k}}}$", v, xytext=v + 0.05 * span * d, fontsize=fontsize,
+            ax.annotate(f"${prefix}_{{{k}}}$", v, xytext=v + distance[k] * span * d, fontsize=fontsize,
                         ha="center", va="center", zorder=3)
     ax.set_aspect("equal")
     return ax
+
+
+def _label_distances(label_distance, n: int) -> dict:
+    """``{k: distance}`` for the corners 1..n of :func:`plot_boundary`."""
+    default = 0.05
+    if isinstance(label_distance, dict):
+        unknown = [k for k in label_distance if k not in range(1, n + 1)]
+        if unknown:
+            raise ValueError(f"Expected label_distance to name corners among 1..{n}, got {unknown}.")
+        given = {k: positive_size(v, f"label_distance[{k}]") for k, v in label_distance.items()}
+    else:
+        default, given = positive_size(label_distance, "label_distance"), {}
+    return {k: given.get(k, default) for k in range(1, n + 1)}
