@@ -11,7 +11,7 @@ import pytest  # noqa: E402
 import sympy as sp  # noqa: E402
 
 from robotics1.plotting.frames import (  # noqa: E402
-    CylinderArtist, FrameArtist, make_3d_axes, plot_cylinder, plot_frame, plot_ground, pose_array)
+    CylinderArtist, FrameArtist, GroundArtist, make_3d_axes, plot_cylinder, plot_frame, plot_ground, pose_array)
 from robotics1.plotting.robots import FrameArtist2D, RobotArtist2D, plot_boundary  # noqa: E402
 from robotics1.rotations import rot_x, rot_z  # noqa: E402
 from robotics1.workspace import Segment, WorkspaceBoundary  # noqa: E402
@@ -186,6 +186,26 @@ def test_cylinder_set_data_turns_the_mark():
     cyl.set_data(rotation_transform("z", np.pi / 2))
     np.testing.assert_allclose(_line_xyz(cyl.mark)[:, 1], [0, 0.1, -0.25], atol=1e-12)
     assert len(cyl.set_data(np.eye(4))) == 2
+
+
+def test_ground_artist_spans_the_limits_it_is_given_and_follows_them():
+    from mpl_toolkits.mplot3d import proj3d
+    ax = make_3d_axes(limits=[(0, 2), (-1, 3), (0, 1)])
+    ground = GroundArtist(ax, z=0.25)
+
+    def drawn_matches(corners):
+        # what the axes draws: the corners projected with the axes' own projection
+        ax.figure.canvas.draw()
+        x, y, _ = proj3d.proj_transform(*np.array(corners, dtype=float).T, ax.get_proj())
+        np.testing.assert_allclose(ground.patch.get_paths()[0].vertices[:4], np.column_stack([x, y]),
+                                   atol=1e-12)
+
+    np.testing.assert_allclose(ground.corners, [[0, -1, 0.25], [2, -1, 0.25], [2, 3, 0.25], [0, 3, 0.25]])
+    drawn_matches(ground.corners)
+    assert ground.set_limits((0.5, 1), (0, 2)) == [ground.patch]
+    np.testing.assert_allclose(ground.corners, [[0.5, 0, 0.25], [1, 0, 0.25], [1, 2, 0.25], [0.5, 2, 0.25]])
+    drawn_matches(ground.corners)
+    assert ax.get_xlim() == (0, 2)  # moving the ground does not rescale the axes
 
 
 def test_cylinder_bad_input_and_plot_helpers():

@@ -8,7 +8,7 @@ r"""3D drawing of frames and bodies at a pose, reused by every 3D chapter.
   pose, axis along the frame's z, centred at its origin, with a mark (a stripe
   along its side and a radius on each face, along the frame's x) so that a
   rotation about its own axis shows;
-* :func:`plot_ground`: a light rectangle of the plane ``z = 0``.
+* :func:`plot_ground` / :class:`GroundArtist`: a light rectangle of the plane ``z = 0``.
 
 A pose ``T`` is a 4x4 homogeneous transform (checked with
 :func:`robotics1.transforms.check_transform`) or a 3x3 rotation (then the
@@ -51,6 +51,7 @@ __all__ = [
     "plot_cylinder",
     "CylinderArtist",
     "plot_ground",
+    "GroundArtist",
     "pose_array",
     "positive_size",
 ]
@@ -389,15 +390,55 @@ def plot_cylinder(T, radius: float, height: float, ax=None, **kwargs):
     return ax
 
 
+class GroundArtist:
+    """A light rectangle of the plane ``z`` (the ground), movable with
+    :meth:`set_limits` (a view that follows a rolling body moves it with the
+    axes' limits).
+
+    Parameters
+    ----------
+    ax : matplotlib 3D axes
+    xlim, ylim : (low, high), optional
+        The rectangle; by default the axes' current x and y limits.
+    z : float
+    color, alpha
+        Its fill.
+
+    Attributes
+    ----------
+    patch : mpl_toolkits.mplot3d.art3d.Poly3DCollection
+        The rectangle.
+    corners : array, shape (4, 3)
+        Its corners now, counter-clockwise from (x low, y low).
+    """
+
+    def __init__(self, ax, xlim=None, ylim=None, z: float = 0.0, color="tab:olive", alpha: float = 0.12):
+        self.ax = ax
+        self.z = number(z, "z")
+        self.patch = Poly3DCollection([[(0, 0, self.z)] * 4], facecolor=to_rgba(color, alpha), edgecolor="none")
+        ax.add_collection3d(self.patch, autolim=False)
+        self.set_limits(xlim, ylim)
+
+    @property
+    def artists(self):
+        """The ground's matplotlib artists (for ``FuncAnimation``)."""
+        return [self.patch]
+
+    def set_limits(self, xlim=None, ylim=None):
+        """Span ``xlim`` x ``ylim`` (by default the axes' limits now); returns :attr:`artists`."""
+        x0, x1 = self.ax.get_xlim() if xlim is None else xlim
+        y0, y1 = self.ax.get_ylim() if ylim is None else ylim
+        z = self.z
+        self.corners = np.array([(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)], dtype=float)
+        self.patch.set_verts([self.corners])
+        return self.artists
+
+
 def plot_ground(ax=None, xlim=None, ylim=None, z: float = 0.0, color="tab:olive", alpha: float = 0.12):
     """A light rectangle of the plane ``z`` (the ground), by default over the
     axes' current x and y limits; returns ``ax`` (a new one from
-    :func:`make_3d_axes` when None)."""
+    :func:`make_3d_axes` when None). :class:`GroundArtist` draws one that moves."""
     if ax is None:
         ax = make_3d_axes()
-    x0, x1 = ax.get_xlim() if xlim is None else xlim
-    y0, y1 = ax.get_ylim() if ylim is None else ylim
-    quad = [[(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)]]
-    ax.add_collection3d(Poly3DCollection(quad, facecolor=to_rgba(color, alpha), edgecolor="none"),
-                      autolim=False)
+    GroundArtist(ax, xlim, ylim, z=z, color=color, alpha=alpha)
     return ax
