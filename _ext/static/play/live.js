@@ -203,19 +203,43 @@ function frame3(v, g, T, len, name) {
     if (name) { label3(v, g, tip, "xyz"[k] + "_" + name, "r1-label " + cls); }
   });
 }
+// A 3D scene redrawn: the layer cleared, the ground (a square of half side
+// `half` on z = 0) and the fixed frame at its centre; returns the layer's group.
+function scene3(v, lay, half, name) {
+  lay.clear();
+  const g = lay.g;
+  poly3(v, g, [[-half, -half, 0], [half, -half, 0], [half, half, 0], [-half, half, 0]], "r1-ground", true);
+  frame3(v, g, [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], 0.8, name);
+  return g;
+}
 function add(a, b, s) { return [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]]; }
 
 // ------------------------------------------------------------------ the widgets
 const WIDGETS = {};
 
+// A widget: its controls (from the specs generated for `name`), its list of
+// results and its figure (an svg of w x h, with a layer that each update
+// redraws; with `view` = [scale, centre], a 3D view of it that the reader
+// turns, which calls the body's draw()). `body` draws into them and returns
+// its update(), its draw() for a 3D view and, optionally, where the controls
+// start (else each in the middle of its range). A control's change calls update().
+function defineWidget(name, w, h, label, view, body) {
+  WIDGETS[name] = function (root) {
+    let update = () => {}, made = null;
+    const controls = buildControls(root, name, () => update());
+    const res = resultList(root), svg = svgBox(root, w, h, label);   // in this order on the page
+    const v3 = view ? view3d(svg, w, h, view[0], view[1], () => made.draw()) : null;
+    made = body({ controls: controls, res: res, svg: svg, lay: layer(svg), v3: v3, W: w, H: h });
+    update = made.update;
+    startAtMiddle(controls, made.start);
+    update();
+    return { update: update, controls: controls };
+  };
+}
+
 // Exercise 1: rotation of a convention, and its classified inverse.
-WIDGETS.ex1 = function (root) {
-  const controls = buildControls(root, "ex1", () => update());
-  const res = resultList(root);
-  const svg = svgBox(root, 340, 300, "the fixed frame and the rotated frame");
-  const lay = layer(svg);
+defineWidget("ex1", 340, 300, "the fixed frame and the rotated frame", [110, [0, 0, 0]], ({ controls, res, v3, lay }) => {
   let last = null;
-  const v3 = view3d(svg, 340, 300, 110, [0, 0, 0], () => draw());
   function draw() {
     lay.clear();
     const I = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]];
@@ -241,25 +265,16 @@ WIDGETS.ex1 = function (root) {
   }
   // a regular start away from the exam's data (ZYZ about moving axes, a few steps off 0)
   const step = G.specs.ex1.a1.step;
-  startAtMiddle(controls, { convention: String(G.specs.ex1.convention.options.findIndex(o => o[1][0] === "ZYZ" && o[1][1] === "moving")),
-                            a1: 6 * step, a2: 9 * step, a3: -4 * step });
-  update();
-  return { update: update, controls: controls };
-};
+  return { update: update, draw: draw,
+           start: { convention: String(G.specs.ex1.convention.options.findIndex(o => o[1][0] === "ZYZ" && o[1][1] === "moving")),
+                    a1: 6 * step, a2: 9 * step, a3: -4 * step } };
+});
 
 // Exercise 2: the pose of the rolling cylinder.
-WIDGETS.ex2 = function (root) {
-  const controls = buildControls(root, "ex2", () => update());
-  const res = resultList(root);
-  const svg = svgBox(root, 420, 320, "the cylinder on the ground plane, with its frame");
-  const lay = layer(svg);
+defineWidget("ex2", 420, 320, "the cylinder on the ground plane, with its frame", [58, [0, 0, 0.4]], ({ controls, res, v3, lay }) => {
   let T = null, h = 0, r = 0;
-  const v3 = view3d(svg, 420, 320, 58, [0, 0, 0.4], () => draw());
   function draw() {
-    lay.clear();
-    const g = lay.g;
-    poly3(v3, g, [[-3.5, -3.5, 0], [3.5, -3.5, 0], [3.5, 3.5, 0], [-3.5, 3.5, 0]], "r1-ground", true);
-    frame3(v3, g, [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], 0.8, "w");
+    const g = scene3(v3, lay, 3.5, "w");
     if (!T) { return; }
     const o = pos(T), x = col(T, 0), y = col(T, 1), z = col(T, 2);
     const n = 24, faces = [[], []];
@@ -283,19 +298,12 @@ WIDGETS.ex2 = function (root) {
     res.set("wTc", "wTc", matrixText(T, 4));
     draw();
   }
-  startAtMiddle(controls);
-  update();
-  return { update: update, controls: controls };
-};
+  return { update: update, draw: draw };
+});
 
 // Exercise 3: the PPR robot with its DH frames, and the primary workspace.
-WIDGETS.ex3 = function (root) {
-  const controls = buildControls(root, "ex3", () => update());
-  const res = resultList(root);
-  const W = 420, H = 360;
-  const svg = svgBox(root, W, H, "the PPR robot in the plane (x_w, y_w) and its primary workspace");
+defineWidget("ex3", 420, 360, "the PPR robot in the plane (x_w, y_w) and its primary workspace", null, ({ controls, res, svg, lay, W, H }) => {
   const view = view2d(svg, [-0.5, 4, -0.5, 3.5], W, H);
-  const lay = layer(svg);
   const C = G.consts;
   function P(p) { return `${view.x(p[0]).toFixed(1)} ${view.y(p[1]).toFixed(1)}`; }
   function update() {
@@ -344,18 +352,11 @@ WIDGETS.ex3 = function (root) {
     res.set("p", "P = (p_x, p_y) [m]", vecText([pe[0], pe[1]], 4));
   }
   el("svg:path", { d: `M${view.x(-0.5)} ${view.y(0)}H${view.x(4)}M${view.x(0)} ${view.y(-0.5)}V${view.y(3.5)}`, class: "r1-grid" }, svg, undefined);
-  startAtMiddle(controls);
-  update();
-  return { update: update, controls: controls };
-};
+  return { update: update };
+});
 
 // Exercise 4: the gear train's answers.
-WIDGETS.ex4 = function (root) {
-  const controls = buildControls(root, "ex4", () => update());
-  const res = resultList(root);
-  const W = 380, H = 190;
-  const svg = svgBox(root, W, H, "the three gears, to scale, with their senses of rotation");
-  const lay = layer(svg);
+defineWidget("ex4", 380, 190, "the three gears, to scale, with their senses of rotation", null, ({ controls, res, lay, W, H }) => {
   const C = G.consts;
   function pulses(counts) {              // transmission.encoder_pulses_per_turn's rounding up, with its rel_tol
     const nearest = Math.round(counts);
@@ -385,24 +386,14 @@ WIDGETS.ex4 = function (root) {
       x += r * scale;
     });
   }
-  startAtMiddle(controls);
-  update();
-  return { update: update, controls: controls };
-};
+  return { update: update };
+});
 
 // Exercise 5: the RPPR robot's classified inverse kinematics.
-WIDGETS.ex5 = function (root) {
-  const controls = buildControls(root, "ex5", () => update());
-  const res = resultList(root);
-  const svg = svgBox(root, 420, 340, "the target, the cylinder of WS1(alpha) and the robot at each solution");
-  const lay = layer(svg);
+defineWidget("ex5", 420, 340, "the target, the cylinder of WS1(alpha) and the robot at each solution", [44, [0, 0, 2.6]], ({ controls, res, v3, lay }) => {
   let state = null;
-  const v3 = view3d(svg, 420, 340, 44, [0, 0, 2.6], () => draw());
   function draw() {
-    lay.clear();
-    const g = lay.g;
-    poly3(v3, g, [[-3, -3, 0], [3, -3, 0], [3, 3, 0], [-3, 3, 0]], "r1-ground", true);
-    frame3(v3, g, [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], 0.8, "0");
+    const g = scene3(v3, lay, 3, "0");
     if (!state) { return; }
     const R = state.radius, circle = z => Array.from({ length: 48 }, (_, k) => [R * Math.cos(k * Math.PI / 24), R * Math.sin(k * Math.PI / 24), z]);
     poly3(v3, g, circle(0), "r1-ws", true);
@@ -432,10 +423,8 @@ WIDGETS.ex5 = function (root) {
     draw();
   }
   // a regular target away from the exam's four (two solutions drawn)
-  startAtMiddle(controls, { p_x: 1.5, p_y: -1, p_z: 2, alpha_d: snap(Math.PI / 6, G.specs.ex5.alpha_d) });
-  update();
-  return { update: update, controls: controls };
-};
+  return { update: update, draw: draw, start: { p_x: 1.5, p_y: -1, p_z: 2, alpha_d: snap(Math.PI / 6, G.specs.ex5.alpha_d) } };
+});
 
 // ------------------------------------------------------------------ classified inverses
 const R1Live = {
