@@ -33,8 +33,8 @@ CASES = [
      "regular: q+ = (1.9718, 5.0607, 2.6220, -0.7854), q- = (-0.4010, 5.0607, -2.6220, -0.7854)  "
      "[sqrt(px^2 + py^2) = 2.828 > L|cos(alpha)| = 1.061: two solutions, q3 = +-2.622]"),
     (lambda: rppr.inverse_kinematics([0, 0, 3, np.pi / 2], 1.5),
-     "singular-infinite: q1 free, q2 = 1.5000, q3 = 0.0000, q4 = 1.5708  [q3 = 0 and px^2 + py^2 = 0 (target on z0, "
-     "L cos(alpha) = 9.2e-17): q1 is undefined, any value solves]"),
+     "singular-infinite: q1 free, q2 = 1.5000, q3 = 0.0000, q4 = 1.5708  [q3 = 0 and the target is on z0: "
+     "sqrt(px^2 + py^2) + L|cos(alpha)| = 9.2e-17 <= tol = 1e-09, so q1 is undefined, any value solves]"),
     (lambda: rppr.inverse_kinematics([1, 1, 2, 0], 1.5),
      "none: no solution  [out of the workspace WS1(alpha): sqrt(px^2 + py^2) = 1.414 < L|cos(alpha)| = 1.5, "
      "q3^2 = px^2 + py^2 - L^2 cos^2(alpha) = -0.25 < 0]"),

@@ -431,8 +431,8 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
             return RPPRInverse(
                 kind="singular-infinite", solutions=(), free=("q1",),
                 fixed=(("q2", q2), ("q3", 0.0), ("q4", q4)),
-                reason=(f"q3 = 0 and px^2 + py^2 = 0 (target on z0, L cos(alpha) = {c:.2g}): "
-                        "q1 is undefined, any value solves"),
+                reason=(f"q3 = 0 and the target is on z0: sqrt(px^2 + py^2) + L|cos(alpha)| = {rho + abs(c):.2g} "
+                        f"<= tol = {tol:g}, so q1 is undefined, any value solves"),
                 **common)
         q1 = math.atan2(py * c, px * c)  # eq. (6) with q3 = 0; rho > 0 and c != 0 here
         q = (q1, q2, 0.0, q4)
