@@ -8,10 +8,13 @@ workspaces), :mod:`~robotics1.plotting.gears` (gear trains),
 :mod:`~robotics1.plotting.live` (one figure redrawn in place for a widget).
 
 One API: every artist class takes the axes first (``FrameArtist(ax, ...)``,
-``CylinderArtist(ax, ...)``, ``RobotArtist2D(ax, chain, q)``,
+``CylinderArtist(ax, ...)``, ``GroundArtist(ax)``, ``RobotArtist2D(ax, chain, q)``,
 ``GearTrainArtist(ax, train)``), names its parts as public attributes (its
-``frames`` by label, ``axis_label("z")``, ...) and has a ``set_data`` (or
-``set_angles``) method that a ``FuncAnimation`` can drive, returning its
+``frames`` by label, ``axis_label("z")``, ``origin_text``, ...), takes as
+options what a figure needs to keep its labels off bodies and links (a length
+and a label distance per axis, labels beside their axes, a distance per
+workspace corner), and has a ``set_data`` (or ``set_angles``,
+``set_limits``) method that a ``FuncAnimation`` can drive, returning its
 matplotlib artists; every ``plot_*`` function takes ``ax=None`` as a keyword
 (a new axes when None) and returns the axes.
 
