@@ -61,6 +61,10 @@ PLANES = {
 # of its length is drawn as normal to the sheet (a dot or a cross).
 NORMAL_TOL = 1e-6
 
+# A workspace corner's label sits this fraction of the region's size out from
+# the corner (plot_boundary's default label_distance): clear of the corner's dot.
+LABEL_DISTANCE = 0.05
+
 LINK_COLOR = "0.25"
 JOINT_COLOR = "tab:orange"
 GRIPPER_COLOR = "0.15"
@@ -469,7 +473,7 @@ def plot_robot_3d(chain, q, ax=None, limits=None, **kwargs):
 # =============================================================== workspace
 def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fill: bool = True,
                   color="tab:olive", n_arc: int = 80, fontsize: float = 9.0, centers: bool = False,
-                  label_distance=0.05):
+                  label_distance=LABEL_DISTANCE):
     """Draw a :class:`robotics1.workspace.WorkspaceBoundary` (numeric) and
     return ``ax``: the filled region, segments solid, arcs dashed-free in a
     second colour, and its corners labelled ``P1, P2, ...`` in order.
@@ -478,7 +482,7 @@ def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fil
     Each corner's label sits outward from the region's middle, at
     ``label_distance`` times the region's size from the corner; a mapping
     ``{k: distance}`` moves the labels of the corners ``P_k`` it names (the
-    others keep the default 0.05), e.g. off a robot drawn at a corner."""
+    others keep :data:`LABEL_DISTANCE`), e.g. off a robot drawn at a corner."""
     if ax is None:
         _, ax = plt.subplots(figsize=(5, 4))
     W = boundary.evalf()
@@ -497,7 +501,9 @@ def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fil
         span = np.ptp(poly, axis=0).max()
         for k, v in enumerate(V, start=1):
             d = v - mid
-            d = d / max(np.linalg.norm(d), 1e-12)
+            # outward from the middle (a corner at the middle itself, only in a
+            # degenerate region, keeps d = 0 and its label on the corner)
+            d = d / np.linalg.norm(d) if np.linalg.norm(d) > 0 else d
             ax.plot(*v, "o", color="k", ms=3.5, zorder=3)
             ax.annotate(f"${prefix}_{{{k}}}$", v, xytext=v + distance[k] * span * d, fontsize=fontsize,
                         ha="center", va="center", zorder=3)
@@ -507,7 +513,7 @@ def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fil
 
 def _label_distances(label_distance, n: int) -> dict:
     """``{k: distance}`` for the corners 1..n of :func:`plot_boundary`."""
-    default = 0.05
+    default = LABEL_DISTANCE
     if isinstance(label_distance, dict):
         unknown = [k for k in label_distance if k not in range(1, n + 1)]
         if unknown:
