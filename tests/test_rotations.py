@@ -769,3 +769,104 @@ def test_check_rotation_det_messages():
         pytest.skip("no float rotation with |det - 1| > max|R^T R - I| among 200")
     with pytest.raises(ValueError, match=r"^Expected det R = \+1 \(a rotation\), got det R = 1\.$"):
         check_rotation(A, tol=(err + abs(det - 1)) / 2)
+
+
+# the exact products of elementary rotations (sympy), for matrices with exact zeros
+def exact_rx(t):
+    return sp.Matrix([[1, 0, 0], [0, sp.cos(t), -sp.sin(t)], [0, sp.sin(t), sp.cos(t)]])
+
+
+def exact_ry(t):
+    return sp.Matrix([[sp.cos(t), 0, sp.sin(t)], [0, 1, 0], [-sp.sin(t), 0, sp.cos(t)]])
+
+
+def exact_rz(t):
+    return sp.Matrix([[sp.cos(t), -sp.sin(t), 0], [sp.sin(t), sp.cos(t), 0], [0, 0, 1]])
+
+
+HUGE_TOL = 2.0  # >= 1 >= sigma: every matrix is singular, the case is decided by the sign alone
+
+
+def test_euler_tie_between_sum_and_difference_goes_to_the_sum():
+    """At cos b = 0 (proper XYX) or sin b = 0 (Tait-Bryan XYZ) the weights
+    1 + cos b and 1 - cos b (1 +- sin b) of sum and difference are equal; the
+    rule is 'sum when cos b >= 0' (sin b >= 0). Only a tol >= 1 makes such a
+    matrix singular, and then the tie shows: sum fixed, middle 0 (pi/2)."""
+    a, c = sp.pi / 3, sp.pi / 6
+    R = np.array(exact_rx(a) * exact_ry(sp.pi / 2) * exact_rx(c), dtype=float)
+    assert R[0, 0] == 0.0                                    # cos b = 0 exactly
+    sol = euler_from_rotation(R, "XYX", tol=HUGE_TOL)
+    assert sol.fixed == (("middle", 0.0), ("first + third", pytest.approx(math.pi / 2, abs=1e-15)))
+    R = np.array(exact_rx(a) * exact_ry(0) * exact_rz(c), dtype=float)
+    assert R[0, 2] == 0.0                                    # sin b = 0 exactly
+    sol = euler_from_rotation(R, "XYZ", tol=HUGE_TOL)
+    assert sol.fixed == (("middle", math.pi / 2), ("first + third", pytest.approx(math.pi / 2, abs=1e-15)))
+
+
+def test_check_rotation_refuses_a_constant_sympy_cannot_evaluate():
+    """f(1) (an undefined function at a number) has no free symbols but no value:
+    R^T R - I has the entry f(1)^2 - 1, which sympy cannot show to vanish."""
+    t = sp.Symbol("t", real=True)
+    R = sp.diag(sp.Function("f")(1), 1, 1) * exact_rx(t)
+    with pytest.raises(ValueError, match=r"^Expected R\^T R = I \(orthonormal\), got a matrix for which sympy "
+                                         r"cannot show it\.$"):
+        check_rotation(R)
+
+
+def test_axis_angle_quarter_turn_with_a_huge_tol_is_not_the_identity():
+    """cos theta = 0 exactly (a quarter turn about -x): with tol >= 1 it is singular,
+    but not the theta = 0 case (that needs cos theta > 0); the axis is read from
+    the antisymmetric part (the symmetric part is used for cos theta < 0 only)."""
+    R = np.array(exact_rx(-sp.pi / 2), dtype=float)
+    sol = axis_angle_from_rotation(R, tol=HUGE_TOL)
+    assert sol.case == "theta=pi"
+    assert sol.solutions == ((-1.0, 0.0, 0.0, math.pi), (1.0, 0.0, 0.0, math.pi))
+
+
+def test_axis_angle_at_cos_theta_zero_reads_the_antisymmetric_part():
+    """A quarter turn about r = (0.6, 0.8, 0) ([r]x + r r^T by hand) with a
+    symmetric error of 1e-10 in R01 = R10: trace 1 (cos theta = 0), so the axis
+    is (R32 - R23, R13 - R31, R21 - R12) / (2 sin theta), which the symmetric error
+    leaves exact; the symmetric part would tilt it by ~1e-10."""
+    R = np.array([[0.36, 0.48, 0.8], [0.48, 0.64, -0.6], [-0.8, 0.6, 0.0]])
+    R[0, 1] += 1e-10
+    R[1, 0] += 1e-10
+    sol = axis_angle_from_rotation(R)
+    assert sol.kind == "regular" and sol.theta == pytest.approx(math.pi / 2, abs=1e-15)
+    np.testing.assert_allclose(sol.axis, [0.6, 0.8, 0.0], rtol=0, atol=1e-15)
+
+
+def test_axis_angle_at_sin_theta_equal_to_tol_is_singular():
+    """R_x(-(pi - s)) with s = 2^-30 (cos rounds to -1): sin theta = s exactly.
+    At tol = s and above it is the theta = pi case, whose axis is the one of the
+    symmetric part (largest component positive): +x; below, the regular axis
+    follows the sign of the antisymmetric part: -x."""
+    s = 2.0 ** -30
+    R = np.array([[1.0, 0.0, 0.0], [0.0, -1.0, s], [0.0, -s, -1.0]])
+    for tol in (s, 2 * s):
+        sol = axis_angle_from_rotation(R, tol=tol)
+        assert sol.case == "theta=pi" and sol.solutions == ((1.0, 0.0, 0.0, math.pi), (-1.0, 0.0, 0.0, math.pi))
+    sol = axis_angle_from_rotation(R, tol=s / 2)
+    assert sol.kind == "regular" and sol.axis == (-1.0, 0.0, 0.0)
+    assert sol.theta == pytest.approx(math.pi - s, abs=1e-15)
+
+
+def test_axis_angle_when_the_antisymmetric_part_is_orthogonal_to_the_axis():
+    """R_x(pi) plus an antisymmetric error 1e-10 in R02 = -R20: the antisymmetric
+    part (0, 2e-10, 0) is orthogonal to the axis x of the symmetric part, so it
+    gives the axis no sign; the axis keeps the sign of the symmetric part, as
+    scipy's rotation vector does (its matrix is R_x(pi)(I + S), S symmetric)."""
+    R = np.array([[1.0, 0.0, 1e-10], [0.0, -1.0, 0.0], [-1e-10, 0.0, -1.0]])
+    sol = axis_angle_from_rotation(R, tol=1e-12)
+    assert sol.kind == "regular" and sol.axis == (1.0, 0.0, 0.0)
+    np.testing.assert_allclose(np.array(sol.axis) * sol.theta, Rotation.from_matrix(R).as_rotvec(), atol=1e-9)
+
+
+@pytest.mark.parametrize("r", [(1.0, 0.0, 0.0), (0.6, 0.8, 0.0), (2 / 3, 1 / 3, 2 / 3)], ids=["x", "xy", "xyz"])
+def test_axis_angle_of_a_tiny_rotation_is_a_unit_vector(r):
+    """theta = 1e-160 with tol = 0 is regular; |v|^2 ~ 4e-320 is subnormal, so |v|
+    (and v / |v|) is off by ~6e-6: the axis is normalized once more."""
+    R = Rotation.from_rotvec(1e-160 * np.array(r)).as_matrix()
+    sol = axis_angle_from_rotation(R, tol=0)
+    assert sol.kind == "regular"
+    np.testing.assert_allclose(sol.axis, r, rtol=0, atol=1e-15)
