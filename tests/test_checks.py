@@ -73,3 +73,22 @@ def test_sympy_values_are_evaluated_beyond_double_precision():
     assert_printed(sp.Matrix([[sp.pi, sp.E]]), [[math.pi, math.e]], decimals=16, slack=0.0)
     with pytest.raises(AssertionError):
         assert_printed(sp.pi, 3.141592653589792, decimals=16, slack=0.0)
+
+
+def test_sympy_values_are_evaluated_to_30_digits_then_rounded_once():
+    """sympy's 15 digits (53 bits) of sqrt(19) are one double off the correctly
+    rounded math.sqrt(19) (IEEE square root); 30 digits (103 bits) round to it.
+    1 + 2^-53 + 2^-105 lies above the midpoint between 1 and the next double by
+    less than 30 digits resolve: its 30-digit value is the midpoint, rounded to 1."""
+    import math
+    assert_printed(sp.sqrt(19), math.sqrt(19), decimals=16, slack=0.0)
+    assert_printed(sp.Matrix([[sp.sqrt(19)]]), [[math.sqrt(19)]], decimals=16, slack=0.0)
+    above_midpoint = 1 + sp.Rational(1, 2**53) + sp.Rational(1, 2**105)
+    assert_printed(above_midpoint, 1.0, decimals=16, slack=0.0)
+    assert_printed(sp.Matrix([[above_midpoint]]), [[1.0]], decimals=16, slack=0.0)
+
+
+def test_a_list_of_sympy_numbers_is_compared_as_floats():
+    assert_printed([sp.sqrt(2) / 2, sp.Integer(1)], [0.7071, 1.0], decimals=4)
+    with pytest.raises(AssertionError, match=re.escape("v[0]: computed 0.707107 does not match the printed 0.7072")):
+        assert_printed([sp.sqrt(2) / 2, sp.Integer(1)], [0.7072, 1.0], decimals=4, name="v")
