@@ -92,3 +92,12 @@ def test_a_list_of_sympy_numbers_is_compared_as_floats():
     assert_printed([sp.sqrt(2) / 2, sp.Integer(1)], [0.7071, 1.0], decimals=4)
     with pytest.raises(AssertionError, match=re.escape("v[0]: computed 0.707107 does not match the printed 0.7072")):
         assert_printed([sp.sqrt(2) / 2, sp.Integer(1)], [0.7072, 1.0], decimals=4, name="v")
+
+
+def test_printed_values_may_be_exact_decimals():
+    """The printed digits as Decimal (or sympy) numbers, exactly as typed, are compared as floats."""
+    from decimal import Decimal
+    assert_printed(0.35355339, Decimal("0.3536"), decimals=4)
+    assert_printed([0.5, -0.70710678], [Decimal("0.5000"), Decimal("-0.7071")], decimals=4)
+    with pytest.raises(AssertionError, match=re.escape("x: computed 0.354 does not match the printed 0.3536")):
+        assert_printed(0.354, sp.Rational(3536, 10000), decimals=4, name="x")
