@@ -127,3 +127,10 @@ def test_encoder_counts_forgive_binary_rounding_only_within_rel_tol():
     assert tr.encoder_pulses_per_turn(144, 1, rel_tol=0.2) == 2
     assert tr.encoder_pulses_per_turn(144, 1, rel_tol=0.19) == 3
     assert tr.encoder_pulses_per_turn(sp.Integer(144), 1) == 3   # exact: ceiling
+
+
+def test_a_ratio_that_overflows_is_named_in_the_error():
+    """Radii 1e-200 and 1e200: theta_0 / theta_1 = -1e400 overflows to -inf in floats."""
+    train = tr.GearTrain([1e-200, 1e200])
+    with pytest.raises(ValueError, match=r"^Expected ratio to be a finite real number, got -inf\.$"):
+        train.angle(0, given=1, value=1.0)
