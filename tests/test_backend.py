@@ -79,3 +79,12 @@ def test_inputs_checks_each_scalar_and_names_it():
         inputs({"S": sp.Matrix([[1, sp.zoo]])})
     with pytest.raises(ValueError, match=r"^Expected c to be a finite real number, got True\.$"):
         inputs({"a": 1, "c": True})
+
+
+def test_a_new_backend_is_built_from_its_name():
+    """Backend(name) built now (NUMERIC and SYMBOLIC were built at import)."""
+    sym, num = Backend("symbolic"), Backend("numeric")
+    assert (sym.symbolic, num.symbolic) == (True, False)
+    assert (sym.sin, sym.cos, sym.sqrt, sym.atan2, sym.pi) == (sp.sin, sp.cos, sp.sqrt, sp.atan2, sp.pi)
+    assert (num.sin, num.cos, num.sqrt, num.atan2, num.pi) == (np.sin, np.cos, np.sqrt, np.arctan2, np.pi)
+    assert isinstance(sym.matrix([[1]]), sp.MatrixBase) and isinstance(num.matrix([[1]]), np.ndarray)
