@@ -88,3 +88,16 @@ def test_a_new_backend_is_built_from_its_name():
     assert (sym.sin, sym.cos, sym.sqrt, sym.atan2, sym.pi) == (sp.sin, sp.cos, sp.sqrt, sp.atan2, sp.pi)
     assert (num.sin, num.cos, num.sqrt, num.atan2, num.pi) == (np.sin, np.cos, np.sqrt, np.arctan2, np.pi)
     assert isinstance(sym.matrix([[1]]), sp.MatrixBase) and isinstance(num.matrix([[1]]), np.ndarray)
+
+
+def test_a_zero_dimensional_array_gives_its_scalar():
+    """A 0-d array is its one scalar, a sympy number in an object array included
+    (as in a 1-d object array): pi stays exact, a symbol makes the backend symbolic."""
+    bk, (a, b) = inputs({"a": np.array(sp.pi, dtype=object), "b": np.array(sp.Rational(1, 2), dtype=object)})
+    assert bk is SYMBOLIC and a is sp.pi and b == sp.Rational(1, 2)
+    bk, (a,) = inputs({"a": np.array(x, dtype=object)})
+    assert bk is SYMBOLIC and a is x
+    bk, (a, b) = inputs({"a": np.array(3), "b": np.array(2.5, dtype=np.float32)})
+    assert bk is NUMERIC and (a, b) == (3.0, 2.5) and type(a) is float and type(b) is float
+    with pytest.raises(ValueError, match=r"^Expected a to be a finite real number, got True\.$"):
+        inputs({"a": np.array(True)})

@@ -104,7 +104,7 @@ def _checked(value, name):
     sympy matrices become nested lists; the scalars keep their type)."""
     if isinstance(value, sp.MatrixBase):
         value = value.tolist()
-    elif isinstance(value, np.ndarray) and value.ndim > 0:
+    elif isinstance(value, np.ndarray):  # a 0-d array too: tolist() gives its scalar
         value = value.tolist()
     if isinstance(value, (list, tuple)):
         return [_checked(v, f"{name}[{i}]") for i, v in enumerate(value)]
