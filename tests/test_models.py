@@ -188,3 +188,15 @@ def test_ppr_chain_is_table_2_with_the_printed_base_and_tool():
     with pytest.raises(ValueError, match="Expected the x range to be longer"):
         ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 1.0))
     ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 1.0), check_size=False)
+
+
+def test_ppr_from_workspace_rows_are_floats_and_checked():
+    """Rows of (u, v, phi) come back as a float array, sympy numbers evaluated
+    (pi - pi/2 = pi/2 by hand); a bad entry is named by row and column."""
+    Q = ppr_robot.from_workspace(np.array([[1, 2, sp.pi], [0.5, -1, 0]], dtype=object))
+    assert Q.dtype == np.float64 and ppr_robot.from_workspace(np.zeros((0, 3))).shape == (0, 3)
+    np.testing.assert_allclose(Q, [[2.0, 1.0, math.pi / 2], [-1.0, 0.5, -math.pi / 2]], rtol=0, atol=1e-15)
+    with pytest.raises(ValueError, match=r"^Expected w\[0\]\[1\] to be a finite real number, got nan\.$"):
+        ppr_robot.from_workspace(np.array([[0.0, float("nan"), 0.0]]))
+    with pytest.raises(ValueError, match=r"^Expected w\[1\]\[0\] to be a number \(not a free symbol\), got x\.$"):
+        ppr_robot.from_workspace(np.array([[0, 0, 0], [sp.Symbol("x"), 0, 0]], dtype=object))
