@@ -95,7 +95,7 @@ def from_workspace(w):
         if w.shape[1] != 3:
             raise ValueError(f"Expected (u, v, phi) rows of shape (m, 3), got shape {w.shape}.")
         _, (rows,) = inputs({"w": w}, symbolic=False)
-        return np.array([from_workspace(row) for row in rows]).reshape(-1, 3)
+        return np.array([from_workspace(row) for row in rows]).reshape(len(rows), 3)  # (0, 3) for no rows
     bk, ((u, v, phi),) = inputs({"w": vector(w, "w", 3)})
     return v, u, phi - bk.pi / 2
 
