@@ -1,0 +1,288 @@
+"""Tests of robotics1.workspace written against its surviving mutants (mutmut).
+
+The expected values come from hand geometry: the rounded rectangle
+[-1, 5] x [-1, 4] (corner radius 1) that a full turn of a unit link sweeps
+around [0, 4] x [0, 3], quarter-turn workspaces whose vertices are generated
+by phi = 0 (exact in floats), hand-built boundaries (a triangle, a U) for
+slanted and non-convex pieces, and sympy integrals for Green's contributions.
+Two private helpers (``_in_sweep``, ``_wrap_into``) are tested directly where
+their contract only shows through the public methods at the rounding level.
+"""
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from robotics1.workspace import (
+    ANGLE_SLACK,
+    Arc,
+    Segment,
+    WorkspaceBoundary,
+    _in_sweep,
+    _wrap_into,
+    rectangle_arc_workspace,
+    sample_reachable,
+)
+
+#: Float results of exact geometry (cos, sin, sqrt of small numbers): a few ulps.
+ATOL = 1e-12
+
+S = math.sqrt(0.5)  # cos(pi/4) = sin(pi/4)
+
+
+def rounded_rectangle():
+    """[0, 4] x [0, 3] swept by a unit link turning a full turn: the rectangle
+    [-1, 5] x [-1, 4] with its corners rounded by unit quarter circles about
+    (0, 0), (4, 0), (4, 3), (0, 3); perimeter 2 (6 + 5) - 8 + 2 pi = 14 + 2 pi."""
+    return rectangle_arc_workspace((0, 4), (0, 3), 1.0, (0.0, 2 * np.pi))
+
+
+def boundary(*pieces):
+    """A hand-built WorkspaceBoundary (only its pieces matter for contains,
+    distance, polyline, resample)."""
+    return WorkspaceBoundary(tuple(pieces), (0.0, 0.0), (0.0, 0.0), 1.0, (0.0, 0.0), ())
+
+
+def polygon(*vertices):
+    return boundary(*(Segment(a, b) for a, b in zip(vertices, vertices[1:] + vertices[:1])))
+
+
+# ------------------------------------------------------------- distance
+@pytest.mark.parametrize("point, expected", [
+    ((2.0, 1.5), 2.5),                   # centre: nearest are the long sides y = -1, y = 4
+    ((-3.0, -1.0), math.sqrt(10) - 1),   # on the line of the bottom side, before its start: the arc about (0, 0)
+    ((7.0, -1.0), math.sqrt(10) - 1),    # same line, past its end: the arc about (4, 0)
+    ((3.0, -0.2), 0.8),                  # below (4, 0)'s level, left of it: the bottom side
+    ((1.0, 0.0), 1.0),                   # minus the start (-1, 0) of the arc about (0, 0)
+    ((0.0, 1.0), 1.0),                   # minus the end (0, -1) of that arc
+], ids=["centre", "before-bottom-side", "after-bottom-side", "left-of-an-arc-centre", "minus-arc-start",
+        "minus-arc-end"])
+def test_distance_to_the_rounded_rectangle(point, expected):
+    assert rounded_rectangle().distance(point)[0] == pytest.approx(expected, abs=ATOL)
+
+
+def test_distance_to_a_slanted_side():
+    # triangle (0, 1), (4, 1), (0, 5): hypotenuse x + y = 5
+    T = polygon((0.0, 1.0), (4.0, 1.0), (0.0, 5.0))
+    d = T.distance([[2.5, 2.0], [4.0, 4.0], [6.0, 1.0]])
+    np.testing.assert_allclose(d, [0.5 / math.sqrt(2), 3 / math.sqrt(2), 2.0], atol=ATOL)
+
+
+def test_distance_to_a_workspace_shrunk_to_a_point_without_warnings():
+    # a zero rectangle and a zero angle span: the single point (1, 0), all pieces of length 0
+    W = rectangle_arc_workspace((0, 0), (0, 0), 1.0, (0.0, 0.0), check_size=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        d = W.distance([[0.0, 0.0], [4.0, 4.0], [1.0, 0.0]])
+    np.testing.assert_allclose(d, [1.0, 5.0, 0.0], atol=ATOL)
+
+
+# ------------------------------------------------------------- contains
+@pytest.mark.parametrize("point, tol, expected", [
+    ((2.0, 0.0), 1e-9, True),    # at the height of the bottom arcs' ends (-1, 0) and (5, 0)
+    ((2.0, 3.0), 1e-9, True),    # at the height of the top arcs' ends (-1, 3) and (5, 3)
+    ((6.0, 0.0), 1e-9, False),
+    ((5.5, 1.5), 0.5, True),     # exactly tol away from the side x = 5
+    ((5.5, 1.5), 0.25, False),
+    ((5.0, 1.5), 0.0, True),     # on the side x = 5, no tolerance
+], ids=["bottom-arc-ends-height", "top-arc-ends-height", "right-at-bottom-height",
+        "tol-away", "beyond-tol", "on-side-tol-0"])
+def test_contains_in_the_rounded_rectangle(point, tol, expected):
+    assert rounded_rectangle().contains(point, tol=tol).tolist() == [expected]
+
+
+@pytest.mark.parametrize("point, expected", [
+    ((2.5, 2.0), True), ((1.0, 3.5), True), ((3.5, 3.0), False), ((2.0, 3.5), False),
+], ids=["inside-low", "inside-high", "outside-right", "outside-above-the-slant"])
+def test_contains_with_a_slanted_side(point, expected):
+    T = polygon((0.0, 1.0), (4.0, 1.0), (0.0, 5.0))  # hypotenuse x + y = 5
+    assert T.contains(point).tolist() == [expected]
+
+
+@pytest.mark.parametrize("point, expected", [
+    ((0.5, 2.0), True),     # left arm: the ray crosses x = 1, 2, 3
+    ((-1.0, 2.0), False),   # left of the U: crosses x = 0, 1, 2, 3
+    ((1.5, 2.0), False),    # in the gap: crosses x = 2, 3
+    ((1.5, 0.5), True),     # the bottom bar
+], ids=["three-crossings", "four-crossings", "gap", "bar"])
+def test_contains_in_a_u_shape(point, expected):
+    U = polygon((0.0, 0.0), (3.0, 0.0), (3.0, 3.0), (2.0, 3.0), (2.0, 1.0), (1.0, 1.0), (1.0, 3.0), (0.0, 3.0))
+    assert U.contains(point).tolist() == [expected]
+
+
+# ------------------------------------------------------- polyline, sample
+#: The rounded rectangle's pieces, counter-clockwise from its first vertex
+#: (-1, 0), each as (start, middle, end): arc about (0, 0), bottom side, arc
+#: about (4, 0), right side, arc about (4, 3), top side, arc about (0, 3), left side.
+ROUNDED_PIECES = [
+    [(-1, 0), (-S, -S), (0, -1)],
+    [(0, -1), (2, -1), (4, -1)],
+    [(4, -1), (4 + S, -S), (5, 0)],
+    [(5, 0), (5, 1.5), (5, 3)],
+    [(5, 3), (4 + S, 3 + S), (4, 4)],
+    [(4, 4), (2, 4), (0, 4)],
+    [(0, 4), (-S, 3 + S), (-1, 3)],
+    [(-1, 3), (-1, 1.5), (-1, 0)],
+]
+
+
+def test_polyline_of_the_rounded_rectangle():
+    W = rounded_rectangle()
+    # three points per arc (start, middle; the end is the next piece's start), one per side, then closed
+    expected = []
+    for i, (start, middle, _) in enumerate(ROUNDED_PIECES):
+        expected += [start, middle] if i % 2 == 0 else [start]
+    expected.append(ROUNDED_PIECES[0][0])
+    np.testing.assert_allclose(W.polyline(3), expected, atol=ATOL)
+    # the default: 60 points per arc (59 kept), 1 per side, the closing point
+    default = W.polyline()
+    assert default.shape == (4 * 59 + 4 + 1, 2)
+    np.testing.assert_array_equal(default[0], default[-1])
+
+
+def test_sample_of_the_rounded_rectangle():
+    W = rounded_rectangle()
+    np.testing.assert_allclose(W.sample(3), [p for piece in ROUNDED_PIECES for p in piece], atol=ATOL)
+    assert W.sample().shape == (8 * 20, 2)  # default: 20 per piece
+
+
+def test_piece_points_are_floats_from_exact_data():
+    seg = Segment((sp.Integer(0), sp.Rational(1, 2)), (sp.Integer(2), sp.Integer(1)))
+    pts = seg.points(3)
+    assert pts.dtype == float
+    np.testing.assert_allclose(pts, [(0, 0.5), (1, 0.75), (2, 1)], atol=ATOL)
+    arc = Arc((sp.Integer(1), sp.Integer(2)), sp.Integer(2), sp.Integer(0), sp.pi / 2)
+    pts = arc.points(3)
+    assert pts.dtype == float
+    r = math.sqrt(2)
+    np.testing.assert_allclose(pts, [(3, 2), (1 + r, 2 + r), (1, 4)], atol=ATOL)
+
+
+# ------------------------------------------------------ exact arcs (sympy)
+X, Y, R = sp.symbols("X Y R", real=True)
+
+
+def exact(value, expected) -> bool:
+    """Equal to ``expected`` and free of floats (no numeric shortcut taken)."""
+    value = sp.sympify(value)
+    return not value.atoms(sp.Float) and sp.simplify(value - expected) == 0
+
+
+@pytest.mark.parametrize("center, radius, angle, expected", [
+    ((X, 0), 1, 1, (X + sp.cos(1), sp.sin(1))),
+    ((0, 0), R, 1, (R * sp.cos(1), R * sp.sin(1))),
+    ((0, 0), 2, sp.pi / 3, (1, sp.sqrt(3))),
+], ids=["symbolic-centre", "symbolic-radius", "exact-angle"])
+def test_arc_end_point_is_exact_when_any_datum_is_symbolic(center, radius, angle, expected):
+    end = Arc(center, radius, 0, angle).end
+    assert exact(end[0], expected[0]) and exact(end[1], expected[1])
+
+
+@pytest.mark.parametrize("center, radius, t0, t1", [
+    ((X, 0), 1, 0, 1), ((0, Y), 1, 0, 1), ((1, 2), R, 0, 1), ((1, 2), 1, sp.pi / 3, 0), ((1, 2), 1, 0, sp.pi / 3),
+], ids=["symbolic-cx", "symbolic-cy", "symbolic-radius", "exact-start-angle", "exact-end-angle"])
+def test_arc_green_is_exact_when_any_datum_is_symbolic(center, radius, t0, t1):
+    # 1/2 * integral of (x dy - y dx) along x = cx + r cos t, y = cy + r sin t
+    t = sp.Symbol("t", real=True)
+    x, y = center[0] + radius * sp.cos(t), center[1] + radius * sp.sin(t)
+    expected = sp.integrate((x * sp.diff(y, t) - y * sp.diff(x, t)) / 2, (t, t0, t1))
+    assert exact(Arc(center, radius, t0, t1).green(), expected)
+
+
+# --------------------------------------------------------- sample_reachable
+def test_sample_reachable_default_seed_is_zero():
+    q, p = sample_reachable(lambda qq: (qq[0], qq[1]), [(0, 1), (2, 3)], 4)
+    expected = np.random.default_rng(0).uniform([0, 2], [1, 3], size=(4, 2))
+    np.testing.assert_array_equal(q, expected)
+    np.testing.assert_array_equal(p, expected)
+
+
+def test_sample_reachable_keeps_x_y_of_a_longer_position():
+    q, p = sample_reachable(lambda qq: (qq[0], 2 * qq[0], 7.0), [(0, 1)], 5, seed=2)
+    np.testing.assert_array_equal(p, np.column_stack([q[:, 0], 2 * q[:, 0]]))
+
+
+def test_sample_reachable_messages_in_full():
+    with pytest.raises(ValueError, match=r"^Expected at least one joint range, got none\.$"):
+        sample_reachable(lambda qq: qq, [], 3)
+    with pytest.raises(ValueError, match=r"^Expected range 2 to be a number \(not a free symbol\), got a\.$"):
+        sample_reachable(lambda qq: qq, [(0, 1), (0, sp.Symbol("a"))], 3)
+
+
+# ------------------------------------------------------------- preimage
+def quarter_turn(a0=0.0):
+    """[0, 4] x [0, 3] swept by a unit link over [a0, a0 + pi/2]; with a0 = 0
+    (mod 2 pi) the vertices (1, 0), (5, 0), (5, 3) are generated by phi = 0,
+    exactly in floats, from the rectangle corners (0, 0), (4, 0), (4, 3)."""
+    return rectangle_arc_workspace((0, 4), (0, 3), 1.0, (a0, a0 + np.pi / 2))
+
+
+@pytest.mark.parametrize("point, expected", [
+    ((1.0, 0.0), (0.0, 0.0, 0.0)),
+    ((5.0, 0.0), (4.0, 0.0, 0.0)),
+    ((5.0, 3.0), (4.0, 3.0, 0.0)),
+    ((math.cos(math.pi / 2), 1.0), (0.0, 0.0, math.pi / 2)),  # (0, 1) as floats give it, from phi = pi/2
+], ids=["u-at-x_m", "u-at-x_M", "v-at-y_M", "phi-at-phi_M"])
+def test_preimage_of_vertices_with_tol_zero(point, expected):
+    np.testing.assert_allclose(quarter_turn().preimage(point, tol=0.0), [expected], atol=ATOL)
+
+
+def test_preimage_on_a_concave_arc_found_after_an_out_of_range_corner():
+    # phi in [pi/2, pi]: about (4, 0) the boundary is the concave arc from (4, 1) to (3, 0);
+    # its point at 3 pi/4 comes only from (4, 0) (seen from (0, 0) it lies at 0.21 rad, out of range)
+    W = rectangle_arc_workspace((0, 4), (0, 3), 1.0, (np.pi / 2, np.pi))
+    P = (4 + math.cos(3 * math.pi / 4), math.sin(3 * math.pi / 4))
+    np.testing.assert_allclose(W.preimage(P), [(4.0, 0.0, 3 * math.pi / 4)], atol=ATOL)
+
+
+def test_preimage_with_an_angle_range_six_turns_up():
+    # the same quarter turn, given as [12 pi, 12 pi + pi/2]: the arc about (4, 3)
+    a0 = 12 * np.pi
+    P = (4 + S, 3 + S)
+    np.testing.assert_allclose(quarter_turn(a0).preimage(P), [(4.0, 3.0, a0 + np.pi / 4)], atol=ATOL)
+
+
+# ------------------------------------------------------------- resample
+def test_resample_the_rounded_rectangle_by_arc_length():
+    W = rounded_rectangle()
+    # s = 0, P/4, P/2, 3P/4 with P = 14 + 2 pi: from (-1, 0), an arc pi/2, then 3.5 along the
+    # bottom; P/2 = 7 + pi is the vertex (5, 3); then an arc pi/2 and 3.5 along the top
+    np.testing.assert_allclose(W.resample(4), [(-1, 0), (3.5, -1), (5, 3), (0.5, 4)], atol=ATOL)
+    np.testing.assert_allclose(W.resample(1), [(-1, 0)], atol=ATOL)
+
+
+def test_resample_a_workspace_shrunk_to_a_point():
+    W = rectangle_arc_workspace((0, 0), (0, 0), 1.0, (0.0, 0.0), check_size=False)  # the point (1, 0)
+    np.testing.assert_array_equal(W.resample(3), [(1.0, 0.0)] * 3)
+
+
+# ---------------------------------------------------------- private helpers
+def test_in_sweep_closed_by_default_with_slack():
+    ang = np.array([0.0, 0.5, 1.0, 1.0 + ANGLE_SLACK, 1.5, -0.5])
+    expected = [True, True, True, True, False, False]
+    assert _in_sweep(ang, 0.0, 1.0).tolist() == expected
+    assert _in_sweep(ang, 1.0, 0.0).tolist() == expected  # clockwise: the same set
+
+
+def test_in_sweep_half_open_keeps_the_start_only():
+    ang = np.array([0.0, 0.5, 1.0])
+    assert _in_sweep(ang, 0.0, 1.0, half_open=True).tolist() == [True, True, False]
+    assert _in_sweep(ang, 1.0, 0.0, half_open=True).tolist() == [False, True, True]
+
+
+@pytest.mark.parametrize("phi, a0, a1, tol, expected", [
+    (-1e-10, 0.0, 1.0, 1e-9, 0.0),              # just below the range, within tol: clamped onto a0
+    (0.5 + 6 * math.pi, 0.0, 1.0, 0.0, 0.5),    # three turns down
+    (10.5 - 4 * math.pi, 10.0, 11.0, 0.0, 10.5),  # two turns up, range away from 0
+    (106.81415022205296, 0.0, 2 * math.pi, 0.0, 2 * math.pi),  # 17 turns minus one ulp: phi/2pi rounds to 17
+    (2.0, 3.0, 4.0, 0.0, None),
+], ids=["within-tol-below", "three-turns", "range-away-from-zero", "floor-rounds-up", "out-of-range"])
+def test_wrap_into(phi, a0, a1, tol, expected):
+    got = _wrap_into(phi, a0, a1, tol)
+    if expected is None:
+        assert got is None
+    else:
+        assert got == pytest.approx(expected, abs=1e-12) and a0 <= got <= a1
