@@ -299,8 +299,7 @@ class WorkspaceBoundary:
                 if y0 == y1:
                     continue
                 straddle = (y0 > P[:, 1]) != (y1 > P[:, 1])
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    xi = x0 + (P[:, 1] - y0) * (x1 - x0) / (y1 - y0)
+                xi = x0 + (P[:, 1] - y0) * (x1 - x0) / (y1 - y0)  # y1 != y0 here
                 crossings += straddle & (xi > P[:, 0])
             else:
                 (cx, cy), r = p.center, p.radius
@@ -367,11 +366,12 @@ def _length(p) -> float:
 
 
 def _point_at(p, t):
+    """The point at fraction ``t`` of piece ``p``, a float piece (from ``evalf``)."""
     if p.kind == "segment":
-        a, b = np.asarray(p.start, float), np.asarray(p.end, float)
+        a, b = np.asarray(p.start), np.asarray(p.end)
         return a + t * (b - a)
     ang = p.start_angle + t * (p.end_angle - p.start_angle)
-    return np.asarray(p.center, float) + p.radius * np.array([math.cos(ang), math.sin(ang)])
+    return np.asarray(p.center) + p.radius * np.array([math.cos(ang), math.sin(ang)])
 
 
 def _points(points) -> np.ndarray:
