@@ -7,6 +7,10 @@ by phi = 0 (exact in floats), hand-built boundaries (a triangle, a U) for
 slanted and non-convex pieces, and sympy integrals for Green's contributions.
 Two private helpers (``_in_sweep``, ``_wrap_into``) are tested directly where
 their contract only shows through the public methods at the rounding level.
+
+``contains`` is also checked on grids through the heights of the vertices (a
+ray through an arc's end point), on discs and half-discs of one arc starting
+anywhere, and at the two float heights (one ulp apart) of an exact vertex.
 """
 
 import math
@@ -85,13 +89,102 @@ def test_distance_to_a_workspace_shrunk_to_a_point_without_warnings():
     ((2.0, 0.0), 1e-9, True),    # at the height of the bottom arcs' ends (-1, 0) and (5, 0)
     ((2.0, 3.0), 1e-9, True),    # at the height of the top arcs' ends (-1, 3) and (5, 3)
     ((6.0, 0.0), 1e-9, False),
+    ((-2.0, 3.0), 1e-9, False),  # left of the top-left arc's end (-1, 3)
+    ((-2.0, 0.0), 1e-9, False),
     ((5.5, 1.5), 0.5, True),     # exactly tol away from the side x = 5
     ((5.5, 1.5), 0.25, False),
     ((5.0, 1.5), 0.0, True),     # on the side x = 5, no tolerance
-], ids=["bottom-arc-ends-height", "top-arc-ends-height", "right-at-bottom-height",
+], ids=["bottom-arc-ends-height", "top-arc-ends-height", "right-at-bottom-height", "left-at-top-height", "left-at-bottom-height",
         "tol-away", "beyond-tol", "on-side-tol-0"])
 def test_contains_in_the_rounded_rectangle(point, tol, expected):
     assert rounded_rectangle().contains(point, tol=tol).tolist() == [expected]
+
+
+def test_contains_on_a_grid_through_the_vertex_heights():
+    # half-integer grid: rows at the heights y = 0, 3 of the arcs' ends; the exact
+    # answer is: within 1 of the rectangle [0, 4] x [0, 3]
+    g = np.mgrid[-2.5:7:0.5, -2.5:6:0.5].reshape(2, -1).T
+    gap = np.hypot(g[:, 0] - np.clip(g[:, 0], 0, 4), g[:, 1] - np.clip(g[:, 1], 0, 3))
+    assert np.array_equal(rounded_rectangle().contains(g), gap <= 1)
+
+
+@pytest.mark.parametrize("point, expected", [
+    ((0.5, 0.0), False),   # left of the concave arc's end (1, 0), at the height of the bottom side
+    ((-1.0, 1.0), False),  # left of its other end (0, 1)
+    ((2.0, 1.0), True),
+    ((6.0, 3.0), False),   # right of the convex arc's start (5, 3)
+    ((2.0, 0.5), True),
+], ids=["left-of-concave-arc-end", "left-of-concave-arc-start", "inside-at-its-start-height", "right-of-convex-arc",
+        "inside"])
+def test_contains_in_a_quarter_turn_at_vertex_heights(point, expected):
+    # [0, 4] x [0, 3] swept over phi in [0, pi/2]: a concave arc about (0, 0) from (0, 1) to (1, 0)
+    assert quarter_turn().contains(point).tolist() == [expected]
+
+
+@pytest.mark.parametrize("y", [0.7071067811865475, 0.7071067811865476, -0.7071067811865475, -0.7071067811865476])
+def test_contains_at_both_float_heights_of_an_exact_vertex(y):
+    # the exam's instance: the vertices (sqrt(2)/2, +-sqrt(2)/2) are floats one ulp apart as
+    # an arc's end and as the next segment's start; left of x = sqrt(2)/2 is outside, right of x = 5 too
+    W = rectangle_arc_workspace((0, 4), (0, 3), 1, (-sp.pi / 4, sp.pi / 2))
+    assert W.contains([[-1.0, y], [2.0, y], [6.0, y]]).tolist() == [False, True, False]
+
+
+#: Centre and radius of the hand-built discs (radius != 1: r and r^2 differ).
+C, RADIUS = (1.0, -1.0), 2.0
+
+
+def grid_through(*heights):
+    """A 0.25 grid around the disc plus rows at the given heights (those of
+    arc ends, where a ray passes through a vertex)."""
+    g = np.mgrid[-2:4.01:0.25, -4:2.01:0.25].reshape(2, -1).T
+    rows = [np.column_stack([np.arange(-2, 4.01, 0.25), np.full(25, y)]) for y in heights]
+    return np.vstack([g, *rows])
+
+
+def in_disc(P):
+    return np.hypot(P[:, 0] - C[0], P[:, 1] - C[1]) <= RADIUS + ATOL
+
+
+@pytest.mark.parametrize("clockwise", [False, True], ids=["ccw", "cw"])
+@pytest.mark.parametrize("t0", [-9.0, -3.0, -1.9, 0.0, 1.2, 2.0, 7.0])  # 1.2, -1.9: just before a top / bottom
+def test_contains_in_a_disc_of_one_arc_starting_anywhere(t0, clockwise):
+    # one full turn from t0: the ray crosses the circle's top and bottom inside the sweep
+    arc = Arc(C, RADIUS, t0, t0 + 2 * np.pi)
+    disc = boundary(arc.reversed() if clockwise else arc)
+    P = grid_through(arc.start[1])
+    assert np.array_equal(disc.contains(P), in_disc(P))
+
+
+@pytest.mark.parametrize("turns", [-2, 0, 3])
+@pytest.mark.parametrize("half", ["upper", "lower"])
+def test_contains_in_a_half_disc(half, turns):
+    # the arc over the top (or bottom) of the circle, angles shifted by whole turns, closed by its diameter
+    t0 = (0.0 if half == "upper" else np.pi) + 2 * np.pi * turns
+    arc = Arc(C, RADIUS, t0, t0 + np.pi)
+    D = boundary(arc, Segment(arc.end, arc.start))
+    P = grid_through(arc.start[1], arc.end[1])
+    side = P[:, 1] - C[1] if half == "upper" else C[1] - P[:, 1]
+    assert np.array_equal(D.contains(P), in_disc(P) & (side >= -ATOL))
+
+
+def test_contains_in_a_rounded_rectangle_of_radius_one_half():
+    W = rectangle_arc_workspace((0, 4), (0, 3), 0.5, (0.0, 2 * np.pi))
+    g = np.mgrid[-1:5.01:0.125, -1:4.01:0.125].reshape(2, -1).T
+    gap = np.hypot(g[:, 0] - np.clip(g[:, 0], 0, 4), g[:, 1] - np.clip(g[:, 1], 0, 3))
+    assert np.array_equal(W.contains(g), gap <= 0.5 + ATOL)
+
+
+@pytest.mark.parametrize("point, expected", [
+    ((-2.0, 0.0), False),   # through the arc's start = end point (1, 0) and through (-1, 0)
+    ((0.0, 0.0), True),
+    ((-2.0, 1.0), False),   # touching the top
+    ((-2.0, -1.0), False),  # touching the bottom
+    ((0.1, 0.99), True),
+    ((0.1, -0.99), True),
+], ids=["through-the-ends", "centre", "tangent-top", "tangent-bottom", "near-top", "near-bottom"])
+def test_contains_in_a_disc_of_one_full_turn_arc(point, expected):
+    disc = boundary(Arc((0.0, 0.0), 1.0, 0.0, 2 * np.pi))
+    assert disc.contains(point).tolist() == [expected]
 
 
 @pytest.mark.parametrize("point, expected", [
@@ -260,17 +353,11 @@ def test_resample_a_workspace_shrunk_to_a_point():
 
 
 # ---------------------------------------------------------- private helpers
-def test_in_sweep_closed_by_default_with_slack():
+def test_in_sweep_includes_both_ends_and_the_slack():
     ang = np.array([0.0, 0.5, 1.0, 1.0 + ANGLE_SLACK, 1.5, -0.5])
     expected = [True, True, True, True, False, False]
     assert _in_sweep(ang, 0.0, 1.0).tolist() == expected
     assert _in_sweep(ang, 1.0, 0.0).tolist() == expected  # clockwise: the same set
-
-
-def test_in_sweep_half_open_keeps_the_start_only():
-    ang = np.array([0.0, 0.5, 1.0])
-    assert _in_sweep(ang, 0.0, 1.0, half_open=True).tolist() == [True, True, False]
-    assert _in_sweep(ang, 1.0, 0.0, half_open=True).tolist() == [False, True, True]
 
 
 @pytest.mark.parametrize("phi, a0, a1, tol, expected", [
@@ -286,3 +373,23 @@ def test_wrap_into(phi, a0, a1, tol, expected):
         assert got is None
     else:
         assert got == pytest.approx(expected, abs=1e-12) and a0 <= got <= a1
+
+
+# ------------------------------------------------------- subs, point messages
+def test_subs_of_the_symbolic_exam_instance():
+    L, x_m, x_M, y_m, y_M = sp.symbols("L x_m x_M y_m y_M", positive=True)
+    W = rectangle_arc_workspace((x_m, x_M), (y_m, y_M), L, (-sp.pi / 4, sp.pi / 2))
+    F = W.subs({x_m: 0, x_M: 4, y_m: 0, y_M: 3, L: 1})
+    # the exam's vertices for [0, 4] x [0, 3], L = 1
+    expected = [(0, 1), (S, S), (S, -S), (4 + S, -S), (5, 0), (5, 3), (4, 4), (0, 4)]
+    np.testing.assert_allclose(F.vertices, expected, atol=ATOL)
+    assert (F.x_range, F.y_range, F.radius) == ((0.0, 4.0), (0.0, 3.0), 1.0)
+
+
+@pytest.mark.parametrize("points, message", [
+    ([[1.0, 2.0], [3.0]], r"^Expected points as an array of shape \(m, 2\) or \(2,\), got \[\[1\.0, 2\.0\], \[3\.0\]\]\.$"),
+    ("ab", r"^Expected points with real coordinates, got 'ab' \(dtype <U2\)\.$"),
+], ids=["ragged", "strings"])
+def test_point_messages_show_the_points(points, message):
+    with pytest.raises(ValueError, match=message):
+        quarter_turn().contains(points)

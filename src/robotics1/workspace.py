@@ -282,7 +282,11 @@ class WorkspaceBoundary:
         a length: it absorbs rounding for points on the boundary).
 
         Exact ray casting against the segments and arcs (no polygonal
-        approximation of the arcs).
+        approximation of the arcs): a horizontal ray to the right, a piece
+        crossed where its end heights straddle the ray's, an end at the ray's
+        height counting as below it (so a vertex on the ray counts once, or
+        twice where the boundary only touches the ray), arcs cut at the top
+        and bottom of their circle into parts along which y is monotone.
 
         Raises
         ------
@@ -293,24 +297,25 @@ class WorkspaceBoundary:
         tol = tolerance(tol)
         P = _points(points)
         crossings = np.zeros(len(P), dtype=int)
-        for p in self.evalf().pieces:
+        pieces = self.evalf().pieces
+        for k, p in enumerate(pieces):
+            # a piece ends at the height where the next one starts: one float for both
+            y0, y1 = p.start[1], pieces[(k + 1) % len(pieces)].start[1]
             if p.kind == "segment":
-                (x0, y0), (x1, y1) = p.start, p.end
+                x0, x1 = p.start[0], p.end[0]
                 if y0 == y1:
                     continue
                 straddle = (y0 > P[:, 1]) != (y1 > P[:, 1])
                 xi = x0 + (P[:, 1] - y0) * (x1 - x0) / (y1 - y0)  # y1 != y0 here
                 crossings += straddle & (xi > P[:, 0])
             else:
+                # the same rule on each part of the arc along which y is monotone
                 (cx, cy), r = p.center, p.radius
                 dy = P[:, 1] - cy
-                ok = np.abs(dy) < r
-                h = np.sqrt(np.where(ok, r * r - dy * dy, 0.0))
-                for sign in (1.0, -1.0):
-                    xi = cx + sign * h
-                    ang = np.arctan2(dy, sign * h)
-                    crossings += ok & (xi > P[:, 0]) & _in_sweep(ang, p.start_angle, p.end_angle,
-                                                                   half_open=True)
+                h = np.sqrt(np.maximum(r * r - dy * dy, 0.0))
+                for ya, yb, side in _monotone_parts(p, y0, y1):
+                    straddle = (ya > P[:, 1]) != (yb > P[:, 1])
+                    crossings += straddle & (cx + side * h > P[:, 0])
         inside = crossings % 2 == 1
         return inside | (self.distance(P) <= tol)
 
@@ -398,16 +403,28 @@ def _points(points) -> np.ndarray:
     return P
 
 
-def _in_sweep(ang, t0, t1, half_open: bool = False):
-    """Whether angles ``ang`` lie on the directed sweep t0 -> t1."""
+def _in_sweep(ang, t0, t1):
+    """Whether angles ``ang`` lie on the sweep between t0 and t1 (ends included)."""
     lo, hi = (t0, t1) if t1 >= t0 else (t1, t0)
     rel = np.mod(np.asarray(ang) - lo, 2 * np.pi)
-    span = hi - lo
-    if half_open:  # count each shared end point once along the traversal
-        rel_start = np.mod(np.asarray(ang) - t0, 2 * np.pi)
-        rel_start = rel_start if t1 >= t0 else np.mod(t0 - np.asarray(ang), 2 * np.pi)
-        return rel_start < span
-    return rel <= span + ANGLE_SLACK
+    return rel <= hi - lo + ANGLE_SLACK
+
+
+def _monotone_parts(p, y_start, y_end):
+    """The float arc ``p`` cut at the top and bottom of its circle (angles
+    pi/2 + k pi strictly inside its sweep) into parts along which y is
+    monotone: ``(y_a, y_b, side)`` per part, its end heights and ``side`` =
+    +1 on the right half of the circle, -1 on the left. The arc's own end
+    heights are given (those its neighbours share)."""
+    (_, cy), r, t0, t1 = p.center, p.radius, p.start_angle, p.end_angle
+    lo, hi = min(t0, t1), max(t0, t1)
+    ks = range(math.floor((lo - math.pi / 2) / math.pi) + 1, math.ceil((hi - math.pi / 2) / math.pi))
+    cuts = [(math.pi / 2 + k * math.pi, cy + (r if k % 2 == 0 else -r)) for k in ks]  # top for even k
+    if t1 < t0:
+        cuts.reverse()
+    ends = [(t0, y_start), *cuts, (t1, y_end)]
+    return [(ya, yb, 1.0 if math.cos((a + b) / 2) > 0 else -1.0)
+            for (a, ya), (b, yb) in zip(ends, ends[1:])]
 
 
 def _wrap_into(phi, a0, a1, tol):
