@@ -389,7 +389,10 @@ def test_subs_of_the_symbolic_exam_instance():
 @pytest.mark.parametrize("points, message", [
     ([[1.0, 2.0], [3.0]], r"^Expected points as an array of shape \(m, 2\) or \(2,\), got \[\[1\.0, 2\.0\], \[3\.0\]\]\.$"),
     ("ab", r"^Expected points with real coordinates, got 'ab' \(dtype <U2\)\.$"),
-], ids=["ragged", "strings"])
+    ([sp.Symbol("x"), 1.0], r"^Expected points with real coordinates, got \[x, 1\.0\]\.$"),
+    ([1.0, 2.0, 3.0], r"^Expected points of shape \(m, 2\) or \(2,\), got shape \(3,\)\.$"),
+    ([[0.0, 1.0], [2.0, -np.inf]], r"^Expected points with finite coordinates, got \(2\.0, -inf\)\.$"),
+], ids=["ragged", "strings", "free-symbol", "three-coordinates", "first-non-finite-point"])
 def test_point_messages_show_the_points(points, message):
     with pytest.raises(ValueError, match=message):
         quarter_turn().contains(points)
