@@ -36,6 +36,9 @@ ATOL = 1e-12
 
 S = math.sqrt(0.5)  # cos(pi/4) = sin(pi/4)
 
+#: The exam's vertices for [0, 4] x [0, 3], L = 1, phi in [-pi/4, pi/2] (by hand).
+EXAM_VERTICES = [(0, 1), (S, S), (S, -S), (4 + S, -S), (5, 0), (5, 3), (4, 4), (0, 4)]
+
 
 def rounded_rectangle():
     """[0, 4] x [0, 3] swept by a unit link turning a full turn: the rectangle
@@ -381,8 +384,7 @@ def test_subs_of_the_symbolic_exam_instance():
     W = rectangle_arc_workspace((x_m, x_M), (y_m, y_M), L, (-sp.pi / 4, sp.pi / 2))
     F = W.subs({x_m: 0, x_M: 4, y_m: 0, y_M: 3, L: 1})
     # the exam's vertices for [0, 4] x [0, 3], L = 1
-    expected = [(0, 1), (S, S), (S, -S), (4 + S, -S), (5, 0), (5, 3), (4, 4), (0, 4)]
-    np.testing.assert_allclose(F.vertices, expected, atol=ATOL)
+    np.testing.assert_allclose(F.vertices, EXAM_VERTICES, atol=ATOL)
     assert (F.x_range, F.y_range, F.radius) == ((0.0, 4.0), (0.0, 3.0), 1.0)
 
 
@@ -396,3 +398,14 @@ def test_subs_of_the_symbolic_exam_instance():
 def test_point_messages_show_the_points(points, message):
     with pytest.raises(ValueError, match=message):
         quarter_turn().contains(points)
+
+
+# ------------------------------------------------------- angle ranges far from 0
+
+
+@pytest.mark.parametrize("exact", [True, False], ids=["exact", "float"])
+@pytest.mark.parametrize("turns", [-40, -16, 25])
+def test_a_range_shifted_by_whole_turns_gives_the_same_boundary(turns, exact):
+    pi = sp.pi if exact else np.pi
+    W = rectangle_arc_workspace((0, 4), (0, 3), 1, (-pi / 4 + 2 * turns * pi, pi / 2 + 2 * turns * pi))
+    np.testing.assert_allclose(np.array(W.vertices, dtype=float), EXAM_VERTICES, atol=1e-9)

@@ -449,7 +449,7 @@ def _critical_angles(a0, a1, bk):
         base.append(k * bk.pi / 2)
     found = {}
     for b in base:
-        for c in (b, -b, bk.pi - b, bk.pi + b):
+        for c in (b, -b, bk.pi - b):  # the same cosine, the same sine
             fc = float(c)
             for k in range(math.floor((f0 - fc) / (2 * math.pi)) - 1, math.ceil((f1 - fc) / (2 * math.pi)) + 2):
                 val = c + 2 * k * bk.pi
