@@ -407,5 +407,31 @@ def test_point_messages_show_the_points(points, message):
 @pytest.mark.parametrize("turns", [-40, -16, 25])
 def test_a_range_shifted_by_whole_turns_gives_the_same_boundary(turns, exact):
     pi = sp.pi if exact else np.pi
-    W = rectangle_arc_workspace((0, 4), (0, 3), 1, (-pi / 4 + 2 * turns * pi, pi / 2 + 2 * turns * pi))
+    a0, a1 = -pi / 4 + 2 * turns * pi, pi / 2 + 2 * turns * pi
+    W = rectangle_arc_workspace((0, 4), (0, 3), 1, (a0, a1))
     np.testing.assert_allclose(np.array(W.vertices, dtype=float), EXAM_VERTICES, atol=1e-9)
+    # every arc is swept by an angle of the range, and the area is the exam's 37/2 + 2 sqrt(2) + pi/4
+    for p in W.pieces:
+        if p.kind == "arc":
+            for t in (p.start_angle, p.end_angle):
+                assert float(a0) - 1e-9 <= float(t) <= float(a1) + 1e-9
+    assert float(W.area) == pytest.approx(18.5 + 2 * math.sqrt(2) + math.pi / 4, abs=1e-9)
+
+
+# ---------------------------------------------- ties on the unit circle (by hand)
+SR = 0.8 * S  # r cos(pi/4) for r = 0.8
+
+
+@pytest.mark.parametrize("angles, vertices, kinds", [
+    # cos(-pi/4) = cos(pi/4): the end at -pi/4 dominates the one at pi/4 (lower-left) and
+    # vice versa at the top-left; the corners on the right are arcs about (4, 1), (4, 4)
+    ((-np.pi / 4, np.pi / 4), [(SR, 1 - SR), (4 + SR, 1 - SR), (4.8, 1), (4.8, 4), (4 + SR, 4 + SR), (SR, 4 + SR)],
+     ["segment", "arc", "segment", "arc", "segment", "segment"]),
+    # sin(0) = sin(pi): the bottom side is one segment from (-0.8, 1) to (4.8, 1)
+    ((0.0, np.pi), [(-0.8, 1), (4.8, 1), (4.8, 4), (4, 4.8), (0, 4.8), (-0.8, 4)],
+     ["segment", "segment", "arc", "segment", "arc", "segment"]),
+], ids=["equal-cosines", "equal-sines"])
+def test_ends_tied_on_the_unit_circle_make_no_extra_vertices(angles, vertices, kinds):
+    W = rectangle_arc_workspace((0, 4), (1, 4), 0.8, angles)
+    np.testing.assert_allclose(np.array(W.vertices, dtype=float), vertices, atol=ATOL)
+    assert [p.kind for p in W.pieces] == kinds

@@ -452,12 +452,12 @@ def _critical_angles(a0, a1, bk):
         for c in (b, -b, bk.pi - b):  # the same cosine, the same sine
             fc = float(c)
             for k in range(math.floor((f0 - fc) / (2 * math.pi)) - 1, math.ceil((f1 - fc) / (2 * math.pi)) + 2):
-                val = c + 2 * k * bk.pi
+                val = c + 2 * k * bk.pi  # numeric: the same float as fv
                 fv = fc + 2 * k * math.pi
                 if f0 - ANGLE_SLACK <= fv <= f1 + ANGLE_SLACK:
                     key = round(fv, KEY_DECIMALS)
                     if key not in found:
-                        found[key] = val if bk.symbolic else fv
+                        found[key] = val
     keys = sorted(found)
     return [found[k] for k in keys], keys
 
