@@ -28,8 +28,12 @@ MODULES = ["transmission", "_backend", "validation", "results", "checks", "print
            "models.gear_train", "models.rolling_cylinder", "models.ppr_robot", "transforms",
            "models.rppr_robot", "dh", "rotations", "workspace"]
 
-# mutmut's exit codes (mutmut/stats.py), grouped for the score
-KILLED = {1, 3, 36, 24, -24, 152, 255}
+# mutmut's exit codes (mutmut/stats.py), grouped for the score. -9 (SIGKILL),
+# which mutmut files as "segfault", counts as killed: mutmut's hard CPU limit
+# sends it one second after SIGXCPU to tests that still run (a mutant that made
+# them hang, as _lower_left_staircase's loop mutants do); the kernel's
+# out-of-memory killer sends it too. Either way the mutant broke the tests.
+KILLED = {1, 3, 36, 24, -24, 152, 255, -9}
 SURVIVED = {0}
 NO_TESTS = {5, 33}
 
