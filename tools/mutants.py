@@ -9,8 +9,9 @@ score is killed / (killed + survived + no tests); a timeout counts as killed
 
 Mutation runs are CPU heavy: one worker by default; MUTANT_JOBS=N for more.
 Results accumulate in mutants/ (gitignored): a second run only checks what
-changed or was not checked; ``--recheck`` checks the survivors again (after
-new tests); ``--report`` prints the report of what has been checked,
+changed or was not checked (mutmut itself re-runs whatever it is given by
+name, so only the unchecked names are given); ``--recheck`` checks the
+survivors again (after new tests); ``--report`` prints the report of what has been checked,
 without running anything.
 """
 
@@ -76,6 +77,31 @@ def recheck(module: str) -> int:
     return len(again)
 
 
+def unchecked(module: str) -> list:
+    """The names of the module's mutants that have no result yet."""
+    return sorted(k for k, c in statuses(module).items() if c is None)
+
+
+def run_unchecked(module: str, mutmut: str, jobs: str, rounds: int = 3) -> None:
+    """Have mutmut check the module's mutants that have no result yet.
+
+    mutmut re-runs every mutant it is given by name or pattern, whatever its
+    result, so a pattern is given only on a module's first run (no results
+    yet); afterwards the unchecked names. A run first regenerates the mutants
+    of functions whose source changed (their results are reset, and their
+    names can be new), so the unchecked names are read again after each run,
+    up to ``rounds`` runs."""
+    if not meta_file(module).exists():
+        subprocess.run([mutmut, "run", "--max-children", jobs, f"robotics1.{module}.*"], cwd=ROOT,
+                       stdout=sys.stderr, check=False)
+    for _ in range(rounds):
+        names = unchecked(module)
+        if not names:
+            return
+        subprocess.run([mutmut, "run", "--max-children", jobs, *names], cwd=ROOT, stdout=sys.stderr,
+                       check=False)
+
+
 def main(argv: list[str]) -> int:
     again = "--recheck" in argv
     report_only = "--report" in argv
@@ -93,8 +119,7 @@ def main(argv: list[str]) -> int:
     # stopped in its clean test run here), its progress on stderr
     for module in [] if report_only else modules:
         print(f"[mutants] {module} ({jobs} worker(s))", file=sys.stderr, flush=True)
-        subprocess.run([mutmut, "run", "--max-children", jobs, f"robotics1.{module}.*"], cwd=ROOT,
-                       stdout=sys.stderr, check=False)
+        run_unchecked(module, mutmut, jobs)
     total, survivors = Counter(), []
     print(f"\n{'module':28s} {'mutants':>8s} {'killed':>7s} {'survived':>9s} {'no tests':>9s} "
           f"{'unchecked':>9s} {'score':>7s}")
