@@ -482,7 +482,7 @@ def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fil
     Each corner's label sits outward from the region's middle, at
     ``label_distance`` times the region's size from the corner; a mapping
     ``{k: distance}`` moves the labels of the corners ``P_k`` it names (the
-    others keep :data:`LABEL_DISTANCE`), e.g. off a robot drawn at a corner."""
+    others keep ``LABEL_DISTANCE``), e.g. off a robot drawn at a corner."""
     if ax is None:
         _, ax = plt.subplots(figsize=(5, 4))
     W = boundary.evalf()
