@@ -435,3 +435,51 @@ def test_ends_tied_on_the_unit_circle_make_no_extra_vertices(angles, vertices, k
     W = rectangle_arc_workspace((0, 4), (1, 4), 0.8, angles)
     np.testing.assert_allclose(np.array(W.vertices, dtype=float), vertices, atol=ATOL)
     assert [p.kind for p in W.pieces] == kinds
+
+
+# ------------------------------------------------- rectangle_arc_workspace's checks
+def test_ranges_that_are_not_pairs_message():
+    with pytest.raises(ValueError, match=r"^Expected \(low, high\) pairs for the ranges, got \(0,\), \(0, 3\), "
+                                         r"\(0, 1\)\.$"):
+        rectangle_arc_workspace((0,), (0, 3), 1, (0, 1))
+
+
+@pytest.mark.parametrize("angles, message", [((sp.Symbol("t"), 1), "phi_m = t"), ((0, sp.Symbol("t")), "phi_M = t")])
+def test_symbolic_angle_limits_message(angles, message):
+    with pytest.raises(ValueError, match=rf"^Expected numeric \(exact or float\) angle limits, got {message}\.$"):
+        rectangle_arc_workspace((0, 4), (0, 3), 1, angles)
+
+
+def test_span_of_two_pi_plus_the_slack_is_a_full_turn():
+    # [0, 4] x [0, 3] grown by a unit disc: 12 + 2 (4 + 3) + pi
+    W = rectangle_arc_workspace((0.0, 4.0), (0.0, 3.0), 1.0, (0.0, 2 * math.pi + ANGLE_SLACK))
+    assert W.area == pytest.approx(26 + math.pi, abs=1e-9)
+
+
+def test_span_beyond_two_pi_is_rejected():
+    with pytest.raises(ValueError, match=r"Expected 0 <= phi_M - phi_m <= 2\*pi"):
+        rectangle_arc_workspace((0.0, 9.0), (0.0, 9.0), 1.0, (0.0, 2 * math.pi + 0.5))
+
+
+def test_rectangle_just_taller_than_the_arcs_extent():
+    # the exam's arc (phi in [-pi/4, pi/2]) is 1 + sqrt(2)/2 = 1.707 tall: a height of 1.8 L suffices;
+    # area d1 d2 + L (d1 + (1 + sqrt(2)/2) d2) + L^2 (pi/4 - 1/2), d1 = 1.8 (y), d2 = 4 (x), L = 1
+    W = rectangle_arc_workspace((0.0, 4.0), (0.0, 1.8), 1.0, (-math.pi / 4, math.pi / 2))
+    expected = 1.8 * 4 + (1.8 + (1 + math.sqrt(2) / 2) * 4) + (math.pi / 4 - 0.5)
+    assert W.area == pytest.approx(expected, abs=1e-9)
+
+
+def test_square_just_larger_than_a_quarter_arc():
+    # [0, a]^2 swept by the unit quarter arc phi in [0, pi/2] (a 1 x 1 box): the square [0, a + 1]^2
+    # less the quarter disc at (0, 0) and the corner [a, a + 1]^2 outside the quarter disc at (a, a):
+    # (a + 1)^2 - pi/4 - (1 - pi/4) = a^2 + 2 a
+    a = 1.5
+    W = rectangle_arc_workspace((0.0, a), (0.0, a), 1.0, (0.0, math.pi / 2))
+    assert W.area == pytest.approx(a * a + 2 * a, abs=1e-9)
+
+
+def test_critical_angles_of_the_exam_range_are_exact():
+    # [-pi/4, pi/2]: its ends, the multiple 0 of pi/2, and pi/4 (the cosine of -pi/4)
+    W = rectangle_arc_workspace((0, 4), (0, 3), 1, (-sp.pi / 4, sp.pi / 2))
+    assert W.critical_angles == (-sp.pi / 4, 0, sp.pi / 4, sp.pi / 2)
+    assert all(isinstance(c, sp.Basic) for c in W.critical_angles)
