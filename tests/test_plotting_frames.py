@@ -14,7 +14,7 @@ from robotics1.plotting.frames import (  # noqa: E402
     CylinderArtist, FrameArtist, GroundArtist, make_3d_axes, plot_cylinder, plot_frame, plot_ground, pose_array)
 from robotics1.plotting.robots import FrameArtist2D, RobotArtist2D, plot_boundary  # noqa: E402
 from robotics1.rotations import rot_x, rot_z  # noqa: E402
-from robotics1.workspace import Segment, WorkspaceBoundary  # noqa: E402
+from workspace_shapes import polygon  # noqa: E402
 from robotics1.transforms import rotation_transform, transform_from, translation  # noqa: E402
 
 
@@ -238,10 +238,7 @@ def test_animation_of_frame_and_cylinder_renders():
 
 
 def _unit_square():
-    corners = [(0, 0), (1, 0), (1, 1), (0, 1)]
-    pieces = tuple(Segment(a, b) for a, b in zip(corners, corners[1:] + corners[:1]))
-    return WorkspaceBoundary(pieces, x_range=(0, 1), y_range=(0, 1), radius=0, angle_range=(0, 0),
-                             critical_angles=())
+    return polygon((0, 0), (1, 0), (1, 1), (0, 1))
 
 
 def _corner_labels(ax):

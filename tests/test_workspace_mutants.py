@@ -20,11 +20,11 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from workspace_shapes import boundary, polygon
 from robotics1.workspace import (
     ANGLE_SLACK,
     Arc,
     Segment,
-    WorkspaceBoundary,
     _in_sweep,
     _wrap_into,
     rectangle_arc_workspace,
@@ -45,16 +45,6 @@ def rounded_rectangle():
     [-1, 5] x [-1, 4] with its corners rounded by unit quarter circles about
     (0, 0), (4, 0), (4, 3), (0, 3); perimeter 2 (6 + 5) - 8 + 2 pi = 14 + 2 pi."""
     return rectangle_arc_workspace((0, 4), (0, 3), 1.0, (0.0, 2 * np.pi))
-
-
-def boundary(*pieces):
-    """A hand-built WorkspaceBoundary (only its pieces matter for contains,
-    distance, polyline, resample)."""
-    return WorkspaceBoundary(tuple(pieces), (0.0, 0.0), (0.0, 0.0), 1.0, (0.0, 0.0), ())
-
-
-def polygon(*vertices):
-    return boundary(*(Segment(a, b) for a, b in zip(vertices, vertices[1:] + vertices[:1])))
 
 
 # ------------------------------------------------------------- distance

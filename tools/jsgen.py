@@ -190,14 +190,15 @@ def euler_branches() -> list[str]:
 def axis_angle_quantities() -> str:
     """The quantities of :func:`robotics1.rotations.axis_angle_from_rotation`
     (its Notes): the skew part ``v`` (``2 sin(theta) r``), ``sin`` and ``cos``
-    of the angle, the angle, and ``r r^T`` from the symmetric part (the axis
-    where ``cos(theta) < 0``). The browser picks the case with the package's
-    ``SINGULAR_TOL`` and the column of ``r r^T`` as the package does."""
+    of the angle, the angle, and ``2 (1 - cos theta) r r^T`` from the
+    symmetric part (the axis where ``cos(theta) < 0``). The browser picks the
+    case with the package's ``SINGULAR_TOL`` and normalizes the column of the
+    largest diagonal entry, as the package does."""
     m = sp.Matrix(3, 3, sp.symbols("m0:9", real=True))
     v = sp.Matrix([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
     s = sp.sqrt(v.dot(v)) / 2
     c = (m.trace() - 1) / 2
-    B = (m + m.T - 2 * c * sp.eye(3)) / (2 * (1 - c))
+    B = m + m.T - 2 * c * sp.eye(3)  # a positive multiple of r r^T, as in rotations.axis_angle_from_rotation
     return js_function("axis_angle_parts", tuple(m), {"v": list(v), "s": s, "c": c,
                                                       "theta": sp.atan2(s, c), "B": B})
 

@@ -497,7 +497,7 @@ const R1Live = {
     let r;
     if (k.c < 0) {
       const d = [k.B[0][0], k.B[1][1], k.B[2][2]], m = d.indexOf(Math.max(...d));
-      r = unit([k.B[0][m], k.B[1][m], k.B[2][m]].map(x => x / Math.sqrt(k.B[m][m])));
+      r = unit([k.B[0][m], k.B[1][m], k.B[2][m]]);   // column m is r_m r, times a positive number
       if (k.s > tol && r[0] * k.v[0] + r[1] * k.v[1] + r[2] * k.v[2] < 0) { r = r.map(x => -x); }
     } else {
       r = unit(k.v.map(x => x / (2 * k.s)));

@@ -500,10 +500,10 @@ def plot_boundary(boundary, ax=None, labels: bool = True, prefix: str = "P", fil
         mid = poly[:-1].mean(axis=0)
         span = np.ptp(poly, axis=0).max()
         for k, v in enumerate(V, start=1):
-            d = v - mid
             # outward from the middle (a corner at the middle itself, only in a
             # degenerate region, keeps d = 0 and its label on the corner)
-            d = d / np.linalg.norm(d) if np.linalg.norm(d) > 0 else d
+            d, n = v - mid, np.linalg.norm(v - mid)
+            d = d / n if n > 0 else d
             ax.plot(*v, "o", color="k", ms=3.5, zorder=3)
             ax.annotate(f"${prefix}_{{{k}}}$", v, xytext=v + distance[k] * span * d, fontsize=fontsize,
                         ha="center", va="center", zorder=3)
