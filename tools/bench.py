@@ -41,7 +41,7 @@ from nbclient import NotebookClient
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BENCH = ROOT / ".bench"
-PARTS = ("unit", "nbval", "perturbed", "book", "browser", "lab")
+PARTS = ("unit", "quick", "nbval", "perturbed", "book", "browser", "lab")
 
 
 def cpu_of_children() -> float:

@@ -29,7 +29,9 @@ CHROMIUM_ARGS = [
     "--disable-backgrounding-occluded-windows",
 ]
 LOCAL_SCHEMES = ("file:", "data:", "blob:", "about:")
-TIMEOUT_MS = 20_000   # generous: a page is typeset in about a second here
+#: the widths every page is checked at: a laptop and a phone
+WIDTHS = {"laptop": 1280, "phone": 390}
+TIMEOUT_MS = 60_000   # generous: it bounds a failure only (a page is typeset in a few seconds, on a loaded machine too)
 
 #: bytes per page, filled by the page-weight test and printed at the end
 WEIGHTS: dict[str, dict[str, int]] = {}
@@ -72,6 +74,7 @@ class Visit:
     """A page opened in the browser and what happened while it loaded."""
 
     page: object
+    opening: dict | None = None                                 # open_by_reader: solutions before/after
     requests: list = dataclasses.field(default_factory=list)   # every URL asked for
     blocked: list = dataclasses.field(default_factory=list)    # non-local URLs (aborted)
     failed: list = dataclasses.field(default_factory=list)     # (URL, reason)
@@ -130,12 +133,73 @@ def settle(page) -> None:
 
 
 def open_page(context, book, page_name, query="", wait=True):
+    """A new tab on the page, watched (:func:`watch`); with ``wait``, settled (:func:`settle`) and
+    its scrolling boxes marked by _static/book.js."""
     page = context.new_page()
     visit = watch(page)
     page.goto(url_of(book, page_name, query), wait_until="load" if wait else "commit")
     if wait:
         settle(page)
+        page.wait_for_function("() => document.documentElement.hasAttribute('data-book-scroll-checked')")
     return visit
+
+
+# What each solution block of a page shows: its title, how many parts of its body are seen,
+# and its toggle's aria-expanded.
+SOLUTION_STATE = """() => [...document.querySelectorAll('.bd-article .solution')].map((sol, k) => {
+    const seen = el => el.checkVisibility({checkOpacity: true, checkVisibilityCSS: true})
+                       && el.getBoundingClientRect().height > 0;
+    const title = sol.querySelector(':scope > .admonition-title');
+    const body = [...sol.children].filter(c => c !== title);
+    const button = title && title.querySelector('.toggle-button');
+    return {
+        name: sol.id || `solution ${k}`,
+        dropdown: sol.classList.contains('dropdown'),
+        title: !!title && seen(title),
+        body: body.length,
+        shown: body.filter(seen).length,
+        expanded: button ? button.getAttribute('aria-expanded') : null,
+    };
+})"""
+
+
+def finish_transitions(page) -> None:
+    """Wait until every finite CSS animation or transition of the page has ended (a toggle's
+    content fades in: 0.3 s, longer on a loaded machine)."""
+    page.evaluate("""async () => { await Promise.all(document.getAnimations()
+        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
+
+
+def open_by_reader(visit: Visit) -> None:
+    """Open a page's solutions as a reader does, and keep what that showed.
+
+    Each solution's toggle is clicked (a real click); once the fades have ended,
+    ``visit.opening`` holds what every solution showed before and after
+    (:data:`SOLUTION_STATE`); then everything else is opened and typeset
+    (:func:`open_all_solutions`), so the page is fully open.
+    """
+    page = visit.page
+    before = page.evaluate(SOLUTION_STATE)
+    solutions = page.locator(".bd-article .solution")
+    for k in range(solutions.count()):
+        solutions.nth(k).locator(":scope > .admonition-title .toggle-button").click()
+    finish_transitions(page)
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+    try:   # shown at once after the fades; a solution that does not open is reported by the test
+        page.wait_for_function(f"() => ({SOLUTION_STATE})().every(s => s.shown === s.body)")
+    except PlaywrightTimeout:
+        pass
+    visit.opening = {"before": before, "after": page.evaluate(SOLUTION_STATE)}
+    open_all_solutions(page)
+    recheck_scroll(page)
+
+
+def recheck_scroll(page) -> None:
+    """Have _static/book.js check the scrolling boxes again, as after a resize, and wait until it has."""
+    page.evaluate("""() => { document.documentElement.removeAttribute('data-book-scroll-checked');
+                             window.dispatchEvent(new Event('resize')); }""")
+    page.wait_for_function("() => document.documentElement.hasAttribute('data-book-scroll-checked')")
 
 
 def open_all_solutions(page) -> None:
@@ -147,15 +211,12 @@ def open_all_solutions(page) -> None:
             .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
         document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
     }""")
-    # the content fades in (a 0.3 s CSS transition, longer on a loaded machine): until every
-    # finite CSS animation has ended, and all of it is fully shown
+    # the content fades in: until every fade has ended, and all of it is fully shown
     # (while a fade is at opacity 0, its text is not seen)
-    page.evaluate("""async () => { await Promise.all(document.getAnimations()
-        .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity).map(a => a.finished)); }""")
+    finish_transitions(page)
     page.wait_for_function("""() => [...document.querySelectorAll('.bd-article .solution, .bd-article .dropdown')]
         .every(sol => [...sol.children].filter(c => !c.classList.contains('admonition-title'))
-                     .every(c => getComputedStyle(c).opacity === '1' && getComputedStyle(c).visibility !== 'hidden'))""",
-                           timeout=15_000)
+                     .every(c => getComputedStyle(c).opacity === '1' && getComputedStyle(c).visibility !== 'hidden'))""")
     typeset_all(page)
 
 
@@ -167,6 +228,5 @@ def typeset_all(page) -> None:
         const doc = window.MathJax && MathJax.startup && MathJax.startup.document;
         if (doc && doc.lazyTypesetAll) { await doc.lazyTypesetAll(); }
     }""")
-    page.wait_for_function("() => !document.querySelector('.bd-article mjx-lazy')", timeout=15_000)
-    page.wait_for_function("() => document.documentElement.hasAttribute('data-book-scroll-checked')",
-                           timeout=15_000)
+    page.wait_for_function("() => !document.querySelector('.bd-article mjx-lazy')")
+    page.wait_for_function("() => document.documentElement.hasAttribute('data-book-scroll-checked')")

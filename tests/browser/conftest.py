@@ -20,12 +20,39 @@ import shutil
 
 import pytest
 
-from book_pages import BUILD, CHROMIUM, CHROMIUM_ARGS, PAGES, TIMEOUT_MS, WEIGHTS, Visit, open_page
+from book_pages import (BUILD, CHROMIUM, CHROMIUM_ARGS, PAGES, TIMEOUT_MS, WEIGHTS, WIDTHS, Visit, open_page,
+                        open_by_reader)
+
+#: the parameters that name the page a test reads (the Play widgets name their chapter)
+PAGE_PARAMS = ("page_name", "name", "practice_page")
 
 
 def pytest_generate_tests(metafunc):
     if "page_name" in metafunc.fixturenames:
         metafunc.parametrize("page_name", PAGES)
+
+
+def page_of(item) -> str | None:
+    params = getattr(getattr(item, "callspec", None), "params", {})
+    for key in PAGE_PARAMS:
+        if isinstance(params.get(key), str):
+            return params[key]
+    if isinstance(params.get("widget"), str):
+        return f"book/exercise{params['widget'][2:]}"
+    return None
+
+
+def pytest_collection_modifyitems(config, items):
+    """Each test runs on the worker that has its page (``--dist loadgroup``): one group per
+    page, so that every file's tests of that page share its loads (``pages``); the PDF
+    (printed once, the longest single job) is a group of its own and is scheduled first;
+    tests of no page each go where there is room."""
+    for item in items:
+        if item.path.name == "test_pdf.py":
+            item.add_marker(pytest.mark.xdist_group("pdf"))
+        elif (name := page_of(item)) is not None:
+            item.add_marker(pytest.mark.xdist_group(name))
+    items.sort(key=lambda item: item.path.name != "test_pdf.py")   # stable: the rest keep their order
 
 
 @pytest.fixture(scope="session")
@@ -52,37 +79,69 @@ def browser():
 
 
 @pytest.fixture(scope="session")
-def context(browser):
-    ctx = browser.new_context(offline=True, service_workers="block",
-                              viewport={"width": 1280, "height": 900})
-    ctx.set_default_timeout(TIMEOUT_MS)
-    yield ctx
-    ctx.close()
+def contexts(browser):
+    """One browser context per width (WIDTHS: "laptop" 1280 px, "phone" 390 px)."""
+    made = {}
+    for label, width in WIDTHS.items():
+        ctx = browser.new_context(offline=True, service_workers="block",
+                                  viewport={"width": width, "height": 900})
+        ctx.set_default_timeout(TIMEOUT_MS)
+        made[label] = ctx
+    yield made
+    for ctx in made.values():
+        ctx.close()
 
 
 @pytest.fixture(scope="session")
-def visits(context, book):
-    """Pages opened once and shared by the read-only tests (nothing is clicked)."""
-    cache: dict[str, Visit] = {}
+def context(contexts):
+    """The laptop's context (1280 px)."""
+    return contexts["laptop"]
 
-    def get(page_name: str) -> Visit:
-        if page_name not in cache:
-            cache[page_name] = open_page(context, book, page_name)
-        cache[page_name].page.bring_to_front()
-        return cache[page_name]
+
+@pytest.fixture(scope="session")
+def pages(contexts, book):
+    """pages(name, width="laptop", state="closed") -> the page loaded ONCE per page, width and
+    state in this session, and shared by every test (of every file) that reads it:
+
+    - ``"closed"``: as loaded, every solution closed. Tests read it; nothing on it is clicked.
+    - ``"open"``: loaded apart, then opened as a reader does (:func:`book_pages.open_by_reader`:
+      each solution's toggle clicked, the rest opened, every formula typeset); what each
+      solution showed before and after its click is kept in ``visit.opening``.
+
+    A test that clicks anything else opens a page of its own (``fresh``/``clicked``).
+    """
+    cache: dict[tuple[str, str, str], Visit] = {}
+
+    def get(page_name: str, width: str = "laptop", state: str = "closed") -> Visit:
+        key = (page_name, width, state)
+        if key not in cache:
+            if state not in ("closed", "open"):
+                raise ValueError(f"Expected state 'closed' or 'open', got {state!r}.")
+            visit = open_page(contexts[width], book, page_name)
+            if state == "open":
+                open_by_reader(visit)
+            cache[key] = visit
+        cache[key].page.bring_to_front()
+        return cache[key]
 
     yield get
     for visit in cache.values():
         visit.page.close()
 
 
+@pytest.fixture(scope="session")
+def visits(pages):
+    """visits(name): the page at 1280 px with its solutions closed (``pages(name)``)."""
+    return pages
+
+
 @pytest.fixture
-def fresh(context, book):
-    """A page opened just for this test (for tests that click)."""
+def fresh(contexts, book):
+    """fresh(name, query="", wait=True, width="laptop"): a page opened just for this test (it clicks)."""
     opened: list[Visit] = []
 
-    def get(page_name: str, query: str = "", wait: bool = True) -> Visit:
-        visit = open_page(context, book, page_name, query, wait)
+    def get(page_name: str, query: str = "", wait: bool = True, width: str = "laptop") -> Visit:
+        visit = open_page(contexts[width], book, page_name, query, wait)
         opened.append(visit)
         return visit
 

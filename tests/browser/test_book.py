@@ -11,12 +11,12 @@ import functools
 import json
 import pathlib
 import re
+import urllib.parse
 
 import pytest
 from bs4 import BeautifulSoup
-from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
-from book_pages import PAGES, ROOT, WEIGHTS, is_chapter, local_path, open_all_solutions, settle, url_of
+from book_pages import PAGES, ROOT, WEIGHTS, is_chapter, local_path, settle, url_of
 
 MAX_PAGE_BYTES = 3_000_000   # a page with everything it loads: its HTML, images, theme, MathJax, fonts
 EXAM_FIGURES = range(1, 8)   # the exam's own figures are Fig. 1 ... Fig. 7
@@ -118,16 +118,15 @@ def test_page_loads_cleanly(visits, page_name):
     assert not problems, f"{page_name}: " + "; ".join(problems)
 
 
-def test_math_is_typeset(fresh, book, page_name):
+def test_math_is_typeset(pages, book, page_name):
     """Every formula outside the solutions is typeset when the page has loaded; those inside a
     solution are typeset lazily (ui/lazy), and all of them once every solution is open; none
     has an error, and no raw TeX is left in the text."""
-    page = fresh(page_name).page
-    waiting = page.evaluate("""() => [...document.querySelectorAll('.bd-article .math')]
+    waiting = pages(page_name).page.evaluate("""() => [...document.querySelectorAll('.bd-article .math')]
         .filter(m => !m.closest('.solution') && !m.querySelector('mjx-container mjx-math'))
         .map(m => m.textContent.slice(0, 80))""")
     assert not waiting, f"{page_name}: math outside the solutions not typeset at load: {waiting[:5]}"
-    open_all_solutions(page)
+    page = pages(page_name, state="open").page
     stats = page.evaluate("""() => {
         const maths = [...document.querySelectorAll('.bd-article .math')];
         const article = document.querySelector('.bd-article').cloneNode(true);
@@ -200,7 +199,7 @@ def test_figures_numbered_and_captioned(visits, book, page_name):
         assert pattern.match(f["caption"]), \
             f"{where}: caption number is neither the exam's (Fig. 1-7) nor Fig. E{n or '<N>'}.<k>: {f['caption'][:60]!r}"
         assert not f["numbered"], f"{where}: Sphinx's own figure number is shown (the rule of _static/book.css is lost)"
-    referenced = all_internal_targets(visits, book)
+    referenced = all_internal_targets(book)
     unreferenced = [f["id"] for f in figures if f["id"] and (page_name, f["id"]) not in referenced]
     assert not unreferenced, f"{page_name}: figures not referenced from the text: {unreferenced}"
     bare = page.evaluate("""() => [...document.querySelectorAll('.bd-article .cell_output img')]
@@ -209,17 +208,25 @@ def test_figures_numbered_and_captioned(visits, book, page_name):
     assert not bare, f"{page_name}: output images without a figure caption: {bare}"
 
 
-def all_internal_targets(visits, book: pathlib.Path) -> set[tuple[str, str]]:
+def hrefs(book: pathlib.Path, page_name: str, selector: str) -> list[str]:
+    """The links of a built page that match ``selector``, as the browser resolves them (a.href:
+    absolute file:// URLs). Read from the HTML, so that a test of one page needs no other page
+    loaded in its browser (the theme writes these links into the HTML; no script makes them)."""
+    base = url_of(book, page_name)
+    return [urllib.parse.urljoin(base, a["href"]) for a in soup_of(book, page_name).select(selector)]
+
+
+@functools.lru_cache(maxsize=None)
+def all_internal_targets(book: pathlib.Path) -> frozenset[tuple[str, str]]:
     """(page, anchor) of every link in the text of the book's pages."""
     by_url = {url_of(book, name): name for name in PAGES}
     targets = set()
     for name in PAGES:
-        for href in visits(name).page.evaluate(
-                "() => [...document.querySelectorAll('.bd-article a[href]')].map(a => a.href)"):
+        for href in hrefs(book, name, ".bd-article a[href]"):
             url, _, anchor = href.partition("#")
             if anchor and url in by_url:
                 targets.add((by_url[url], anchor))
-    return targets
+    return frozenset(targets)
 
 
 def test_no_widgets_in_the_static_pages(visits, book, page_name):
@@ -298,18 +305,15 @@ def test_notebook_downloadable(book, page_name):
     assert nb.get("cells"), f"{page_name}: the downloaded notebook has no cells"
 
 
-# ---------------------------------------------------------------- clicking (after the read-only tests)
-# These two click on the shared pages, so they come after every read-only test
-# (pytest runs a file's tests in order); the solution test, which needs the
-# pages as loaded, comes first. Each also works alone.
+# ---------------------------------------------------------------- opening the solutions
 
-def test_solutions_hidden_until_opened(visits, book, page_name):
+def test_solutions_hidden_until_opened(pages, book, page_name):
     """Try first, then look: the statement and its figures are visible, each solution step is
-    hidden until the reader opens it, and opens when clicked."""
+    hidden until the reader opens it, and opens when clicked (``pages(..., state="open")`` is
+    the page on which each toggle was clicked: what the solutions showed before and after)."""
     if not is_chapter(book, page_name):
         pytest.skip("not a chapter")
-    visit = visits(page_name)
-    page = visit.page
+    page = pages(page_name).page
     statements = page.locator(".bd-article .exercise")
     assert statements.count() >= 1, f"{page_name}: no exercise statement"
     for k in range(statements.count()):
@@ -319,22 +323,8 @@ def test_solutions_hidden_until_opened(visits, book, page_name):
                                                    && f.getBoundingClientRect().height > 0))
         .map(f => f.id || f.textContent.slice(0, 60))""")
     assert not hidden_figures, f"{page_name}: figures outside the solutions are hidden: {hidden_figures}"
-    state = """() => [...document.querySelectorAll('.bd-article .solution')].map((sol, k) => {
-        const seen = el => el.checkVisibility({checkOpacity: true, checkVisibilityCSS: true})
-                           && el.getBoundingClientRect().height > 0;
-        const title = sol.querySelector(':scope > .admonition-title');
-        const body = [...sol.children].filter(c => c !== title);
-        const button = title && title.querySelector('.toggle-button');
-        return {
-            name: sol.id || `solution ${k}`,
-            dropdown: sol.classList.contains('dropdown'),
-            title: !!title && seen(title),
-            body: body.length,
-            shown: body.filter(seen).length,
-            expanded: button ? button.getAttribute('aria-expanded') : null,
-        };
-    })"""
-    before = page.evaluate(state)
+    opened = pages(page_name, state="open")
+    before, after = opened.opening["before"], opened.opening["after"]
     assert before, f"{page_name}: no solution block"
     for sol in before:
         where = f"{page_name}: {sol['name']}"
@@ -342,18 +332,10 @@ def test_solutions_hidden_until_opened(visits, book, page_name):
         assert sol["body"] >= 1, f"{where} is empty"
         assert sol["title"], f"{where}: its title is not visible"
         assert sol["shown"] == 0, f"{where} is visible before the reader opens it"
-    solutions = page.locator(".bd-article .solution")
-    for k in range(solutions.count()):
-        solutions.nth(k).locator(":scope > .admonition-title .toggle-button").click()
-    try:   # the content fades in (a 0.3 s CSS transition)
-        page.wait_for_function(f"() => ({state})().every(s => s.shown === s.body)", timeout=3_000)
-    except PlaywrightTimeout:
-        pass   # reported below, solution by solution
-    after = page.evaluate(state)
     for sol in after:
         assert sol["shown"] == sol["body"] and sol["expanded"] == "true", \
             f"{page_name}: {sol['name']} does not open when clicked"
-    problems = visit.problems()
+    problems = opened.problems()
     assert not problems, f"{page_name}: " + "; ".join(problems)
 
 
@@ -372,11 +354,12 @@ def test_math_of_a_closed_solution_is_typeset_when_opened(fresh):
     page.wait_for_function(f"() => ({counts})('.bd-article .solution')[1] > 0", timeout=15_000)
 
 
-def test_animations_play(visits, book, page_name):
-    """Each embedded animation (matplotlib's JavaScript player) changes frame after Play."""
+def test_animations_play(pages, book, page_name):
+    """Each embedded animation (matplotlib's JavaScript player) changes frame after Play (on the
+    opened page: some animations sit in a solution)."""
     if 'class="animation"' not in (book / f"{page_name}.html").read_text(encoding="utf-8"):
         pytest.skip("no animation on this page")
-    visit = visits(page_name)
+    visit = pages(page_name, state="open")
     page = visit.page
     players = page.locator(".animation")
     # Each button shows its icon (_static/players.css: Font Awesome, shipped by the theme),
@@ -397,8 +380,7 @@ def test_animations_play(visits, book, page_name):
         before = frame.evaluate("img => img.src")
         assert before.startswith("data:image/"), f"{page_name}: animation {k} shows no frame"
         player.locator("button[title='Play']").click()
-        page.wait_for_function("([img, src]) => img.src !== src", arg=[frame.element_handle(), before],
-                               timeout=5_000)
+        page.wait_for_function("([img, src]) => img.src !== src", arg=[frame.element_handle(), before])
         player.locator("button[title='Pause']").click()
         assert frame.evaluate("img => img.complete && img.naturalWidth > 0"), \
             f"{page_name}: animation {k}: the next frame does not load"
@@ -422,14 +404,13 @@ def open_enclosing_toggles(page, locator) -> None:
 
 # ---------------------------------------------------------------- across pages
 
-def test_navigation_next_and_previous(visits, fresh, book):
+def test_navigation_next_and_previous(fresh, book):
     """Next links walk the table of contents in order, previous links walk it back, the
     sidebar lists every page, and following a link (a real click) opens the page."""
-    links = {name: visits(name).page.evaluate("""() => ({
-        next: document.querySelector('a.right-next')?.href || null,
-        prev: document.querySelector('a.left-prev')?.href || null,
-        sidebar: [...document.querySelectorAll('nav.bd-docs-nav a.reference.internal')].map(a => a.href.split('#')[0]),
-    })""") for name in PAGES}
+    links = {name: {"next": (hrefs(book, name, "a.right-next") or [None])[0],
+                    "prev": (hrefs(book, name, "a.left-prev") or [None])[0],
+                    "sidebar": [h.split("#")[0] for h in hrefs(book, name, "nav.bd-docs-nav a.reference.internal")]}
+             for name in PAGES}
     for k, name in enumerate(PAGES):
         want_next = url_of(book, PAGES[k + 1]) if k + 1 < len(PAGES) else None
         want_prev = url_of(book, PAGES[k - 1]) if k > 0 else None

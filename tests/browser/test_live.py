@@ -72,6 +72,9 @@ SET = """([w, settings]) => {
         input.dispatchEvent(new Event("input", { bubbles: true }));
     }
 }"""
+# Each setting in turn (SET), and what the widget then shows (READ): one call for them all
+# (the widget redraws in its input handler, at once).
+SET_AND_READ_EACH = f"""([w, list]) => list.map(settings => {{ ({SET})([w, settings]); return ({READ})(w); }})"""
 
 
 def controls_of(page, widget):
@@ -176,9 +179,7 @@ def test_every_displayed_number_is_the_packages(widget_page, widget):
     rng = np.random.default_rng(1400 + int(widget[2:]))
     problems, kinds, axis_cases = [], set(), set()
     settings = [random_settings(rng, controls) for _ in range(SAMPLES)] + special_settings(widget, controls)
-    for s in settings:
-        page.evaluate(SET, [widget, s])
-        state = page.evaluate(READ, widget)
+    for state in page.evaluate(SET_AND_READ_EACH, [widget, settings]):
         problems += check_shown(widget, state)
         if widget == "ex5":
             kinds.add(state["shown"]["kind"])

@@ -22,9 +22,7 @@ import zlib
 
 import pytest
 
-from book_pages import PAGES, ROOT, TIMEOUT_MS, local_path, open_all_solutions, open_page
-
-WIDTHS = {"laptop": 1280, "phone": 390}
+from book_pages import PAGES, ROOT, WIDTHS, local_path, recheck_scroll
 CHAPTERS = [p for p in PAGES if re.fullmatch(r".*exercise\d+", p)]
 MIN_TEXT_PX = 11.0             # smallest text in a figure, in CSS px at its displayed width at 1280
 FONT_CHUNK = "robotics1:min-text-pt"   # PNG tEXt chunk: smallest font size in the image, in points
@@ -104,49 +102,16 @@ def test_answer_matcher():
 
 # ------------------------------------------------------------------ pages at both widths
 
-@pytest.fixture(scope="module")
-def contexts(browser):
-    made = {}
-    for label, width in WIDTHS.items():
-        ctx = browser.new_context(offline=True, service_workers="block",
-                                  viewport={"width": width, "height": 900})
-        ctx.set_default_timeout(TIMEOUT_MS)
-        made[label] = ctx
-    yield made
-    for ctx in made.values():
-        ctx.close()
-
-
-@pytest.fixture(scope="module")
-def at(contexts, book):
-    """at(width label, page) -> a page opened once at that width (read-only tests)."""
-    cache = {}
-
-    def get(label: str, name: str):
-        if (label, name) not in cache:
-            visit = open_page(contexts[label], book, name)
-            visit.page.wait_for_function("() => document.documentElement.hasAttribute('data-book-scroll-checked')")
-            cache[(label, name)] = visit
-        cache[(label, name)].page.bring_to_front()
-        return cache[(label, name)]
-
-    yield get
-    for visit in cache.values():
-        visit.page.close()
+@pytest.fixture(scope="session")
+def at(pages):
+    """at(width label, page, state="closed") -> the shared page (conftest's ``pages``)."""
+    return lambda label, name, state="closed": pages(name, label, state)
 
 
 @pytest.fixture
-def clicked(contexts, book):
-    opened = []
-
-    def get(label: str, name: str):
-        visit = open_page(contexts[label], book, name)
-        opened.append(visit)
-        return visit
-
-    yield get
-    for visit in opened:
-        visit.page.close()
+def clicked(fresh):
+    """clicked(width label, page) -> a page opened for this test alone (it clicks)."""
+    return lambda label, name: fresh(name, width=label)
 
 
 # JavaScript: the text a reader sees, with the TeX source of each visible formula.
@@ -221,13 +186,11 @@ def test_no_answer_visible_before_solutions(at, name):
 
 
 @pytest.mark.parametrize("name", pages_for("test_answers_are_in_the_solutions", CHAPTERS))
-def test_answers_are_in_the_solutions(clicked, name):
+def test_answers_are_in_the_solutions(at, name):
     """The answer lists above are the book's: opened, every chapter shows each of its answers
     whole (so the test above cannot pass by searching for numbers the book never prints)."""
     chapter = re.search(r"exercise(\d+)", name).group(1)
-    visit = clicked("laptop", name)
-    open_all_solutions(visit.page)
-    text = visit.page.evaluate(VISIBLE_TEXT)
+    text = at("laptop", name, "open").page.evaluate(VISIBLE_TEXT)
     found = {f.split(" (")[0] for f in answers_in(text, chapter)}
     want = set(ANSWERS.get(chapter, [])) | {f"formula {f}" for f in ANSWER_TEX.get(chapter, [])}
     assert not want - found, \
@@ -427,6 +390,10 @@ def test_icons_come_from_the_subset(at, name):
 
 # ------------------------------------------------------------------ accessibility
 
+HAS_SOMETHING_TO_OPEN = """() => !!document.querySelector(
+    '.bd-article .solution, .bd-article .toggle-hidden, .bd-article details.toggle-details')"""
+
+
 @pytest.mark.parametrize("label", WIDTHS)
 @pytest.mark.parametrize("name", pages_for("test_axe_no_serious_violations", PAGES))
 def test_axe_no_serious_violations(at, label, name):
@@ -434,34 +401,39 @@ def test_axe_no_serious_violations(at, label, name):
     or serious violation, with the solutions closed and then open."""
     if not AXE.is_file():
         pytest.fail(f"Expected axe-core at {AXE} (./run test installs it with npm ci), got nothing.")
-    page = at(label, name).page
-    if not page.evaluate("() => !!window.axe"):
-        page.add_script_tag(content=AXE.read_text(encoding="utf-8"))
+    def page_with_axe(state):
+        page = at(label, name, state).page
+        if not page.evaluate("() => !!window.axe"):
+            page.add_script_tag(content=AXE.read_text(encoding="utf-8"))
+        return page
+
     # MathJax's glyph boxes (mjx-math: thousands of elements, same colours as the text around
     # them) are left out, which makes a run several times faster; the formula containers and
     # the assistive MathML that screen readers read stay in.
-    run = """async () => (await axe.run({exclude: [['mjx-math']]}, {resultTypes: ['violations']})).violations
+    # preload: false: axe would fetch every stylesheet by XMLHttpRequest to read the CSSOM (for
+    # css-orientation-lock), which a file:// page refuses (CORS, each file its own origin): the
+    # same verdicts, without failed requests in the shared page's record.
+    run = """async () => (await axe.run({exclude: [['mjx-math']]}, {resultTypes: ['violations'], preload: false})).violations
         .filter(v => v.impact === 'critical' || v.impact === 'serious')
         .map(v => `${v.impact} ${v.id} (${v.nodes.length}): ${v.nodes.slice(0, 2).map(n => n.target.join(' ')).join(', ')}`)"""
+    page = page_with_axe("closed")
     closed = page.evaluate(run)
-    open_all_solutions(page)
-    page.evaluate("() => window.dispatchEvent(new Event('resize'))")
-    page.wait_for_timeout(300)
-    opened = page.evaluate(run)
+    # a page with nothing to open (no solution, toggle or folded block) is the same page open:
+    # it is checked once
+    opened = page_with_axe("open").evaluate(run) if page.evaluate(HAS_SOMETHING_TO_OPEN) else []
     found = sorted(set(closed) | set(opened))
     assert not found, f"{name} at {label}: " + "; ".join(found)
 
 
 # ------------------------------------------------------------------ with the solutions open
-# (these open the solutions of the shared pages, so they come after every test that needs them closed)
+# (on the page opened as a reader does: at(..., "open"))
 
 @pytest.mark.parametrize("name", pages_for("test_nothing_wider_than_its_column", CHAPTERS))
 def test_nothing_wider_than_its_column(at, name):
     """At 1280 px, with every solution open, no display formula, output or table is wider than
     the column: a reader sees each answer whole without scrolling inside it."""
-    page = at("laptop", name).page
-    open_all_solutions(page)
-    page.evaluate("() => window.dispatchEvent(new Event('resize'))")
+    page = at("laptop", name, "open").page
+    recheck_scroll(page)
     wide = page.evaluate("""() => {
         const out = [];
         const check = (el, what) => {
@@ -484,9 +456,7 @@ def test_nothing_wider_than_its_column(at, name):
 @pytest.mark.parametrize("name", pages_for("test_visible_code_lines_not_more_than_prose", CHAPTERS))
 def test_visible_code_lines_not_more_than_prose(at, name):
     """With every solution open, the code lines shown (not folded) are no more than the prose lines."""
-    page = at("laptop", name).page
-    open_all_solutions(page)
-    counts = page.evaluate(CODE_AND_PROSE)
+    counts = at("laptop", name, "open").page.evaluate(CODE_AND_PROSE)
     assert counts["code"] <= counts["prose"], \
         f"{name}: {counts['code']} visible code lines, {counts['prose']} prose lines (fold set-up/plot/check code)"
 
@@ -500,9 +470,7 @@ def test_figure_text_legible(at, book, name):
     robotics1.plotting), and its dpi in the standard pHYs chunk (matplotlib writes it); a text
     of s pt is s/72*dpi image pixels high, shown at displayed/natural width of that.
     """
-    page = at("laptop", name).page
-    open_all_solutions(page)
-    shown = page.evaluate("""() => [...document.querySelectorAll('.bd-article img')].map(img => ({
+    shown = at("laptop", name, "open").page.evaluate("""() => [...document.querySelectorAll('.bd-article img')].map(img => ({
         src: img.src, width: img.getBoundingClientRect().width, anim: !!img.closest('.animation'),
         natural: img.naturalWidth}))""")
     problems = []

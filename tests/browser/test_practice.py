@@ -7,7 +7,6 @@ from __future__ import annotations
 import re
 
 import pytest
-from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from book_pages import PAGES
 
@@ -126,18 +125,13 @@ def test_right_answer_ticks_wrong_does_not(fresh, practice_page):
 
 
 @pytest.mark.parametrize("practice_page", PRACTICE[:1])
-def test_solutions_open_and_show_the_answers(fresh, practice_page):
-    visit = fresh(practice_page)
+def test_solutions_open_and_show_the_answers(pages, practice_page):
+    """Each solution opens when its toggle is clicked (the page opened as a reader does), and
+    then shows the answers and its figures."""
+    visit = pages(practice_page, state="open")
     page = visit.page
-    solutions = page.locator(".bd-article .solution")
-    for k in range(solutions.count()):
-        solutions.nth(k).locator(":scope > .admonition-title .toggle-button").click()
-    try:
-        page.wait_for_function(f"""() => [...document.querySelectorAll('.bd-article .solution')].every(sol =>
-            [...sol.children].filter(c => !c.classList.contains('admonition-title')).some({SEEN}))""",
-                               timeout=3_000)
-    except PlaywrightTimeout:
-        pass
+    closed = [sol["name"] for sol in visit.opening["after"] if sol["shown"] == 0]
+    assert not closed, f"{practice_page}: solutions that do not open when clicked: {closed}"
     text = page.evaluate("() => document.querySelector('.bd-article').innerText")
     boxes = page.evaluate(BOXES)
     shown = [b for b in boxes if b["decimals"] is not None and re.fullmatch(r"-?[\d.e+-]+", b["key"])

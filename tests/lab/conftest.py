@@ -28,7 +28,13 @@ def pytest_generate_tests(metafunc):
 
 
 def _snapshot(folder: pathlib.Path) -> dict:
-    return {str(p.relative_to(folder)): p.stat().st_mtime_ns for p in sorted(folder.rglob("*"))}
+    """Every file and folder of book/ with its mtime, but the Practice part that the book
+    build (running beside these tests in ./run test) generates."""
+    paths = []
+    for top in sorted(folder.iterdir()):
+        if top.name != lab.GENERATED:
+            paths += [top, *sorted(top.rglob("*"))] if top.is_dir() else [top]
+    return {str(p.relative_to(folder)): p.stat().st_mtime_ns for p in paths}
 
 
 @pytest.fixture(scope="session")
