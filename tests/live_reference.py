@@ -36,8 +36,9 @@ def jsgen():
 
 @functools.lru_cache(maxsize=None)
 def generated() -> str:
-    """The generated JavaScript module (generated once per test session)."""
-    return jsgen().generate()
+    """The generated JavaScript module (once per test session; on disk, shared with the book
+    build, until something it is generated from changes: tools/jsgen.py's generate_cached)."""
+    return jsgen().generate_cached()
 
 
 @functools.lru_cache(maxsize=None)

@@ -332,3 +332,25 @@ def test_axis_angle_inverse_equals_the_package(node):
             np.testing.assert_allclose(js["axis"], py.axis, atol=1e-9)
         assert ref.same_text(text, py.describe(4)) is None, (text, py.describe(4))
     assert cases_seen == {"regular", "theta=0", "theta=pi"}
+
+
+def test_generated_module_is_kept_until_what_it_reads_changes(tmp_path, monkeypatch):
+    """generate_cached: generated once, then read from the cache; generated again (and the old
+    module dropped) when the digest of its inputs changes."""
+    gen = ref.jsgen()
+    calls = []
+    monkeypatch.setattr(gen, "generate", lambda chapters: calls.append(chapters) or f"// {chapters}")
+    assert gen.generate_cached((4,), cache=tmp_path) == "// (4,)"
+    assert gen.generate_cached((4,), cache=tmp_path) == "// (4,)" and calls == [(4,)]
+    monkeypatch.setattr(gen, "inputs_digest", lambda chapters: "changed")
+    assert gen.generate_cached((4,), cache=tmp_path) == "// (4,)" and calls == [(4,), (4,)]
+    assert [p.name for p in tmp_path.glob("robotics1-*.js")] == ["robotics1-changed.js"]
+
+
+def test_inputs_digest_follows_the_notebooks(tmp_path, monkeypatch):
+    gen = ref.jsgen()
+    before = gen.inputs_digest((4,))
+    assert gen.inputs_digest((4,)) == before and gen.inputs_digest((5,)) != before
+    (tmp_path / "exercise4.ipynb").write_bytes((gen.BOOK / "exercise4.ipynb").read_bytes() + b"\n")
+    monkeypatch.setattr(gen, "BOOK", tmp_path)
+    assert gen.inputs_digest((4,)) != before

@@ -277,22 +277,23 @@ def test_parse_value_rejects(text, why):
 
 
 # ------------------------------------------------------------------ the command
-def test_cli_text_and_json_agree():
+def test_cli_text_and_json_agree(capsys):
+    """The real process prints the text; main() in-process the JSON (no second interpreter)."""
     args = ["ex5", "L=1.5", "p_x=2", "p_y=2", "p_z=4", "alpha=-pi/4"]
-    text, js = run_solve(*args), run_solve(*args, "--json")
-    assert text.returncode == js.returncode == 0, text.stderr + js.stderr
+    text = run_solve(*args)
+    assert text.returncode == 0, text.stderr
     assert "(1.9718, 5.0607, 2.6220, -0.7854)" in text.stdout
-    answers = json.loads(js.stdout)
+    assert solve_main([*args, "--json"]) == 0
+    answers = json.loads(capsys.readouterr().out)
     assert answers["kind"] == "regular"
     np.testing.assert_allclose(answers["solutions"][1], [-0.4010, 5.0607, -2.6220, -0.7854], atol=5e-5)
 
 
-def test_cli_exam_defaults_and_override():
-    r = run_solve("ex4", "--exam", "pulse_rate=200", "--json")
-    assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout)["dtheta_m_turns"] == pytest.approx(-80 * 200 / 144000)
-    r = run_solve("ex5", "--exam", "r_d3")
-    assert r.returncode == 0 and "kind = none" in r.stdout
+def test_cli_exam_defaults_and_override(capsys):
+    assert solve_main(["ex4", "--exam", "pulse_rate=200", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["dtheta_m_turns"] == pytest.approx(-80 * 200 / 144000)
+    assert solve_main(["ex5", "--exam", "r_d3"]) == 0
+    assert "kind = none" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("args, datum", [

@@ -24,6 +24,9 @@ function with the package.
 from __future__ import annotations
 
 import ast
+import contextlib
+import fcntl
+import hashlib
 import inspect
 import json
 import math
@@ -43,6 +46,8 @@ from robotics1.models import rppr_robot as rppr
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BOOK = ROOT / "book"
+#: where :func:`generate_cached` keeps the module (gitignored, like all of _build/)
+CACHE = ROOT / "_build" / ".cache" / "jsgen"
 
 
 # --------------------------------------------------------------------------- #
@@ -453,6 +458,42 @@ def generate(chapters=tuple(GENERATORS)) -> str:
             + "root.R1GEN = R1GEN;\n"
             + "if (typeof module !== 'undefined') { module.exports = R1GEN; }\n"
             + "})(typeof window !== 'undefined' ? window : globalThis);\n")
+
+
+def inputs_digest(chapters=tuple(GENERATORS)) -> str:
+    """A digest of everything :func:`generate` reads: this file, the package's sources, the
+    chapters' notebooks (their widget cells) and the sympy that prints the code."""
+    h = hashlib.sha256(f"sympy {sp.__version__} chapters {tuple(chapters)}".encode())
+    files = [pathlib.Path(__file__).resolve(), *sorted((ROOT / "src" / "robotics1").rglob("*.py")),
+             *(BOOK / f"exercise{n}.ipynb" for n in chapters)]
+    for f in files:
+        h.update(f"\0{f.relative_to(ROOT) if f.is_relative_to(ROOT) else f.name}\0".encode())
+        h.update(f.read_bytes())
+    return h.hexdigest()[:20]
+
+
+def generate_cached(chapters=tuple(GENERATORS), cache: pathlib.Path = CACHE) -> str:
+    """:func:`generate`, kept on disk under :func:`inputs_digest`: the book build and the tests
+    (which ``./run test`` runs at the same time) generate it once between them, and again only
+    when something it reads has changed. A lock makes a second process wait for the first
+    one's result rather than generate it too."""
+    cache.mkdir(parents=True, exist_ok=True)
+    path = cache / f"robotics1-{inputs_digest(chapters)}.js"
+    with open(cache / "lock", "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            if path.exists():
+                return path.read_text(encoding="utf-8")
+            text = generate(chapters)
+            for old in cache.glob("robotics1-*.js"):   # one module kept: the current one
+                old.unlink()
+            tmp = path.with_suffix(".tmp")
+            tmp.write_text(text, encoding="utf-8")
+            tmp.replace(path)
+            return text
+        finally:
+            with contextlib.suppress(OSError):
+                fcntl.flock(lock, fcntl.LOCK_UN)
 
 
 def main(argv: list[str]) -> int:
