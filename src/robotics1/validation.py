@@ -42,8 +42,46 @@ __all__ = [
     "vector",
     "matrix",
     "value_range",
+    "finite",
     "short",
 ]
+
+
+def finite(result, name: str, given, what: str):
+    """``result`` when every number in it is finite, else the ``ValueError``
+    that names the datum ``name`` whose value ``given`` makes ``what`` (the
+    quantity computed) overflow to infinity or lose itself to NaN.
+
+    The check after a formula whose value is not representable as a float
+    for extreme data (``1e200**2``, ``1e300 / 1e-300``). ``result`` is a
+    number, a numpy array, a (nested) list or a sympy object (exact numbers
+    are refused only when infinite or NaN).
+
+    Examples
+    --------
+    >>> finite(2.0 ** 10, "x", 2.0, "x**10")
+    1024.0
+    >>> finite(1e200 * 1e200, "p_x", 1e200, "p_x**2")
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected p_x such that p_x**2 is finite, got 1e+200.
+    """
+    if not _all_finite(result):
+        raise ValueError(f"Expected {name} such that {what} is finite, got {short(given)}.")
+    return result
+
+
+def _all_finite(value) -> bool:
+    if isinstance(value, sp.MatrixBase):
+        return all(_all_finite(v) for v in value)
+    if isinstance(value, sp.Basic):
+        return not value.has(sp.nan, sp.zoo, sp.oo, -sp.oo)
+    if isinstance(value, (list, tuple)):
+        return all(_all_finite(v) for v in value)
+    arr = np.asarray(value)
+    if arr.dtype == object:
+        return all(_all_finite(v) for v in arr.ravel())
+    return bool(np.isfinite(arr).all())
 
 
 def short(value, width: int = 80) -> str:
