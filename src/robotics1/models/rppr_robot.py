@@ -48,6 +48,7 @@ Examples
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import ClassVar
@@ -58,7 +59,7 @@ import sympy as sp
 from .._backend import NUMERIC, inputs
 from ..dh import DHChain, DHLink
 from ..results import InverseSolution, format_values
-from ..validation import number, positive, tolerance, vector
+from ..validation import finite, number, positive, tolerance, vector
 
 __all__ = [
     "EXAM",
@@ -165,7 +166,7 @@ def _evaluate(formula, q, L):
     expr, numeric = formula
     bk, (q, L) = inputs({"q": vector(q, "q", 4), "L": _check_L(L)})
     if not bk.symbolic:
-        out = numeric(*q, L)
+        out = finite(numeric(*q, L), "q", q, f"r(q) and J(q) for L = {L!r}")
         return out.ravel() if out.shape[1] == 1 else out
     model = _model()
     return expr.xreplace({**dict(zip(model.q, q)), model.L: L})
@@ -250,15 +251,19 @@ def branch(r_d, L, sign: int = +1):
         raise ValueError(f"Expected sign +1 or -1, got {sign!r}.")
     bk, ((px, py, pz, alpha), L) = inputs({"r_d": _target(r_d), "L": _check_L(L)})
     shown = [px, py, pz, alpha]
-    c, q2, q4 = _c_q2_q4(pz, alpha, L, bk)
-    radicand = _q3_squared(px, py, c)
+    with np.errstate(over="ignore", invalid="ignore"):   # floats: an overflow is refused just below
+        c, q2, q4 = _c_q2_q4(pz, alpha, L, bk)
+        radicand = _q3_squared(px, py, c)
+    radicand = finite(radicand, "r_d", shown, "p_x^2 + p_y^2 - L^2 cos^2(alpha)")
     if (radicand.is_negative if bk.symbolic else radicand < 0):
         raise ValueError(
             "Expected a target in the regular region p_x^2 + p_y^2 >= L^2 cos^2(alpha), "
             f"got r_d = {shown} with p_x^2 + p_y^2 - L^2 cos^2(alpha) = {radicand} < 0; "
             "use inverse_kinematics, which classifies the target.")
     q3 = sign * bk.sqrt(radicand)
-    y, x = _atan2_args(px, py, c, q3)
+    with np.errstate(over="ignore", invalid="ignore"):
+        y, x = _atan2_args(px, py, c, q3)
+    y, x = finite([y, x], "r_d", shown, "the atan2 arguments of eq. (6)")
     if (y.is_zero and x.is_zero) if bk.symbolic else (y == 0 and x == 0):
         raise ValueError(
             "Expected a target where the regular branch is defined (atan2 arguments not both 0), "
@@ -274,8 +279,10 @@ def _c_q2_q4(pz, alpha, L, bk):
 
 
 def _q3_squared(px, py, c):
-    """``q3^2 = p_x^2 + p_y^2 - c^2`` (eq. (5))."""
-    return px**2 + py**2 - c**2
+    """``q3^2 = p_x^2 + p_y^2 - c^2`` (eq. (5)); products, not ``**``, so that a
+    float square too large overflows to inf (refused by the caller) instead of
+    raising ``OverflowError``."""
+    return px * px + py * py - c * c
 
 
 def _atan2_args(px, py, c, q3):
@@ -411,9 +418,11 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     _, ((px, py, pz, alpha), L) = inputs({"r_d": _target(r_d), "L": _check_L(L)}, symbolic=False)
     tol = tolerance(tol)
 
-    c, q2, q4 = _c_q2_q4(pz, alpha, L, NUMERIC)
+    with np.errstate(over="ignore", invalid="ignore"):   # an overflow is refused just below
+        c, q2, q4 = _c_q2_q4(pz, alpha, L, NUMERIC)
     c = float(c)
-    rho = math.hypot(px, py)
+    q2 = finite(q2, "r_d[2]", pz, f"q2 = p_z - L sin(alpha) (L = {L!r}, alpha = {alpha!r})")
+    rho = finite(math.hypot(px, py), "r_d", [px, py, pz, alpha], "the distance sqrt(p_x^2 + p_y^2) from z0")
     margin = rho - abs(c)
     common = dict(measure=margin, r_d=(px, py, pz, alpha), L=L, tol=tol)
     radius = f"{abs(c):.4g}"
@@ -422,7 +431,7 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
         return RPPRInverse(
             kind="none",
             reason=(f"out of the workspace WS1(alpha): sqrt(px^2 + py^2) = {rho:.4g} < L|cos(alpha)| = {radius}, "
-                    f"q3^2 = px^2 + py^2 - L^2 cos^2(alpha) = {_q3_squared(px, py, c):.4g} < 0"),
+                    f"q3^2 = px^2 + py^2 - L^2 cos^2(alpha) = {margin * (rho + abs(c)):.4g} < 0"),
             **common)
     if margin <= tol:
         # q1 free only where every q1 reproduces the target to within tol:
@@ -434,7 +443,10 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
                 reason=(f"q3 = 0 and the target is on z0: sqrt(px^2 + py^2) + L|cos(alpha)| = {rho + abs(c):.2g} "
                         f"<= tol = {tol:g}, so q1 is undefined, any value solves"),
                 **common)
-        q1 = math.atan2(py * c, px * c)  # eq. (6) with q3 = 0; rho > 0 and c != 0 here
+        # eq. (6) with q3 = 0, atan2(py c, px c), written with the sign of c alone
+        # (the same angle; py * c would overflow for huge targets and links)
+        sign = math.copysign(1.0, c)
+        q1 = math.atan2(sign * py, sign * px)
         q = (q1, q2, 0.0, q4)
         return RPPRInverse(
             kind="singular-single", solutions=(q,),
@@ -445,13 +457,30 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     # margin * (rho + |c|): near the cylinder rho^2 - c^2 cancels (it loses as many
     # digits as rho^2 / q3^2 has), while margin = rho - |c| is an exact float
     # difference of the two computed lengths (Sterbenz), so q3 keeps full precision
-    q3_abs = math.sqrt(margin * (rho + abs(c)))
-    sols = tuple((NUMERIC.atan2(*_atan2_args(px, py, c, s * q3_abs)), q2, s * q3_abs, q4)
-                 for s in (+1, -1))
+    # so q3 keeps full precision (_sqrt_product: the product cannot overflow).
+    # q1 = atan2(y, x) of eq. (6), with y, x bilinear in (px, py) and (c, q3):
+    # atan2 is the same for both pairs scaled by powers of 2 (exact in floats),
+    # so they are scaled to about 1 and their products never overflow
+    q3_abs = _sqrt_product(margin, rho + abs(c)) if math.isfinite(rho + abs(c)) \
+        else _sqrt_product(margin, 0.5 * rho + 0.5 * abs(c)) * math.sqrt(2.0)
+    e_p, e_q = math.frexp(rho)[1], math.frexp(max(abs(c), q3_abs))[1]
+    ps = [math.ldexp(v, -e_p) for v in (px, py)]
+    sols = tuple((NUMERIC.atan2(*_atan2_args(*ps, math.ldexp(c, -e_q), math.ldexp(s * q3_abs, -e_q))), q2,
+                  s * q3_abs, q4) for s in (+1, -1))
     return RPPRInverse(
         kind="regular", solutions=sols,
         reason=f"sqrt(px^2 + py^2) = {rho:.4g} > L|cos(alpha)| = {radius}: two solutions, q3 = +-{sols[0][2]:.4g}",
         **common)
+
+
+def _sqrt_product(a, b):
+    """``sqrt(a b)`` of two finite floats ``>= 0``, as ``sqrt(a b)`` where the
+    product is a normal float (so the same float as before) and as
+    ``sqrt(a) sqrt(b)`` where it would overflow or underflow."""
+    product = a * b
+    if math.isfinite(product) and (product == 0 and (a == 0 or b == 0) or product >= sys.float_info.min):
+        return math.sqrt(product)
+    return math.sqrt(a) * math.sqrt(b)
 
 
 # --------------------------------------------------------------------------- #
