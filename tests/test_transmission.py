@@ -130,7 +130,9 @@ def test_encoder_counts_forgive_binary_rounding_only_within_rel_tol():
 
 
 def test_a_ratio_that_overflows_is_named_in_the_error():
-    """Radii 1e-200 and 1e200: theta_0 / theta_1 = -1e400 overflows to -inf in floats."""
+    """Radii 1e-200 and 1e200: theta_0 / theta_1 = -1e400 overflows to -inf in floats;
+    the reduction refuses it, naming the radius (not the internal ratio)."""
     train = tr.GearTrain([1e-200, 1e200])
-    with pytest.raises(ValueError, match=r"^Expected ratio to be a finite real number, got -inf\.$"):
+    with pytest.raises(ValueError, match=r"^Expected radius 1 such that the reduction radius 1 / radius 0 "
+                                         r"\(radius 0 = 1e-200\) is finite, got 1e\+200\.$"):
         train.angle(0, given=1, value=1.0)

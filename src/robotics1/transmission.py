@@ -34,9 +34,16 @@ import numbers
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.core.evalf import PrecisionExhausted
 
 from ._backend import inputs
-from .validation import integer, positive, tolerance
+from .validation import finite, integer, positive, short, tolerance
+
+#: The most counts per turn :func:`encoder_pulses_per_turn` answers: 2**53, the
+#: largest range in which every whole number is a float (beyond it the least
+#: count cannot be told from its neighbours in floats, and an exact count
+#: would need hundreds of digits of a transcendental number to round up).
+MAX_COUNTS = 2**53
 
 __all__ = [
     "GearTrain",
@@ -89,7 +96,9 @@ class GearTrain:
 
     def reduction(self, a, b):
         """Reduction ratio ``|theta_a / theta_b| = r_b / r_a`` (e.g. motor over link: n)."""
-        return self.radii[self.index(b)] / self.radii[self.index(a)]
+        ia, ib = self.index(a), self.index(b)
+        return finite(self.radii[ib] / self.radii[ia], f"radius {ib}", self.radii[ib],
+                      f"the reduction radius {ib} / radius {ia} (radius {ia} = {self.radii[ia]})")
 
     def sense(self, a, b) -> int:
         """+1 if gears ``a`` and ``b`` turn in the same sense, -1 if opposite."""
@@ -102,7 +111,7 @@ class GearTrain:
     def angle(self, of, given, value):
         """Angle (or speed, or acceleration) of gear ``of`` when gear ``given`` has ``value``."""
         _, (ratio, value) = inputs({"ratio": self.ratio(of, given), "value": value})
-        return ratio * value
+        return finite(ratio * value, "value", value, f"the angle ratio * value (ratio = {ratio})")
 
 
 def link_acceleration(tau_m, J_m, J_l, n):
@@ -132,7 +141,12 @@ def link_acceleration(tau_m, J_m, J_l, n):
     """
     _, (tau_m, J_m, J_l, n) = inputs({"tau_m": tau_m, "J_m": J_m, "J_l": J_l, "n": n})
     positive(J_m, "J_m"), positive(J_l, "J_l", allow_zero=True), positive(n, "n")
-    return n * tau_m / (J_m * n**2 + J_l)
+    # n * n, not n**2: a float square too large is inf (then refused), not an OverflowError
+    denominator = finite(J_m * (n * n) + J_l, "n", n, f"J_m n^2 + J_l (J_m = {J_m}, J_l = {J_l})")
+    if denominator == 0:   # floats: J_m n^2 underflowed, the acceleration would be beyond floats
+        raise ValueError(f"Expected n such that J_m n^2 + J_l is not 0 in floats (J_m = {J_m}, J_l = {J_l}), "
+                         f"got {short(n)}.")
+    return finite(n * tau_m / denominator, "n", n, f"n tau_m / (J_m n^2 + J_l) (tau_m = {tau_m})")
 
 
 def optimal_reduction(J_m, J_l):
@@ -146,7 +160,8 @@ def optimal_reduction(J_m, J_l):
     20.0
     """
     bk, (J_m, J_l) = inputs({"J_m": J_m, "J_l": J_l})
-    return bk.sqrt(positive(J_l, "J_l") / positive(J_m, "J_m"))
+    ratio = finite(positive(J_l, "J_l") / positive(J_m, "J_m"), "J_l", J_l, f"J_l / J_m (J_m = {J_m})")
+    return bk.sqrt(ratio)
 
 
 def matched_link_inertia(J_m, n):
@@ -159,7 +174,8 @@ def matched_link_inertia(J_m, n):
     0.284
     """
     _, (J_m, n) = inputs({"J_m": J_m, "n": n})
-    return positive(J_m, "J_m") * positive(n, "n") ** 2
+    n = positive(n, "n")
+    return finite(positive(J_m, "J_m") * (n * n), "n", n, f"J_m n^2 (J_m = {J_m})")
 
 
 def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9):
@@ -185,6 +201,11 @@ def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9)
     -------
     int
 
+    Raises
+    ------
+    ValueError
+        Non-positive data, or more than ``MAX_COUNTS`` (2**53) counts per turn.
+
     Examples
     --------
     >>> encoder_pulses_per_turn(0.01, 0.25)
@@ -196,9 +217,18 @@ def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9)
     bk, (res, k) = inputs({"link_resolution_deg": link_resolution_deg, "encoder_per_link": encoder_per_link})
     positive(res, "link_resolution_deg"), positive(k, "encoder_per_link")
     rel_tol = tolerance(rel_tol, "rel_tol")
-    counts = 360 / (k * res)
+    step = k * res                      # a float product may underflow to 0: no counts then
+    size = float(sp.N(360 / step, 20)) if bk.symbolic else (360 / step if step > 0 else math.inf)
+    if not size <= MAX_COUNTS:
+        raise ValueError(f"Expected link_resolution_deg such that the counts per turn 360 / (encoder_per_link "
+                         f"* link_resolution_deg) are at most 2**53, got {short(link_resolution_deg)} (with "
+                         f"encoder_per_link = {short(encoder_per_link)}: {size:.4g} counts).")
+    counts = 360 / step
     if bk.symbolic:
-        return int(sp.ceiling(counts))
+        try:
+            return int(sp.ceiling(counts))
+        except PrecisionExhausted:      # a whole number sympy cannot tell from its neighbours unsimplified
+            return int(sp.ceiling(sp.simplify(counts)))
     nearest = round(counts)
     if abs(counts - nearest) <= rel_tol * counts:
         return int(nearest)
@@ -228,4 +258,5 @@ def speed_from_pulse_rate(pulse_rate, pulses_per_turn):
     0.00069444
     """
     _, (rate, per_turn) = inputs({"pulse_rate": pulse_rate, "pulses_per_turn": pulses_per_turn})
-    return rate / positive(per_turn, "pulses_per_turn")
+    return finite(rate / positive(per_turn, "pulses_per_turn"), "pulse_rate", rate,
+                  f"pulse_rate / pulses_per_turn (pulses_per_turn = {per_turn})")
