@@ -51,7 +51,7 @@ import numpy as np
 import sympy as sp
 
 from ._backend import backend, inputs
-from .validation import integer, number, positive, short, tolerance, value_range
+from .validation import finite, integer, number, positive, short, tolerance, value_range
 
 __all__ = ["Segment", "Arc", "WorkspaceBoundary", "rectangle_arc_workspace", "sample_reachable"]
 
@@ -99,9 +99,11 @@ class Segment:
     def reversed(self) -> "Segment":
         return Segment(self.end, self.start)
 
-    def green(self):
-        r"""Its contribution :math:`\tfrac12\int (x\,dy - y\,dx)` to the enclosed area."""
-        (x0, y0), (x1, y1) = self.start, self.end
+    def green(self, origin=(0, 0)):
+        r"""Its contribution :math:`\tfrac12\int (x\,dy - y\,dx)` to the enclosed area,
+        with ``x, y`` measured from ``origin`` (the sum over a closed boundary
+        does not depend on it)."""
+        (x0, y0), (x1, y1) = _from(self.start, origin), _from(self.end, origin)
         return (x0 * y1 - x1 * y0) / 2
 
     def points(self, n: int) -> np.ndarray:
@@ -138,16 +140,17 @@ class Arc:
     def reversed(self) -> "Arc":
         return Arc(self.center, self.radius, self.end_angle, self.start_angle)
 
-    def green(self):
-        r"""Its contribution :math:`\tfrac12\int (x\,dy - y\,dx)`:
+    def green(self, origin=(0, 0)):
+        r"""Its contribution :math:`\tfrac12\int (x\,dy - y\,dx)`, with ``x, y``
+        (so the centre ``c``) measured from ``origin``:
 
         .. math:: \tfrac12\left[r c_x(\sin\theta_1 - \sin\theta_0)
                   - r c_y(\cos\theta_1 - \cos\theta_0) + r^2(\theta_1 - \theta_0)\right]
         """
-        (cx, cy), r, t0, t1 = self.center, self.radius, self.start_angle, self.end_angle
+        (cx, cy), r, t0, t1 = _from(self.center, origin), self.radius, self.start_angle, self.end_angle
         bk = backend(cx, cy, r, t0, t1)
         return (r * cx * (bk.sin(t1) - bk.sin(t0)) - r * cy * (bk.cos(t1) - bk.cos(t0))
-                + r ** 2 * (t1 - t0)) / 2
+                + r * r * (t1 - t0)) / 2
 
     def points(self, n: int) -> np.ndarray:
         t = np.linspace(float(self.start_angle), float(self.end_angle), n)
@@ -161,6 +164,11 @@ class Arc:
     def subs(self, mapping) -> "Arc":
         return Arc(_subs(self.center, mapping), _subs((self.radius,), mapping)[0],
                    self.start_angle, self.end_angle)
+
+
+def _from(point, origin):
+    """``point`` measured from ``origin`` (exact when both are exact)."""
+    return (point[0] - origin[0], point[1] - origin[1])
 
 
 def _subs(values, mapping):
@@ -201,8 +209,14 @@ class WorkspaceBoundary:
 
     @property
     def area(self):
-        """Exact enclosed area, by Green's theorem summed over the pieces."""
-        total = sum((p.green() for p in self.pieces), 0)
+        """Exact enclosed area, by Green's theorem summed over the pieces.
+
+        Coordinates are measured from the rectangle's lower-left corner: the
+        terms are then of the size of the area itself, so floats neither
+        cancel (a rectangle far from the origin) nor overflow to inf - inf."""
+        origin = (self.x_range[0], self.y_range[0])
+        with np.errstate(over="ignore", invalid="ignore"):   # an area beyond floats is inf, refused by the caller
+            total = sum((p.green(origin) for p in self.pieces), 0)
         return sp.simplify(total) if isinstance(total, sp.Basic) else float(total)
 
     @property
@@ -637,7 +651,12 @@ def rectangle_arc_workspace(x_range: Sequence, y_range: Sequence, radius, angle_
     if bk.symbolic:
         pieces = [_simplified(p) for p in pieces]
     crit_all = tuple(_critical_angles(a0, a1, bk)[0])
-    return WorkspaceBoundary(tuple(pieces), (xm, xM), (ym, yM), L, (a0, a1), crit_all)
+    W = WorkspaceBoundary(tuple(pieces), (xm, xM), (ym, yM), L, (a0, a1), crit_all)
+    if not bk.symbolic:   # floats: corners beyond the float range, or an area that overflows
+        finite([p.start[0] for p in pieces], "x_range", (xm, xM), f"every corner's x (with radius = {L!r})")
+        finite([p.start[1] for p in pieces], "y_range", (ym, yM), f"every corner's y (with radius = {L!r})")
+        finite(W.area, "x_range", (xm, xM), f"the area (with y_range = {(ym, yM)!r}, radius = {L!r})")
+    return W
 
 
 def _simplified(p):
