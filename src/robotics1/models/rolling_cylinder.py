@@ -33,7 +33,7 @@ import sympy as sp
 from .._backend import inputs
 from ..rotations import rot_z
 from ..transforms import rotation_transform, transform_from
-from ..validation import positive
+from ..validation import finite, positive
 
 __all__ = ["EXAM", "initial_pose", "rolling", "cylinder_pose"]
 
@@ -70,10 +70,12 @@ def rolling(d=EXAM["d"], r=EXAM["r"]):
     [-1, 0]])
     """
     _, (d, r) = inputs({"d": d, "r": positive(r, "r")})
-    return transform_from(rot_z(-d / r), [d, 0, 0])
+    angle = finite(-d / r, "d", d, f"the rolled angle d/r (r = {r})")
+    return transform_from(rot_z(angle), [d, 0, 0])
 
 
 def cylinder_pose(h=EXAM["h"], r=EXAM["r"], d=EXAM["d"], vartheta=EXAM["vartheta"], varphi=EXAM["varphi"]):
     r""":math:`{}^wT_c(h, r, d, \vartheta, \varphi) = R_z(\vartheta)\,{}^wT_{c,in}\,T_d\,R_z(\varphi)`."""
     _, (h, r, d, vartheta, varphi) = inputs({"h": h, "r": r, "d": d, "vartheta": vartheta, "varphi": varphi})
-    return rotation_transform("z", vartheta) @ initial_pose(h, r) @ rolling(d, r) @ rotation_transform("z", varphi)
+    T = rotation_transform("z", vartheta) @ initial_pose(h, r) @ rolling(d, r) @ rotation_transform("z", varphi)
+    return finite(T, "d", d, f"the centre's position (h/2, d, r) turned by vartheta (h = {h}, r = {r})")
