@@ -41,6 +41,7 @@ from __future__ import annotations
 import ast
 import math
 import pathlib
+import re
 import tomllib
 
 import numpy as np
@@ -300,6 +301,52 @@ def _f(value) -> float:
     return float(value) + 0.0
 
 
+def _finite(value, answer: str, keys: tuple, data: dict):
+    """An exactly computed answer as a float (an int stays an int), or the
+    DataError naming the first of the ``keys`` it comes from when the float
+    overflows: the answer is not representable."""
+    try:
+        number = float(value)
+    except OverflowError:   # an int beyond the float range
+        number = math.inf
+    if not math.isfinite(number):
+        given = ", ".join(f"{k} = {_show(data[k])}" for k in keys)
+        raise DataError(f"{keys[0]}: expected data whose {answer} is a finite float, "
+                        f"got {answer} = {sp.N(value, 6)} from {given}.")
+    return int(value) if isinstance(value, (int, sp.Integer)) else number + 0.0
+
+
+#: The package's names of each exercise's data (parameters, vector entries,
+#: ranges) -> the user's keys, so that a check of the package that refuses a
+#: datum names the key the user typed (ex5's ``r_d[2]`` is ``p_z``).
+_PACKAGE_NAMES = {
+    "ex1": {"angles[0]": "alpha", "angles[1]": "beta", "angles[2]": "gamma", "angles": "alpha, beta, gamma",
+            "r": "axis", "R": "axis"},
+    "ex2": {"rolled angle": "rolled angle", "angle": "d/r"},
+    "ex3": {"radius": "L", "x_range low": "q2_min", "x_range high": "q2_max", "x_range": "q2_min, q2_max",
+            "y_range low": "q1_min", "y_range high": "q1_max", "y_range": "q1_min, q1_max",
+            "x_m": "q2_min", "x_M": "q2_max", "y_m": "q1_min", "y_M": "q1_max",
+            "phi_m": "q3_min + pi/2", "phi_M": "q3_max + pi/2", "x range": "q2 range (q2_min, q2_max)",
+            "y range": "q1 range (q1_min, q1_max)", "q1_range": "q1_min, q1_max", "q2_range": "q2_min, q2_max",
+            "q3_range": "q3_min, q3_max"},
+    "ex4": {"radius 0": "r_m", "radius 1": "r_e", "radius 2": "r_l", "link_resolution": "link_resolution_deg",
+            "encoder_per_link": "n_el"},
+    "ex5": {"r_d[0]": "p_x", "r_d[1]": "p_y", "r_d[2]": "p_z", "r_d[3]": "alpha", "r_d": "(p_x, p_y, p_z, alpha)"},
+}
+
+
+def _as_data_error(exercise: str, err: ValueError) -> DataError:
+    """A ``ValueError`` of the package's checks as a DataError in the user's
+    words: its internal names replaced by the keys, the first key named in front."""
+    names = _PACKAGE_NAMES[exercise]
+    pattern = re.compile(r"(?<![\w\[])(" + "|".join(map(re.escape, sorted(names, key=len, reverse=True)))
+                         + r")(?![\w\[])")
+    text = pattern.sub(lambda m: names[m.group(1)], str(err))
+    named = re.search(r"(?<![\w\[])(" + "|".join(map(re.escape, KEYS[exercise])) + r")(?![\w\[])", text)
+    key = named.group(1) if named else exercise
+    return DataError(f"{key}: {text[:1].lower()}{text[1:]}")
+
+
 def _matrix(M) -> list:
     return (np.asarray(M, dtype=float) + 0.0).tolist()
 
@@ -316,6 +363,9 @@ def ex1(alpha, beta, gamma, axis, theta) -> dict:
     if all(c == 0 for c in axis):
         raise DataError(f"axis: expected a nonzero vector, got ({', '.join(map(str, axis))}).")
     r = np.array([float(c) for c in axis])
+    # scaled by a power of 2 first (exact): the norm of a huge axis (1e300) would
+    # overflow and that of a tiny one (1e-300) underflow to 0
+    r = np.ldexp(r, -math.frexp(float(np.max(np.abs(r))))[1])
     r = r / np.linalg.norm(r)
     R_i = rotation_from_euler("ZXY", tuple(float(v) for v in (alpha, beta, gamma)), axes="moving")
     R_f = rotation_from_axis_angle(r, float(theta))
@@ -375,10 +425,14 @@ def ex4(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate) -> dict:
     if not pulse_rate >= 0:
         raise DataError(f"pulse_rate: expected a count rate >= 0, got {_show(pulse_rate)}.")
     a = _gears.answers(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate)   # exact data: exact
-    return {"n_me": _f(a["n_me"]), "n_el": _f(a["n_el"]), "n": _f(a["n"]), "J_l": _f(a["J_l [kg m^2]"]),
-            "ddtheta_l": _f(a["ddtheta_l [rad/s^2]"]), "N": int(a["N [pulses/turn]"]),
-            "N_e": int(a["N_e [disc lines]"]), "dtheta_m_turns": _f(a["dtheta_m [turns/s]"]),
-            "dtheta_m_rad": _f(a["dtheta_m [rad/s]"])}
+    data["pulse_rate"] = pulse_rate
+    gears, speed = ("r_l", "r_m"), ("pulse_rate", "link_resolution_deg", "r_m", "r_e")
+    return {name: _finite(a[label], name, keys, data) for name, label, keys in (
+        ("n_me", "n_me", ("r_e", "r_m")), ("n_el", "n_el", ("r_l", "r_e")), ("n", "n", gears),
+        ("J_l", "J_l [kg m^2]", ("J_m", *gears)), ("ddtheta_l", "ddtheta_l [rad/s^2]", ("tau_m", "J_m", *gears)),
+        ("N", "N [pulses/turn]", ("link_resolution_deg", "r_l", "r_e")),
+        ("N_e", "N_e [disc lines]", ("link_resolution_deg", "r_l", "r_e")),
+        ("dtheta_m_turns", "dtheta_m [turns/s]", speed), ("dtheta_m_rad", "dtheta_m [rad/s]", speed))}
 
 
 def ex5(L, p_x, p_y, p_z, alpha) -> dict:
@@ -409,7 +463,12 @@ def solve(exercise: str, data: dict, objects: bool = False) -> dict:
         Naming the datum that is missing, unknown or breaks the exercise's assumptions.
     """
     values = parse_data(exercise, data)
-    out = _SOLVERS[exercise](**values)
+    try:
+        out = _SOLVERS[exercise](**values)
+    except DataError:
+        raise
+    except ValueError as err:   # a check of the package: named in the user's keys
+        raise _as_data_error(exercise, err) from None
     return out if objects else {k: v for k, v in out.items() if not k.startswith("_")}
 
 
