@@ -28,6 +28,7 @@ Examples:
 from __future__ import annotations
 
 import json
+import os
 import sys
 
 from robotics1 import exam
@@ -88,5 +89,19 @@ def main(argv: list[str]) -> int:
     return 0
 
 
+def run(argv: list[str]) -> int:
+    """``main``, quiet when the reader closes the pipe (``./run solve ... | head``)."""
+    try:
+        code = main(argv)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # the reader stopped reading: nothing is wrong with the data, so no
+        # traceback; stdout goes to /dev/null so that the flush at exit does
+        # not raise again, and the exit code is a success's
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        code = 0
+    return code
+
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run(sys.argv[1:]))
