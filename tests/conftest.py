@@ -18,8 +18,8 @@ from hypothesis import HealthCheck, settings
 #: up, few enough for the fixed profile to add a few seconds to ./run test.
 CI_EXAMPLES = 25
 
-#: Examples per property in the long profile.
-FUZZ_EXAMPLES = 2000
+#: Examples per property in the long profile (HYPOTHESIS_EXAMPLES=N sets another number).
+FUZZ_EXAMPLES = int(os.environ.get("HYPOTHESIS_EXAMPLES", "2000"))
 
 settings.register_profile("ci", derandomize=True, max_examples=CI_EXAMPLES, deadline=None, print_blob=True,
                           database=None, suppress_health_check=[HealthCheck.too_slow])

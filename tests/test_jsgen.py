@@ -13,6 +13,7 @@ import functools
 import json
 import math
 import pathlib
+import random
 import shutil
 import subprocess
 
@@ -23,6 +24,7 @@ from robotics1 import rotations
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
 from robotics1.models import rppr_robot as rppr
 
+import js_fuzz
 import live_reference as ref
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -332,3 +334,25 @@ def test_axis_angle_inverse_equals_the_package(node):
             np.testing.assert_allclose(js["axis"], py.axis, atol=1e-9)
         assert ref.same_text(text, py.describe(4)) is None, (text, py.describe(4))
     assert cases_seen == {"regular", "theta=0", "theta=pi"}
+
+
+@pytest.mark.property
+def test_live_widgets_never_show_nan_or_infinity(tmp_path):
+    """For any setting of the controls in their ranges (on the sliders' steps, the ends
+    included), no displayed number (result text, read-out, SVG coordinate) is
+    NaN or Infinity and nothing raises (seeded; x50 cases under ./run fuzz)."""
+    rng = random.Random(2311)
+    gen = tmp_path / "robotics1.js"
+    gen.write_text(ref.generated(), encoding="utf-8")
+    settings = []
+    for name in ("ex1", "ex2", "ex3", "ex4", "ex5"):
+        specs = json.loads(ref.generated().split("R1GEN.specs = ", 1)[1].split(";\n", 1)[0])[name]
+        for _ in range(js_fuzz.WIDGET_CASES // 5):
+            settings.append((name, {key: js_fuzz.settings_of(rng, spec) for key, spec in specs.items()}))
+        settings.append((name, {key: (spec["min"] if spec["kind"] != "dropdown" else 0)
+                                for key, spec in specs.items()}))
+        settings.append((name, {key: (spec["max"] if spec["kind"] != "dropdown" else len(spec["options"]) - 1)
+                                for key, spec in specs.items()}))
+    results = js_fuzz.run_node(tmp_path, js_fuzz.WIDGET_RUNNER, [gen, LIVE_JS], settings)
+    failures = [(s, r) for s, r in zip(settings, results) if r.get("error") or r.get("bad")]
+    assert not failures, f"{len(failures)} settings show NaN/Infinity or raise, e.g. {failures[:3]}"

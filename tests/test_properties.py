@@ -468,6 +468,7 @@ def test_rppr_functions_are_finite(data, q):
 
 @given(reals(), reals(), positives(), st.sampled_from([(-3 * math.pi / 4, 0.0), (0.0, 2 * math.pi), (1.0, 1.0)]))
 def test_rectangle_arc_workspace_is_finite(x0, y0, radius, phis):
+    assume(math.isfinite(x0 + 3 * radius) and math.isfinite(y0 + 3 * radius))   # the ranges themselves are data
     finite_or_named(rectangle_arc_workspace, (x0, x0 + 3 * radius), (y0, y0 + 3 * radius), radius, phis,
                     names=["x_range", "y_range", "radius", "x", "y", "phi_m", "phi_M"])
 
