@@ -477,7 +477,7 @@ def test_rectangle_arc_workspace_is_finite(x0, y0, radius, phis):
 KEYWORDS = sorted({k for keys in exam.KEYS.values() for k in keys})
 TOKENS = st.one_of(
     st.sampled_from(["--json", "--exam", "--decimals", "r_d1", "r_d4", "r_d9", "7", "15", "99", "-1", "=",
-                     "--help", "-h", "--", "axis=1,2", "axis=0,0,0", "nan", "x=1"]),
+                     "--help", "-h", "--", "axis=1,2", "axis=0,0,0", "nan", "x=1", "\u00b2", "a\nb=1", "\r"]),
     st.builds(lambda k, v: f"{k}={v}", st.sampled_from(KEYWORDS), datum() | st.text(max_size=12)),
     st.text(max_size=12))
 
@@ -490,7 +490,7 @@ def run_main(argv):
     return code, out.getvalue(), err.getvalue()
 
 
-@given(st.sampled_from([*exam.KEYS, "ex6", "--json"]), st.lists(TOKENS, max_size=10), st.booleans())
+@given(st.sampled_from([*exam.KEYS, "ex6", "--json", "ex\n1"]), st.lists(TOKENS, max_size=10), st.booleans())
 def test_cli_exits_0_with_finite_answers_or_2_with_one_line(exercise, rest, exam_data):
     argv = [exercise, *(["--exam"] if exam_data else []), *rest]
     code, out, err = run_main(argv)
@@ -500,7 +500,7 @@ def test_cli_exits_0_with_finite_answers_or_2_with_one_line(exercise, rest, exam
     assert code in (0, 2), (argv, code)
     if code == 2:
         assert out == "" and err.endswith("\n") and err.count("\n") == 1, (argv, err)
-        assert err.startswith(f"./run solve {exercise}: "), err
+        assert err.startswith("./run solve "), err
         return
     assert err == ""
     if "--json" in rest:
@@ -628,3 +628,15 @@ def test_regression_rppr_branch_overflow_is_refused_quietly():
         warnings.simplefilter("error")
         with pytest.raises(ValueError, match=r"^Expected r_d such that p_x\^2 \+ p_y\^2 - L\^2 cos\^2\(alpha\) is finite"):
             rppr.branch([0.0, 1e300, 0.0, 0.0], 1e200)
+
+
+def test_regression_cli_error_is_one_line_naming_the_argument():
+    """Found while fuzzing the command line: a key or an exercise name holding a
+    line break printed a two-line error, and --decimals with a Unicode digit
+    ("\u00b2".isdigit() is True) printed int()'s own message."""
+    assert run_main(["ex1", "a\nb=1"]) == (2, "", "./run solve ex1: 'a\\nb': unknown key for ex1 "
+                                                  "(its keys: alpha beta gamma axis theta).\n")
+    assert run_main(["ex\n1"])[2] == ("./run solve ex\\n1: exercise: expected one of ex1, ex2, ex3, ex4, ex5, "
+                                      "got 'ex\\n1'.\n")
+    assert run_main(["ex1", "--exam", "--decimals", "\u00b2"])[2] == \
+        "./run solve ex1: --decimals: expected a whole number 0..15.\n"

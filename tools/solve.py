@@ -48,7 +48,7 @@ def main(argv: list[str]) -> int:
                 as_json = True
             elif arg == "--decimals":
                 k += 1
-                decimals = int(rest[k]) if k < len(rest) and rest[k].isdigit() else None
+                decimals = int(rest[k]) if k < len(rest) and rest[k].isascii() and rest[k].isdigit() else None
                 if decimals is None or not 0 <= decimals <= 15:
                     raise exam.DataError("--decimals: expected a whole number 0..15.")
             elif arg == "--exam":
@@ -60,7 +60,7 @@ def main(argv: list[str]) -> int:
             elif "=" in arg and not arg.startswith("-"):
                 key, _, value = arg.partition("=")
                 if key in data:
-                    raise exam.DataError(f"{key}: given twice.")
+                    raise exam.DataError(f"{key if key.isidentifier() else repr(key)}: given twice.")
                 data[key] = value
             else:
                 raise exam.DataError(f"{arg}: expected key=value, --json, --decimals N or --exam "
@@ -77,16 +77,22 @@ def main(argv: list[str]) -> int:
         answers = exam.solve(exercise, data)
     except (exam.DataError, KeyError) as err:
         message = err.args[0] if isinstance(err, exam.DataError) else f"--exam: unknown target {err}."
-        print(f"./run solve {exercise}: {message}", file=sys.stderr)
+        print(_one_line(f"./run solve {exercise}: {message}"), file=sys.stderr)
         return 2
     except ValueError as err:   # the package's own check of the data (named in its message)
-        print(f"./run solve {exercise}: {err}", file=sys.stderr)
+        print(_one_line(f"./run solve {exercise}: {err}"), file=sys.stderr)
         return 2
     if as_json:
         print(json.dumps(answers))
     else:
         print(exam.format_text(exercise, answers, decimals))
     return 0
+
+
+def _one_line(text: str) -> str:
+    """An error as one line: a line break or other control character typed in
+    an argument (``$'ex\\n1'``) is shown escaped."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 def run(argv: list[str]) -> int:

@@ -213,7 +213,8 @@ def parse_data(exercise: str, data: dict) -> dict:
     keys = _keys(exercise)
     unknown = [k for k in data if k not in keys]
     if unknown:
-        raise DataError(f"{unknown[0]}: unknown key for {exercise} (its keys: {' '.join(keys)}).")
+        name = unknown[0] if str(unknown[0]).isidentifier() else repr(unknown[0])   # one line, even for "a\nb"
+        raise DataError(f"{name}: unknown key for {exercise} (its keys: {' '.join(keys)}).")
     missing = [k for k in keys if k not in data]
     if missing:
         raise DataError(f"{missing[0]}: missing for {exercise} (give {' '.join(f'{k}=...' for k in missing)}).")
