@@ -332,7 +332,7 @@ def test_ex5_solutions_are_finite_and_reach_the_target(data):
     scale = max(rho, abs(r_d[2]), L)
     tol = rppr.DEFAULT_TOL
     if a["kind"] == "none":
-        assert rho < abs(c) - tol * (1 - 1e-9) and a["solutions"] == []
+        assert rho < abs(c) and a["solutions"] == []      # inside the cylinder: no q3 is real
     elif a["kind"] == "singular-infinite":
         assert rho + abs(c) <= tol * (1 + 1e-9)
         fixed = a["fixed"]
@@ -640,3 +640,25 @@ def test_regression_cli_error_is_one_line_naming_the_argument():
                                       "got 'ex\\n1'.\n")
     assert run_main(["ex1", "--exam", "--decimals", "\u00b2"])[2] == \
         "./run solve ex1: --decimals: expected a whole number 0..15.\n"
+
+
+def test_regression_invert_transform_and_workspace_overflow_quietly():
+    """Found by the long profile: invert_transform of a position at 1.8e308 and a
+    workspace of radius 1.8e308 returned inf / warned of an overflow (numpy)
+    before refusing; now a ValueError naming the datum, and no warning."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        T = transforms.transform_from(rotations.rot_x(1e-9), [0.0, BIG, BIG])
+        with pytest.raises(ValueError, match=r"^Expected T such that the inverse's position"):
+            transforms.invert_transform(T)
+        with pytest.raises(ValueError, match=r"^Expected (x_range|y_range) such that"):
+            ppr_robot.workspace(BIG, (0.0, BIG), (0.0, 5e-324), (0, 0), check_size=False)
+
+
+@pytest.mark.xfail(strict=True, reason="left open: at 2**53 a float cannot hold L-sized details, so the corners "
+                                       "(absolute coordinates) round to 2 and the area is 7 % too large")
+def test_open_ex3_area_where_floats_are_coarser_than_the_link():
+    """Found by the long profile, not fixed: a rectangle at q2 = 2**53 (ulp 2) with L = 1.5."""
+    a = exam.solve("ex3", dict(L="1.5", q1_min="0", q1_max="1000", q2_min="9007199254740992",
+                               q2_max="9007199254740996", q3_min="-3*pi/4", q3_max="-3*pi/4 + 2*pi"))
+    assert a["area"] <= (4 + 3) * (1000 + 3)

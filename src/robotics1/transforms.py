@@ -37,7 +37,7 @@ import sympy as sp
 
 from ._backend import inputs
 from .rotations import CHECK_TOL, check_rotation, rot_axis
-from .validation import matrix, tolerance, vector
+from .validation import finite, matrix, tolerance, vector
 
 __all__ = [
     "transform_from",
@@ -233,4 +233,6 @@ def invert_transform(T, tol: float = DEFAULT_TOL):
     """
     M = check_transform(T, tol=tol)
     Rt = M[:3, :3].T
-    return transform_from(Rt, -(Rt @ M[:3, 3]))
+    with np.errstate(over="ignore", invalid="ignore"):   # a position beyond floats is refused just below
+        p = -(Rt @ M[:3, 3])
+    return transform_from(Rt, finite(p, "T", M[:3, 3], "the inverse's position -R^T p (p = the position given)"))

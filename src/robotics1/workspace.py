@@ -641,10 +641,11 @@ def rectangle_arc_workspace(x_range: Sequence, y_range: Sequence, radius, angle_
                 raise ValueError(f"Expected the {name} range to be longer than the arc's extent "
                                  f"{ext:.4g}*radius, got {lo}..{hi} with radius {L}.")
 
-    bl, fbl, gbl = _corner_pieces((xm, ym), L, a0, a1, -1, -1, bk)
-    br, fbr, gbr = _corner_pieces((xM, ym), L, a0, a1, +1, -1, bk)
-    tr, ftr, gtr = _corner_pieces((xM, yM), L, a0, a1, +1, +1, bk)
-    tl, ftl, gtl = _corner_pieces((xm, yM), L, a0, a1, -1, +1, bk)
+    with np.errstate(over="ignore", invalid="ignore"):   # floats: corners beyond floats are refused below
+        bl, fbl, gbl = _corner_pieces((xm, ym), L, a0, a1, -1, -1, bk)
+        br, fbr, gbr = _corner_pieces((xM, ym), L, a0, a1, +1, -1, bk)
+        tr, ftr, gtr = _corner_pieces((xM, yM), L, a0, a1, +1, +1, bk)
+        tl, ftl, gtl = _corner_pieces((xm, yM), L, a0, a1, -1, +1, bk)
     pieces = (bl + [Segment(gbl, gbr)] + [p.reversed() for p in reversed(br)]
               + [Segment(fbr, ftr)] + tr + [Segment(gtr, gtl)]
               + [p.reversed() for p in reversed(tl)] + [Segment(ftl, fbl)])
