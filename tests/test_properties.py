@@ -82,8 +82,9 @@ def datum(lo=-BIG, hi=BIG):
 
 
 def ulps(x):
-    """``x`` and its neighbours one ulp below and above."""
-    return st.sampled_from([math.nextafter(x, -math.inf), x, math.nextafter(x, math.inf)])
+    """``x`` and its neighbours one ulp below and above (the finite ones)."""
+    return st.sampled_from([v for v in (math.nextafter(x, -math.inf), x, math.nextafter(x, math.inf))
+                            if math.isfinite(v)])
 
 
 # ------------------------------------------------------------------ helpers
