@@ -42,17 +42,32 @@ def page_of(item) -> str | None:
     return None
 
 
+#: the groups that take longest, handed out first (``--no-loadscope-reorder``: in this order,
+#: then as collected): the PDF (printed once), the API page (the most elements: axe-core's
+#: colour-contrast rule alone takes half a minute on it at each width)
+FIRST_GROUPS = ("pdf", "book/api", "book/api|phone")
+
+
+def group_of(item) -> str | None:
+    if item.path.name == "test_pdf.py":
+        return "pdf"
+    name = page_of(item)
+    if name is None:
+        return None
+    width = getattr(getattr(item, "callspec", None), "params", {}).get("label", "laptop")
+    return name if width == "laptop" else f"{name}|{width}"
+
+
 def pytest_collection_modifyitems(config, items):
-    """Each test runs on the worker that has its page (``--dist loadgroup``): one group per
-    page, so that every file's tests of that page share its loads (``pages``); the PDF
-    (printed once, the longest single job) is a group of its own and is scheduled first;
-    tests of no page each go where there is room."""
+    """Each test runs on the worker that has its page at its width (``--dist loadgroup``): one
+    group per page and width, so that every file's tests of that page share its loads
+    (``pages``); the PDF is a group of its own; the longest groups are scheduled first
+    (FIRST_GROUPS); a test of no page goes where there is room."""
     for item in items:
-        if item.path.name == "test_pdf.py":
-            item.add_marker(pytest.mark.xdist_group("pdf"))
-        elif (name := page_of(item)) is not None:
-            item.add_marker(pytest.mark.xdist_group(name))
-    items.sort(key=lambda item: item.path.name != "test_pdf.py")   # stable: the rest keep their order
+        if (group := group_of(item)) is not None:
+            item.add_marker(pytest.mark.xdist_group(group))
+    rank = {g: k for k, g in enumerate(FIRST_GROUPS)}
+    items.sort(key=lambda item: rank.get(group_of(item), len(rank)))   # stable: the rest keep their order
 
 
 @pytest.fixture(scope="session")
