@@ -181,7 +181,11 @@ def open_by_reader(visit: Visit) -> None:
     page = visit.page
     before = page.evaluate(SOLUTION_STATE)
     solutions = page.locator(".bd-article .solution")
-    for k in range(solutions.count()):
+    # from the last to the first: what a click opens (and the formulas MathJax then typesets
+    # in it, lazily, as it nears the screen) lies below every toggle still to be clicked, so
+    # no toggle moves between being found and being clicked (top-down, a click now and then
+    # landed beside a toggle that the content opened above it had just pushed down)
+    for k in reversed(range(solutions.count())):
         solutions.nth(k).locator(":scope > .admonition-title .toggle-button").click()
     finish_transitions(page)
     from playwright.sync_api import TimeoutError as PlaywrightTimeout

@@ -334,7 +334,7 @@ def test_solutions_hidden_until_opened(pages, book, page_name):
         assert sol["shown"] == 0, f"{where} is visible before the reader opens it"
     for sol in after:
         assert sol["shown"] == sol["body"] and sol["expanded"] == "true", \
-            f"{page_name}: {sol['name']} does not open when clicked"
+            f"{page_name}: {sol['name']} does not open when clicked: {sol}"
     problems = opened.problems()
     assert not problems, f"{page_name}: " + "; ".join(problems)
 
