@@ -197,6 +197,11 @@ def open_by_reader(visit: Visit) -> None:
     visit.opening = {"before": before, "after": page.evaluate(SOLUTION_STATE)}
     open_all_solutions(page)
     recheck_scroll(page)
+    # back at the top, as loaded: the state is the same whatever the clicks scrolled to (the
+    # theme's floating "Back to top" button shows only when scrolled down, over whatever
+    # content is under it then)
+    page.evaluate("() => window.scrollTo(0, 0)")
+    page.wait_for_function("() => window.scrollY === 0")
 
 
 def recheck_scroll(page) -> None:
