@@ -8,7 +8,7 @@ puts this folder on ``sys.path``). It does three things:
   after that cell (the cell's own position is the anchor: no marker in the
   notebook). The static stand-in figure that follows stays as it is, for the
   PDF and for readers without JavaScript;
-* **generates** the widgets' numbers: ``tools/jsgen.py`` prints the package's
+* **generates** the widgets' numbers: ``robotics1.jsgen`` prints the package's
   sympy expressions as JavaScript into ``_static/play/generated/robotics1.js``
   of the built book (a build product, never committed);
 * **loads** ``play/live.js`` and ``play/live.css`` (the book's small
@@ -20,7 +20,6 @@ puts this folder on ``sys.path``). It does three things:
 
 from __future__ import annotations
 
-import importlib.util
 import pathlib
 import re
 
@@ -32,10 +31,8 @@ WIDGET_CALL = "widgets.interact("
 
 
 def _jsgen():
-    spec = importlib.util.spec_from_file_location("robotics1_jsgen", ROOT / "tools" / "jsgen.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    from robotics1 import jsgen
+    return jsgen
 
 
 def _widget_name(docname: str) -> str | None:

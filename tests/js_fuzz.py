@@ -3,7 +3,7 @@
 * ``_static/check-answer.js`` (the practice pages' answer boxes): any typed
   string gives a verdict and no exception, and a number outside the
   tolerance (half a unit of the last decimal asked) is never accepted.
-* The live widgets (``tools/jsgen.py``'s generated module with the runtime
+* The live widgets (``robotics1.jsgen``'s generated module with the runtime
   ``_ext/static/play/live.js``): for any setting of the controls within their
   ranges (on the sliders' steps, the ends included), no displayed number --
   result text, slider read-out, SVG coordinate -- is NaN or Infinity.

@@ -26,18 +26,15 @@ from robotics1.printing import matrix_text
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
-@functools.lru_cache(maxsize=None)
 def jsgen():
-    spec = importlib.util.spec_from_file_location("robotics1_jsgen", ROOT / "tools" / "jsgen.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    from robotics1 import jsgen
+    return jsgen
 
 
 @functools.lru_cache(maxsize=None)
 def generated() -> str:
     """The generated JavaScript module (once per test session; on disk, shared with the book
-    build, until something it is generated from changes: tools/jsgen.py's generate_cached)."""
+    build, until something it is generated from changes: robotics1.jsgen.generate_cached)."""
     return jsgen().generate_cached()
 
 

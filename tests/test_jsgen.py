@@ -1,6 +1,6 @@
 """The generated JavaScript of the live widgets, evaluated in Node, equals the package.
 
-``tools/jsgen.py`` prints the package's sympy expressions as JavaScript;
+``robotics1.jsgen`` prints the package's sympy expressions as JavaScript;
 ``_ext/static/play/live.js`` adds the branch choice of the classified
 inverse problems. Both are loaded into Node (a stand-in ``window`` and
 ``document``), called on seeded random data (including the singular and

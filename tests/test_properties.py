@@ -35,15 +35,13 @@ from hypothesis import assume, event, given, strategies as st
 from scipy.spatial.transform import Rotation
 
 from robotics1 import exam, rotations, transforms, transmission
+from robotics1 import cli as solve_tool
 from robotics1.dh import dh_matrix
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
 from robotics1.models import rppr_robot as rppr
 from robotics1.workspace import rectangle_arc_workspace
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-_spec = importlib.util.spec_from_file_location("solve_tool", ROOT / "tools" / "solve.py")
-solve_tool = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(solve_tool)
 
 pytestmark = pytest.mark.property
 
@@ -487,7 +485,7 @@ def run_main(argv):
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), warnings.catch_warnings():
         warnings.simplefilter("error")
-        code = solve_tool.main(argv)
+        code = solve_tool.solve_main(argv)
     return code, out.getvalue(), err.getvalue()
 
 
@@ -579,7 +577,7 @@ def test_regression_cli_into_a_closed_pipe_exits_quietly():
     """Issue 23: ``./run solve ex4 ... | head`` printed a BrokenPipeError traceback."""
     read, write = os.pipe()
     os.close(read)
-    done = subprocess.run([sys.executable, str(ROOT / "tools" / "solve.py"), "ex1", "--exam"], stdout=write,
+    done = subprocess.run([sys.executable, "-m", "robotics1", "solve", "ex1", "--exam"], stdout=write,
                           stderr=subprocess.PIPE, text=True, timeout=120)
     os.close(write)
     assert done.returncode == 0 and done.stderr == ""

@@ -1,4 +1,4 @@
-"""`./run solve`: robotics1.exam and tools/solve.py.
+"""`./run solve`: robotics1.exam and robotics1.cli.
 
 The exam's data (book/data) must give the official solution's numbers; other
 data are checked by independent routes (scipy's Rotation, forward kinematics
@@ -20,11 +20,11 @@ import pytest
 import sympy as sp
 from scipy.spatial.transform import Rotation
 
-from robotics1 import exam
+from robotics1 import cli, exam
 from robotics1.checks import assert_printed
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-SOLVE = ROOT / "tools" / "solve.py"
+SOLVE = [sys.executable, "-m", "robotics1", "solve"]   # what ./run solve runs
 
 
 def num(x) -> str:
@@ -33,19 +33,16 @@ def num(x) -> str:
 
 
 def solve_main(argv):
-    spec = importlib.util.spec_from_file_location("solve_tool", SOLVE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.main(list(argv))
+    return cli.solve_main(list(argv))
 
 
 def run_solve(*args):
-    return subprocess.run([sys.executable, str(SOLVE), *args], capture_output=True, text=True, cwd=ROOT)
+    return subprocess.run([*SOLVE, *args], capture_output=True, text=True, cwd=ROOT)
 
 
 # ------------------------------------------------------------------ the exam's data
 def test_data_file_has_every_key():
-    data = exam.load_data(ROOT / "book" / "data" / "midterm-2024-11-22.toml")
+    data = exam.load_data()
     for ex, keys in exam.KEYS.items():
         table = dict(data[ex])
         if ex == "ex5":
@@ -223,12 +220,8 @@ def test_ex4_other_data_by_arc_lengths():
 
 
 # The task vector from Table 1, the four DH matrices multiplied out by hand: the one written-out
-# route, kept in tools/variant.py (which checks every variant with it), not in the package.
-_spec = importlib.util.spec_from_file_location("variant_tool", pathlib.Path(__file__).resolve().parents[1]
-                                               / "tools" / "variant.py")
-_variant = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(_variant)
-fk_rppr = _variant.fk_rppr
+# route, kept in robotics1.variants (which checks every variant with it).
+from robotics1.variants import fk_rppr  # noqa: E402
 
 
 def test_ex5_other_data_by_forward_kinematics():

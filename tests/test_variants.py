@@ -1,4 +1,4 @@
-"""`./run variant --seed N` (tools/variant.py): seeded data, answers from
+"""`./run variant --seed N` (robotics1.variants): seeded data, answers from
 robotics1.exam, independent checks that catch a wrong answer, pages that hide
 the answers until the solution is opened."""
 
@@ -15,11 +15,9 @@ import sympy as sp
 import yaml
 
 from robotics1 import exam
+from robotics1 import variants as variant
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("variant_tool", ROOT / "tools" / "variant.py")
-variant = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(variant)
 
 DRAWN = range(30)   # seeds whose data are drawn and solved (fast); the first few are also checked in full
 

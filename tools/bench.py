@@ -144,7 +144,7 @@ def other_benchmarks() -> None:
     """Every other tools/bench_*.py, each writing its own .bench/<name>.json."""
     for script in sorted((ROOT / "tools").glob("bench_*.py")):
         print(f"bench: running {script.relative_to(ROOT)}", flush=True)
-        proc = subprocess.run([sys.executable, str(script)], cwd=ROOT)
+        proc = subprocess.run([sys.executable, "-m", f"tools.{script.stem}"], cwd=ROOT)
         if proc.returncode != 0:
             print(f"bench: {script.relative_to(ROOT)} failed (exit {proc.returncode})", file=sys.stderr)
 

@@ -1,6 +1,6 @@
 """Measure the JupyterLab tests: slider-to-redraw time per widget, and the test's wall time.
 
-    .venv/bin/python tools/bench_lab.py     # (./run bench runs every tools/bench_*.py)
+    .venv/bin/python -m tools.bench_lab     # (./run bench runs every tools/bench_*.py)
 
 Runs ``pytest tests/lab`` once (JupyterLab on a free port, Debian's chromium,
 every chapter run in its own kernel at once, each widget's first slider moved

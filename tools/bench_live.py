@@ -1,6 +1,6 @@
 """Measure the live Play widgets in the browser: redraw time per slider move, page weight.
 
-    python tools/bench_live.py [--moves N]     # needs a built book (./run build)
+    .venv/bin/python -m tools.bench_live [--moves N]     # needs a built book (./run build)
 
 For each chapter's widget, in headless Chromium on the built book (opened
 from disk, network blocked): N slider moves (default 200, each a random
@@ -21,9 +21,8 @@ import statistics
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
-from book_pages import BUILD, CHROMIUM, CHROMIUM_ARGS, local_path, open_page  # noqa: E402
+from tools.book_pages import BUILD, CHROMIUM, CHROMIUM_ARGS, local_path, open_page  # noqa: E402
 
 MOVE = """([w, n, seed]) => {
     const widget = window.R1Live.widgets[w];

@@ -1,6 +1,6 @@
 """Measure what a reader's browser does with each page of the built book (a benchmark, never a test).
 
-    .venv/bin/python tools/bench_pages.py [--loads N] [HTML_ROOT]
+    .venv/bin/python -m tools.bench_pages [--loads N] [HTML_ROOT]
 
 For every page of ``_toc.yml``, opened from disk (file://) in headless Chromium
 (Debian's) with the network blocked, N times (default 5), each time in a fresh
@@ -27,9 +27,8 @@ import sys
 import urllib.parse
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
-from book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES  # noqa: E402
+from tools.book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES  # noqa: E402
 
 
 def local_file(url: str) -> pathlib.Path | None:

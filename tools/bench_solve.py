@@ -1,6 +1,6 @@
 """Measure ./run solve, ./run variant and ./run pdf, and the practice pages' sizes (a benchmark, not a test).
 
-    .venv/bin/python tools/bench_solve.py [--no-pdf]
+    .venv/bin/python -m tools.bench_solve [--no-pdf]
 
 Writes .bench/solve.json, flat {"label [unit]": number}: the wall time of
 each `./run solve EXERCISE --exam` as a process (Python start and imports
@@ -22,7 +22,6 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
 
 
 def wall(cmd) -> float:
@@ -33,13 +32,13 @@ def wall(cmd) -> float:
 
 def main(argv) -> int:
     from robotics1 import exam
-    import variant
+    from robotics1 import variants as variant
 
     py = sys.executable
     out = {}
     for ex in exam.KEYS:
         args = ["--exam", "r_d1"] if ex == "ex5" else ["--exam"]
-        out[f"solve {ex}, process [s]"] = round(wall([py, "tools/solve.py", ex, *args, "--json"]), 3)
+        out[f"solve {ex}, process [s]"] = round(wall([py, "-m", "robotics1", "solve", ex, *args, "--json"]), 3)
         data = exam.exam_data(ex, "r_d1" if ex == "ex5" else None)
         times = []
         for _ in range(5):
@@ -50,11 +49,11 @@ def main(argv) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for seed in variant.PRACTICE_SEEDS:
             out[f"variant --seed {seed} [s]"] = round(
-                wall([py, "tools/variant.py", "--seed", str(seed), "--out", f"{tmp}/seed-{seed}"]), 2)
+                wall([py, "-m", "robotics1", "variant", "--seed", str(seed), "--out", f"{tmp}/seed-{seed}"]), 2)
         if "--no-pdf" not in argv:
             pdf = pathlib.Path(tmp) / "exam.pdf"
             html = ROOT / "_build" / "html"
-            out["pdf [s]"] = round(wall([py, "tools/pdf.py", "--html", str(html), "--out", str(pdf)]), 1)
+            out["pdf [s]"] = round(wall([py, "-m", "tools.pdf", "--html", str(html), "--out", str(pdf)]), 1)
             from pypdf import PdfReader
 
             out["pdf pages"] = len(PdfReader(pdf).pages)

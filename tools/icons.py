@@ -1,6 +1,6 @@
 """Make the book's icon font: the theme's Font Awesome (solid) cut down to the icons the pages use.
 
-    .venv/bin/python tools/icons.py [HTML_ROOT]      # after ./run build; rewrites _static/icons/
+    .venv/bin/python -m tools.icons [HTML_ROOT]      # after ./run build; rewrites _static/icons/
 
 The theme ships the whole Font Awesome 6 solid font (fa-solid-900.woff2, 156 kB,
 about 1400 icons) and every page that shows an icon loads it. The book uses

@@ -36,9 +36,8 @@ import time
 import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
-from book_pages import settle  # noqa: E402  (the browser tests' wait: MathJax, fonts, images)
+from tools.book_pages import settle  # noqa: E402  (the browser tests' wait: MathJax, fonts, images)
 
 OUT = ROOT / "_build" / "pdf" / "robotics1-midterm-2024-11-22.pdf"
 CHROMIUM = os.environ.get("ROBOTICS1_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"

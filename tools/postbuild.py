@@ -1,6 +1,6 @@
 """Check the built HTML book is self-contained: nothing a page loads comes from the internet.
 
-    python tools/postbuild.py _build/html
+    .venv/bin/python -m tools.postbuild _build/html
 
 Run by ``./run build`` after Jupyter Book. It changes nothing: the offline
 book is obtained by configuration (``_config.yml``: MathJax served from

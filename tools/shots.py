@@ -16,9 +16,8 @@ import pathlib
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
-from book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES, open_all_solutions, settle  # noqa: E402
+from tools.book_pages import CHROMIUM, CHROMIUM_ARGS, LOCAL_SCHEMES, PAGES, open_all_solutions, settle  # noqa: E402
 
 # SHOTS_WIDTHS=390 ./run shots: one width only; SHOTS_PAGES=book/exercise4,book/intro: those pages
 ONLY = [p for p in os.environ.get("SHOTS_PAGES", "").split(",") if p]

@@ -20,7 +20,7 @@ import shutil
 
 import pytest
 
-from book_pages import (BUILD, CHROMIUM, CHROMIUM_ARGS, PAGES, TIMEOUT_MS, WEIGHTS, WIDTHS, Visit, open_page,
+from tools.book_pages import (BUILD, CHROMIUM, CHROMIUM_ARGS, PAGES, TIMEOUT_MS, WEIGHTS, WIDTHS, Visit, open_page,
                         open_by_reader)
 
 #: the parameters that name the page a test reads (the Play widgets name their chapter)

@@ -16,7 +16,7 @@ import urllib.parse
 import pytest
 from bs4 import BeautifulSoup
 
-from book_pages import PAGES, ROOT, WEIGHTS, is_chapter, local_path, settle, url_of
+from tools.book_pages import PAGES, ROOT, WEIGHTS, is_chapter, local_path, settle, url_of
 
 MAX_PAGE_BYTES = 3_000_000   # a page with everything it loads: its HTML, images, theme, MathJax, fonts
 EXAM_FIGURES = range(1, 8)   # the exam's own figures are Fig. 1 ... Fig. 7

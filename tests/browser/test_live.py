@@ -1,7 +1,7 @@
 """The live Play widgets in the built book: every displayed number is the package's.
 
 Each chapter's Play section has a widget computed in the browser by the
-JavaScript that ``tools/jsgen.py`` generates from the package's sympy
+JavaScript that ``robotics1.jsgen`` generates from the package's sympy
 expressions (``_ext/robotics1_live.py`` places it). Here, in the built book
 opened from disk with the network blocked, every control of every widget is
 set to seeded random values (at least 50 each, with the singular and
@@ -22,12 +22,10 @@ import re
 import numpy as np
 import pytest
 
-from book_pages import open_all_solutions, open_page
+from tests import live_reference as ref
+from tools.book_pages import open_all_solutions, open_page
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location("live_reference", ROOT / "tests" / "live_reference.py")
-ref = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(ref)
 
 WIDGETS = [f"ex{n}" for n in range(1, 6)]
 SAMPLES = 50            # random settings of all the controls at once, per widget

@@ -22,7 +22,7 @@ import zlib
 
 import pytest
 
-from book_pages import PAGES, ROOT, WIDTHS, local_path, recheck_scroll
+from tools.book_pages import PAGES, ROOT, WIDTHS, local_path, recheck_scroll
 CHAPTERS = [p for p in PAGES if re.fullmatch(r".*exercise\d+", p)]
 MIN_TEXT_PX = 11.0             # smallest text in a figure, in CSS px at its displayed width at 1280
 FONT_CHUNK = "robotics1:min-text-pt"   # PNG tEXt chunk: smallest font size in the image, in points

@@ -1,4 +1,4 @@
-"""`./run pdf`: the solved exam printed by Chromium (tools/pdf.py) from the
+"""`./run pdf`: the solved exam printed by Chromium (tools/pdf.py, tools.pdf) from the
 built book, offline. The book is printed once per session (``printed_pdf``)
 and every check reads that one file: its text (pypdf) holds every answer of
 the official solution, each in its own chapter, with the solutions open; it
@@ -19,11 +19,9 @@ import pytest
 from bs4 import BeautifulSoup
 from pypdf import PdfReader
 
-from book_pages import ROOT, TOC
+from tools import pdf as pdf_tool
+from tools.book_pages import ROOT, TOC
 
-_spec = importlib.util.spec_from_file_location("pdf_tool", ROOT / "tools" / "pdf.py")
-pdf_tool = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(pdf_tool)
 
 # Every number and result the official solution prints (the exam's folder,
 # /work/shared/exam), as the chapters print them; minus signs as "-".

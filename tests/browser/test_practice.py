@@ -8,7 +8,7 @@ import re
 
 import pytest
 
-from book_pages import PAGES
+from tools.book_pages import PAGES
 
 PRACTICE = [p for p in PAGES if re.fullmatch(r"book/practice/seed-\d+", p)]
 

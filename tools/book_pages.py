@@ -14,7 +14,7 @@ import urllib.parse
 
 import yaml
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[1]
 BUILD = pathlib.Path(os.environ.get("ROBOTICS1_BOOK_HTML", ROOT / "_build" / "html"))
 CHROMIUM = os.environ.get("ROBOTICS1_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
 # The flags that work here as root, in a container, with no network; the

@@ -19,7 +19,7 @@ Values are numbers or expressions, parsed exactly and safely by
 separated by commas. Data that break an exercise's assumptions raise
 :class:`DataError`, whose one-line message names the datum.
 
-The exam's own data are in ``book/data/midterm-2024-11-22.toml``
+The exam's own data are in the package's ``exam/data/midterm-2024-11-22.toml``
 (:func:`load_data`); the chapters and ``./run solve`` read them from there.
 
 Examples
@@ -42,17 +42,22 @@ import ast
 import math
 import pathlib
 import re
-import tomllib
+import sys
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:   # Python 3.10: the same parser, from PyPI (a dependency there)
+    import tomli as tomllib
 
 import numpy as np
 import sympy as sp
 
 # --- the package's models and topic modules: every formula comes from here ---
-from .models import gear_train as _gears
-from .models import ppr_robot as _ppr
-from .models import rppr_robot as _rppr
-from .models.rolling_cylinder import cylinder_pose as _cylinder_pose
-from .rotations import euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
+from ..models import gear_train as _gears
+from ..models import ppr_robot as _ppr
+from ..models import rppr_robot as _rppr
+from ..models.rolling_cylinder import cylinder_pose as _cylinder_pose
+from ..rotations import euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
 
 __all__ = ["KEYS", "ANSWERS", "DataError", "parse_value", "parse_data", "load_data", "exam_data", "exam_values",
            "exam_targets",
@@ -76,8 +81,8 @@ ANSWERS = {
     "ex5": ("kind", "solutions", "fixed"),
 }
 
-#: Where the exam's data live, from the repository's root.
-DATA_FILE = pathlib.Path("book") / "data" / "midterm-2024-11-22.toml"
+#: The exam's data file, shipped inside the package (``robotics1/exam/data/``).
+DATA_FILE = pathlib.Path(__file__).resolve().parent / "data" / "midterm-2024-11-22.toml"
 
 
 class DataError(ValueError):
@@ -230,11 +235,11 @@ def _keys(exercise: str) -> tuple:
 def load_data(path=None) -> dict:
     """The exam's data file (TOML): a table per exercise, values as strings.
 
-    ``path`` defaults to ``book/data/midterm-2024-11-22.toml`` of the
-    repository this package is installed from (editable install).
+    ``path`` defaults to the exam's own file, which ships inside the package
+    (:data:`DATA_FILE`), so an installed wheel finds it too.
     Returns the raw tables; :func:`exam_data` gives one exercise parsed.
     """
-    path = pathlib.Path(path) if path is not None else pathlib.Path(__file__).resolve().parents[2] / DATA_FILE
+    path = pathlib.Path(path) if path is not None else DATA_FILE
     with open(path, "rb") as f:
         return tomllib.load(f)
 

@@ -1,11 +1,21 @@
-"""Solve any data: ``./run solve EXERCISE key=value ... [--json]``.
+"""The ``robotics1`` command: ``robotics1 solve ...`` and ``robotics1 variant ...``.
+
+``./run solve`` and ``./run variant`` call it (``python -m robotics1``); an
+installed wheel has it as the console command ``robotics1``.
+
+"""
+
+from __future__ import annotations
+
+SOLVE_HELP = """Solve any data: ``./run solve EXERCISE key=value ... [--json]``
+(or ``robotics1 solve ...``).
 
 Prints every answer of one exercise of the midterm of 22 November 2024 for
 the data given, as text (``--decimals``, default 4) or, with ``--json``, as
 one JSON object at full precision. Values are numbers or expressions
 (``pi/6``, ``-3*pi/4``, ``7.1e-4``, ``sqrt(2)/2``); ``axis`` is three of
 them separated by commas. ``--exam`` takes the exam's own data (from
-book/data/midterm-2024-11-22.toml) for every key not given; for ``ex5``
+the package's exam/data/midterm-2024-11-22.toml) for every key not given; for ``ex5``
 name the target too (``--exam r_d1``).
 
 Keys:
@@ -25,7 +35,12 @@ Examples:
   ./run solve ex4 --exam pulse_rate=250
 """
 
-from __future__ import annotations
+USAGE = """usage: robotics1 solve EXERCISE key=value ... [--json] [--decimals N] [--exam [TARGET]]
+       robotics1 variant --seed N [--out DIR] | --practice DIR
+
+  solve    every answer of one exercise for other data (robotics1 solve --help)
+  variant  a seeded practice variant, checked (robotics1 variant --help)"""
+
 
 import json
 import os
@@ -34,9 +49,11 @@ import sys
 from robotics1 import exam
 
 
-def main(argv: list[str]) -> int:
+def solve_main(argv: list[str]) -> int:
+    """``robotics1 solve``: print every answer of one exercise (exit code 0), or a
+    one-line error naming the datum (exit code 2)."""
     if not argv or argv[0] in ("-h", "--help"):
-        print(__doc__.strip())
+        print(SOLVE_HELP.strip())
         return 0 if argv else 2
     exercise, rest = argv[0], argv[1:]
     as_json, decimals, use_exam, target, data = False, 4, False, None, {}
@@ -95,6 +112,23 @@ def _one_line(text: str) -> str:
     return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
+def main(argv: list[str]) -> int:
+    """``robotics1 COMMAND ...``: the command's exit code (2 for an unknown command)."""
+    if not argv or argv[0] in ("-h", "--help"):
+        print(USAGE)
+        return 0 if argv else 2
+    command, rest = argv[0], argv[1:]
+    if command == "solve":
+        return solve_main(rest)
+    if command == "variant":
+        from . import variants   # matplotlib and scipy: only for this command
+
+        return variants.main(rest, prog="robotics1 variant")
+    print(_one_line(f"robotics1: unknown command {command!r} (expected solve or variant)."), file=sys.stderr)
+    print(USAGE, file=sys.stderr)
+    return 2
+
+
 def run(argv: list[str]) -> int:
     """``main``, quiet when the reader closes the pipe (``./run solve ... | head``)."""
     try:
@@ -109,5 +143,6 @@ def run(argv: list[str]) -> int:
     return code
 
 
-if __name__ == "__main__":
+def run_main() -> None:
+    """The console command ``robotics1`` (``[project.scripts]``)."""
     sys.exit(run(sys.argv[1:]))
