@@ -73,7 +73,7 @@ def write_generated(app, exception):
         return
     out = pathlib.Path(app.outdir) / "_static" / GENERATED
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(_jsgen().generate_cached(), encoding="utf-8")
+    out.write_text(_jsgen().generate_cached(cache=ROOT / "_build" / ".cache" / "jsgen"), encoding="utf-8")
 
 
 def add_static_path(app, config):

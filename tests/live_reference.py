@@ -35,13 +35,13 @@ def jsgen():
 def generated() -> str:
     """The generated JavaScript module (once per test session; on disk, shared with the book
     build, until something it is generated from changes: robotics1.jsgen.generate_cached)."""
-    return jsgen().generate_cached()
+    return jsgen().generate_cached(cache=ROOT / "_build" / ".cache" / "jsgen")
 
 
 @functools.lru_cache(maxsize=None)
 def specs(widget: str) -> dict:
     """The controls of the widget's notebook cell, as jsgen reads them."""
-    return jsgen().widget_specs(ROOT / "book" / f"exercise{widget[2:]}.ipynb")
+    return jsgen().widget_specs(widget)
 
 
 def vec_text(v, d: int = 4) -> str:

@@ -349,12 +349,21 @@ def test_generated_module_is_kept_until_what_it_reads_changes(tmp_path, monkeypa
     assert [p.name for p in tmp_path.glob("robotics1-*.js")] == ["robotics1-changed.js"]
 
 
-def test_inputs_digest_follows_the_notebooks(tmp_path, monkeypatch):
+def test_inputs_digest_follows_the_package_and_its_data(tmp_path, monkeypatch):
+    """The digest changes with the chapters asked for, and with any source or data file of the
+    package (the widgets' controls now come from the exercises' specifications, not the notebooks)."""
+    import shutil
+
     gen = ref.jsgen()
     before = gen.inputs_digest((4,))
     assert gen.inputs_digest((4,)) == before and gen.inputs_digest((5,)) != before
-    (tmp_path / "exercise4.ipynb").write_bytes((gen.BOOK / "exercise4.ipynb").read_bytes() + b"\n")
-    monkeypatch.setattr(gen, "BOOK", tmp_path)
+    package = pathlib.Path(gen.__file__).parent
+    copy = tmp_path / "robotics1"
+    shutil.copytree(package, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(gen, "__file__", str(copy / "jsgen.py"))
+    assert gen.inputs_digest((4,)) == before
+    data = copy / "exam" / "data" / "midterm-2024-11-22.toml"
+    data.write_text(data.read_text() + "\n")
     assert gen.inputs_digest((4,)) != before
 
 

@@ -138,7 +138,8 @@ def solve_or_refuse(exercise, data):
     with warnings.catch_warnings():
         warnings.simplefilter("error")        # an overflow warning is a failure too
         try:
-            answers = exam.solve(exercise, data, objects=True)
+            sol = exam.solution(exercise, data)
+            answers = {**sol.answers, "result": sol.result}
         except ValueError as err:
             refused_by_key(err, data)
             event(f"{exercise}: refused")
@@ -266,7 +267,7 @@ def test_ex3_boundary_is_finite_and_holds_the_reachable_tips(data):
     assert w > 2 * L * (1 - 1e-15) and h > 2 * L * (1 - 1e-15)
     assert w * h * (1 - 1e-9) <= a["area"] <= (w + 2 * L) * (h + 2 * L) * (1 + 1e-9)
     scale = max(abs(v) for r in lim[:2] for v in r) + L
-    W = a["_boundary"]
+    W = a["result"]
     rng = np.random.default_rng(0)
     Q = np.column_stack([rng.uniform(*r, 200) for r in lim])
     tips = np.column_stack([Q[:, 1] - L * np.sin(Q[:, 2]), Q[:, 0] + L * np.cos(Q[:, 2])])

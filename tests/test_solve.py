@@ -175,17 +175,16 @@ def test_ex2_other_data_by_elementary_motions():
 
 def test_ex3_other_data_by_sampling():
     """Every sampled configuration's tip is inside; every vertex is reached by some joint values in range."""
-    from robotics1.workspace import WorkspaceBoundary  # noqa: F401  (type of _boundary)
-
     rng = np.random.default_rng(3)
     for L, q1, q2, q3 in [(1.0, (0, 3), (-1, 2.5), (-math.pi / 2, math.pi / 4)),
                           (0.3, (1, 2), (0, 0.7), (0, math.pi))]:
         data = dict(L=repr(L), q1_min=repr(q1[0]), q1_max=repr(q1[1]), q2_min=repr(q2[0]), q2_max=repr(q2[1]),
                     q3_min=repr(q3[0]), q3_max=repr(q3[1]))
-        a = exam.solve("ex3", data, objects=True)
+        sol = exam.solution("ex3", data)
+        a, W = sol.answers, sol.result
         Q = np.column_stack([rng.uniform(*q1, 4000), rng.uniform(*q2, 4000), rng.uniform(*q3, 4000)])
         tips = np.column_stack([Q[:, 1] - L * np.sin(Q[:, 2]), Q[:, 0] + L * np.cos(Q[:, 2])])
-        assert a["_boundary"].contains(tips).all()
+        assert W.contains(tips).all()
         t = np.linspace(*q3, 20001)
         for x, y in a["vertices"]:
             u, v = x + L * np.sin(t), y - L * np.cos(t)        # (q2, q1) for each q3
@@ -221,7 +220,7 @@ def test_ex4_other_data_by_arc_lengths():
 
 # The task vector from Table 1, the four DH matrices multiplied out by hand: the one written-out
 # route, kept in robotics1.variants (which checks every variant with it).
-from robotics1.variants import fk_rppr  # noqa: E402
+from robotics1.exam.ex5 import fk_rppr  # noqa: E402
 
 
 def test_ex5_other_data_by_forward_kinematics():

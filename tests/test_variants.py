@@ -24,7 +24,8 @@ DRAWN = range(30)   # seeds whose data are drawn and solved (fast); the first fe
 
 @pytest.fixture(scope="module")
 def drawn():
-    return {seed: (v := variant.draw(seed), variant.solve_all(v)) for seed in DRAWN}
+    """seed -> (variant, answers, solutions)"""
+    return {seed: (v := variant.draw(seed), variant.answers_of(s := variant.solve_all(v)), s) for seed in DRAWN}
 
 
 def test_same_seed_same_data():
@@ -33,7 +34,7 @@ def test_same_seed_same_data():
 
 
 def test_data_in_meaningful_ranges(drawn):
-    for seed, (v, a) in drawn.items():
+    for seed, (v, a, _) in drawn.items():
         d = {ex: {k: (x if k in ("axis", "targets") else exam.parse_value(x)) for k, x in t.items()}
              for ex, t in v["data"].items()}
         assert any(exam.parse_value(c) != 0 for c in d["ex1"]["axis"].split(","))
@@ -48,10 +49,10 @@ def test_data_in_meaningful_ranges(drawn):
 
 def test_edge_cases_come_up(drawn):
     """Across the drawn seeds: both YXY singularities and theta = pi, every RPPR case."""
-    ex1 = {n for v, _ in drawn.values() for n in [v["notes"].get("ex1", "")]}
+    ex1 = {n for v, _, _ in drawn.values() for n in [v["notes"].get("ex1", "")]}
     assert {"edge case: chi = 0", "edge case: chi = pi", "edge case: theta = pi"} <= ex1
-    assert sum(a["ex1"]["kind"] == "singular" for _, a in drawn.values()) >= 3
-    kinds = [t["kind"] for _, a in drawn.values() for t in a["ex5"]]
+    assert sum(a["ex1"]["kind"] == "singular" for _, a, _ in drawn.values()) >= 3
+    kinds = [t["kind"] for _, a, _ in drawn.values() for t in a["ex5"]]
     assert {"regular", "singular-single", "singular-infinite", "none"} <= set(kinds)
 
 
@@ -85,16 +86,21 @@ def _broken(answers, ex, change):
 ])
 @pytest.mark.parametrize("seed", [0, 2])
 def test_checks_catch_a_wrong_answer(seed, ex, change, drawn):
-    v, answers = drawn[seed]
-    check = getattr(variant, f"check_{ex}")
-    check(v["data"][ex], answers[ex])                     # right answers pass
+    v, answers, solutions = drawn[seed]
+    check = exam.EXERCISES[ex].check       # the exercise's own independent check
+    check(v["data"][ex], answers[ex], solutions[ex].result)                     # right answers pass
     with pytest.raises(AssertionError):
-        check(v["data"][ex], _broken(answers, ex, change)[ex])
+        check(v["data"][ex], _broken(answers, ex, change)[ex], solutions[ex].result)
+
+
+def check_ex5(d5, answers):
+    """Exercise 5's check of every target of a variant."""
+    return [exam.EXERCISES["ex5"].check(dict(L=d5["L"], **t), a) for t, a in zip(d5["targets"], answers)]
 
 
 def test_ex5_checks_catch_a_wrong_answer(drawn):
     for seed in DRAWN:
-        v, answers = drawn[seed]
+        v, answers, _ = drawn[seed]
         kinds = [a["kind"] for a in answers["ex5"]]
         if "none" in kinds and "singular-single" in kinds or seed == DRAWN[-1]:
             break
@@ -109,10 +115,10 @@ def test_ex5_checks_catch_a_wrong_answer(drawn):
             wrong_d5 = copy.deepcopy(d5)
             wrong_d5["targets"][k] = dict(p_x="3", p_y="3", p_z="1", alpha="0")
             with pytest.raises(AssertionError):
-                variant.check_ex5(wrong_d5, wrong)
+                check_ex5(wrong_d5, wrong)
             continue
         with pytest.raises(AssertionError):
-            variant.check_ex5(d5, wrong)
+            check_ex5(d5, wrong)
 
 
 @pytest.fixture(scope="module")
@@ -124,8 +130,8 @@ def written(tmp_path_factory):
 
 
 def test_written_variant(written):
-    out, (v, answers, checks) = written
-    info = {"answers": answers}
+    out, (v, solutions, checks) = written
+    info = {"answers": variant.answers_of(solutions)}
     for name in ("statement.md", "solution.md", "page.md"):
         assert (out / name).stat().st_size > 1000
     figures = sorted(p.name for p in (out / "figures").iterdir())

@@ -18,12 +18,8 @@ them separated by commas. ``--exam`` takes the exam's own data (from
 the package's exam/data/midterm-2024-11-22.toml) for every key not given; for ``ex5``
 name the target too (``--exam r_d1``).
 
-Keys:
-  ex1  alpha beta gamma axis theta
-  ex2  h r d vartheta varphi
-  ex3  L q1_min q1_max q2_min q2_max q3_min q3_max
-  ex4  r_m r_e r_l J_m tau_m link_resolution_deg pulse_rate
-  ex5  L p_x p_y p_z alpha
+Keys (each exercise's specification, robotics1.exam.exN):
+{keys}
 
 Bad data (a missing or unknown key, a workspace rectangle narrower than 2L,
 a zero axis, a negative radius, ...) print a one-line error naming the datum
@@ -49,11 +45,18 @@ import sys
 from robotics1 import exam
 
 
+def solve_help() -> str:
+    """``robotics1 solve --help``: the usage, and each exercise's keys with what they are,
+    their units and assumptions, from the specifications."""
+    keys = "\n".join(spec.help() for spec in exam.EXERCISES.values())
+    return SOLVE_HELP.strip().replace("{keys}", keys)
+
+
 def solve_main(argv: list[str]) -> int:
     """``robotics1 solve``: print every answer of one exercise (exit code 0), or a
     one-line error naming the datum (exit code 2)."""
     if not argv or argv[0] in ("-h", "--help"):
-        print(SOLVE_HELP.strip())
+        print(solve_help())
         return 0 if argv else 2
     exercise, rest = argv[0], argv[1:]
     as_json, decimals, use_exam, target, data = False, 4, False, None, {}

@@ -14,7 +14,7 @@ package (its named defaults), not copied.
 The result is one script that defines ``window.R1GEN`` (an object of plain
 functions, each returning numbers or nested arrays of numbers) and
 ``window.R1GEN.specs`` (the controls of each widget: labels, units, ranges,
-steps, read from the chapter's own ipywidgets cell, see :func:`widget_specs`).
+steps, from the exercise's specification, see :func:`widget_specs`).
 It is a build product: ``_ext/robotics1_live.py`` writes it into the built
 book's ``_static/play/generated/`` on every build; nothing generated is
 committed. ``tests/test_jsgen.py`` evaluates it in Node and compares every
@@ -23,32 +23,32 @@ function with the package.
 
 from __future__ import annotations
 
-import ast
 import contextlib
-import fcntl
 import hashlib
 import inspect
 import json
 import math
 import pathlib
 import sys
-import types
+
+try:                      # the cache's lock between processes (POSIX; elsewhere none is needed
+    import fcntl          # by a single build)
+except ImportError:       # pragma: no cover
+    fcntl = None
 
 import numpy as np
 import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
 
-from robotics1 import rotations
+from robotics1 import exam, rotations
 from robotics1 import transmission as tr
 from robotics1._backend import backend
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
 from robotics1.models import rppr_robot as rppr
 
-#: the repository the book is built from (the working directory of ./run)
-ROOT = pathlib.Path.cwd()
-BOOK = ROOT / "book"
-#: where :func:`generate_cached` keeps the module (gitignored, like all of _build/)
-CACHE = ROOT / "_build" / ".cache" / "jsgen"
+#: where :func:`generate_cached` keeps the module by default, from the working directory
+#: (the book's build folder, gitignored; ./run works from the repository's root)
+CACHE = pathlib.Path("_build") / ".cache" / "jsgen"
 
 
 # --------------------------------------------------------------------------- #
@@ -322,118 +322,20 @@ def ex5_functions() -> tuple[list[str], dict]:
 
 
 # --------------------------------------------------------------------------- #
-# reading the chapters' widget cells (the controls live there)
+# the controls: each exercise's specification
 # --------------------------------------------------------------------------- #
-def _cells(path: pathlib.Path) -> list[str]:
-    nb = json.loads(path.read_text(encoding="utf-8"))
-    return ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
-
-
-class _Anything:  # noqa: D101
-    """Stands for a name the widget cell uses but the controls do not need."""
-
-    def __call__(self, *a, **k):
-        return _Anything()
-
-    def __getattr__(self, name):
-        return _Anything()
-
-    def __iter__(self):
-        return iter(())
-
-    def __mul__(self, other):
-        return _Anything()
-
-    __rmul__ = __add__ = __radd__ = __sub__ = __rsub__ = __truediv__ = __neg__ = __mul__
-
-
-def _interact_statements(tree: ast.Module) -> list:
-    """The statements of the widget cell that the ``interact(...)`` call's
-    controls need: the call itself and, transitively, the top-level
-    assignments and definitions of the names its keyword arguments use (not
-    the callback, not the figure). The rest of the cell (drawing) is skipped."""
-    def is_interact(node):
-        return (isinstance(node, ast.Expr) and isinstance(node.value, ast.Call)
-                and isinstance(node.value.func, ast.Attribute) and node.value.func.attr == "interact")
-
-    call = next((n for n in tree.body if is_interact(n)), None)
-    if call is None:
-        raise ValueError("Expected a top-level widgets.interact(...) call in the widget cell, got none.")
-    needed = {n.id for kw in call.value.keywords for n in ast.walk(kw.value) if isinstance(n, ast.Name)}
-    keep = [call]
-    for node in reversed(tree.body[:tree.body.index(call)]):
-        if isinstance(node, (ast.Assign, ast.AnnAssign)):
-            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
-            defined = {n.id for t in targets for n in ast.walk(t) if isinstance(n, ast.Name)}
-        elif isinstance(node, ast.FunctionDef):
-            defined = {node.name}
-        else:
-            continue
-        if defined & needed:
-            keep.insert(0, node)
-            needed |= {n.id for n in ast.walk(node) if isinstance(n, ast.Name)} - defined
-    return keep
-
-
-def widget_specs(path: pathlib.Path) -> dict:
-    """The controls of the chapter's ipywidgets cell: for each argument of
-    ``interact``, its kind, label (``description``), range, step and options.
-
-    The ``interact(...)`` call and the statements its controls need are run
-    with a stand-in ``widgets`` module that records what it is asked to
-    build, after the chapter's imports, so the labels, ranges and steps are
-    the notebook's own (a name the controls do not need, such as the start
-    value taken from an earlier result, stands for nothing).
-    """
-    src = next((s for s in _cells(path) if "widgets.interact(" in s), None)
-    if src is None:
-        raise ValueError(f"Expected an ipywidgets interact cell in {path.name}, got none.")
-    record: dict = {}
-
-    def control(kind):
-        def make(*args, **kwargs):
-            return {"kind": kind, "args": args, **kwargs}
-        return make
-
-    fake = types.SimpleNamespace(
-        FloatSlider=control("slider"), FloatLogSlider=control("logslider"),
-        IntSlider=control("slider"), Dropdown=control("dropdown"),
-        interact=lambda f, **kw: record.update(kw))
-    ns: dict = {"__name__": "__widget__"}
-    for cell in _cells(path):     # the chapter's imports (np, the package's models, ...)
-        tree = ast.parse("\n".join(line for line in cell.splitlines() if not line.lstrip().startswith(("%", "!"))))
-        imports = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))
-                   and not any(a.name.startswith("ipywidgets") for a in n.names)
-                   and not (isinstance(n, ast.ImportFrom) and (n.module or "").startswith(("matplotlib", "ipywidgets")))]
-        exec(compile(ast.Module(body=imports, type_ignores=[]), str(path), "exec"), ns)
-    ns["widgets"] = fake
-    code = compile(ast.Module(body=_interact_statements(ast.parse(src)), type_ignores=[]), str(path), "exec")
-    for _ in range(50):
-        try:
-            exec(code, ns)
-            break
-        except NameError as err:
-            ns[err.name] = _Anything()
-    else:
-        raise ValueError(f"Expected the widget cell of {path.name} to run with stand-ins, got NameErrors.")
-    specs = {}
-    for name, w in record.items():
-        spec = {"kind": w["kind"], "label": w.get("description", name)}
-        if w["kind"] == "dropdown":
-            spec["options"] = [[str(label), list(value) if isinstance(value, tuple) else value]
-                               for label, value in w["options"]]
-        elif w["kind"] == "logslider":
-            spec.update(base=float(w.get("base", 10)), min=float(w.get("min", 0)),
-                        max=float(w.get("max", 4)), step=float(w.get("step", 0.1)))
-        else:
-            spec.update(min=float(w["min"]), max=float(w["max"]), step=float(w.get("step", 0.1)))
-        value = w.get("value")
-        if isinstance(value, (int, float, tuple)) and not isinstance(value, bool):
-            # the notebook's start value (often the exam's data): the tests check
-            # that the live widget starts elsewhere (try first); the runtime ignores it
-            spec["notebook_value"] = list(value) if isinstance(value, tuple) else float(value)
-        specs[name] = spec
-    return specs
+def widget_specs(exercise: str) -> dict:
+    """The controls of ``exercise``'s explorer, as the static page's runtime builds them:
+    for each, its kind, label, range, step and options, from the exercise's specification
+    (:meth:`robotics1.exam.spec.Exercise.live_specs`: the same controls the chapter's
+    ipywidgets cell builds), and ``notebook_value``, the start value in JupyterLab (the
+    tests check that the live widget starts elsewhere; the runtime ignores it)."""
+    spec = exam.spec_of(exercise)
+    out = spec.live_specs()
+    for name, start in spec.starts().items():
+        if isinstance(start, (int, float)) and not isinstance(start, bool):
+            out[name]["notebook_value"] = float(start)
+    return out
 
 
 # --------------------------------------------------------------------------- #
@@ -449,7 +351,7 @@ def generate(chapters=tuple(GENERATORS)) -> str:
         f, c = GENERATORS[n]()
         funcs += f
         consts.update(c)
-    specs = {f"ex{n}": widget_specs(BOOK / f"exercise{n}.ipynb") for n in chapters}
+    specs = {f"ex{n}": widget_specs(f"ex{n}") for n in chapters}
     head = ("// GENERATED by robotics1.jsgen from the robotics1 package's sympy expressions"
             " (sympy.printing.jscode). Do not edit: it is rebuilt on every book build.\n")
     return (head + "(function (root) {\n\"use strict\";\nconst R1GEN = {\n"
@@ -462,13 +364,12 @@ def generate(chapters=tuple(GENERATORS)) -> str:
 
 
 def inputs_digest(chapters=tuple(GENERATORS)) -> str:
-    """A digest of everything :func:`generate` reads: this file, the package's sources, the
-    chapters' notebooks (their widget cells) and the sympy that prints the code."""
+    """A digest of everything :func:`generate` reads: the package's sources (this module, the
+    models, the exercises' specifications and the data file) and the sympy that prints the code."""
     h = hashlib.sha256(f"sympy {sp.__version__} chapters {tuple(chapters)}".encode())
-    files = [*sorted(pathlib.Path(__file__).resolve().parent.rglob("*.py")),
-             *(BOOK / f"exercise{n}.ipynb" for n in chapters)]
-    for f in files:
-        h.update(f"\0{f.relative_to(ROOT) if f.is_relative_to(ROOT) else f.name}\0".encode())
+    package = pathlib.Path(__file__).resolve().parent
+    for f in sorted([*package.rglob("*.py"), *package.rglob("*.toml")]):
+        h.update(f"\0{f.relative_to(package)}\0".encode())
         h.update(f.read_bytes())
     return h.hexdigest()[:20]
 
@@ -481,7 +382,8 @@ def generate_cached(chapters=tuple(GENERATORS), cache: pathlib.Path = CACHE) -> 
     cache.mkdir(parents=True, exist_ok=True)
     path = cache / f"robotics1-{inputs_digest(chapters)}.js"
     with open(cache / "lock", "a") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
+        if fcntl is not None:
+            fcntl.flock(lock, fcntl.LOCK_EX)
         try:
             if path.exists():
                 return path.read_text(encoding="utf-8")
@@ -494,7 +396,8 @@ def generate_cached(chapters=tuple(GENERATORS), cache: pathlib.Path = CACHE) -> 
             return text
         finally:
             with contextlib.suppress(OSError):
-                fcntl.flock(lock, fcntl.LOCK_UN)
+                if fcntl is not None:
+                    fcntl.flock(lock, fcntl.LOCK_UN)
 
 
 def main(argv: list[str]) -> int:

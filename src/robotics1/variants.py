@@ -33,16 +33,11 @@ import shutil
 import sys
 import time
 
-import matplotlib
+import numpy as np
+import sympy as sp
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import sympy as sp  # noqa: E402
-from scipy.optimize import least_squares  # noqa: E402
-from scipy.spatial.transform import Rotation  # noqa: E402
-
-from robotics1 import exam  # noqa: E402
+from robotics1 import exam
+from robotics1.exam.parse import as_float
 
 #: The seeds of the book's Practice part (each page: ``./run variant --seed N``).
 PRACTICE_SEEDS = (1, 2, 3)
@@ -50,306 +45,76 @@ EDGE_RATE = 1 / 3        # how often an exercise gets an edge case
 FIG_DPI = 80             # the figures stay light (a page with five of them is ~0.3 MB)
 
 
-# ------------------------------------------------------------------ drawing the data
-def _angle(rng, lo=-11, hi=12, step=12, nonzero=False):
-    """k pi / step as an exact string, k in [lo, hi)."""
-    while True:
-        k = int(rng.integers(lo, hi))
-        if k or not nonzero:
-            return str(sp.pi * k / step)
-
-
-def _grid(rng, lo, hi, step):
-    """A number on a decimal grid, as an exact decimal string."""
-    n = int(rng.integers(0, round((hi - lo) / step) + 1))
-    value = sp.Rational(str(lo)) + n * sp.Rational(str(step))
-    return _decimal(value)
-
-
-def _decimal(value) -> str:
-    value = sp.Rational(value)
-    text = f"{float(value):.10g}"
-    assert sp.Rational(text) == value
-    return text
-
-
+# ------------------------------------------------------------------ drawing, solving, checking
 def draw(seed: int) -> dict:
-    """The data of every exercise for ``seed`` (values as exact strings) and the edge cases drawn."""
+    """The data of every exercise for ``seed`` (values as exact strings) and the edge cases drawn.
+
+    One ``numpy.random.default_rng(seed)`` draws, in this order: whether Exercises 1, 2 and 3
+    get an edge case (each with probability :data:`EDGE_RATE`), then each exercise's data by
+    its specification's ``draw`` (:mod:`robotics1.exam.ex1` ... ``ex5``), from the grids its
+    data name."""
     rng = np.random.default_rng(seed)
     edge = {ex: bool(rng.random() < EDGE_RATE) for ex in ("ex1", "ex2", "ex3")}
     data, notes = {}, {}
-
-    # ex1: ZXY Euler angles, an axis of small integers, an angle
-    if edge["ex1"]:
-        which = ["chi = 0", "chi = pi", "theta = pi"][int(rng.integers(3))]
-        gamma, theta = _angle(rng, nonzero=True), _angle(rng, 1, 12, nonzero=True)
-        sign = int(rng.choice([-1, 1]))
-        if which == "chi = 0":      # R_i = Ry(gamma), R_f about +-y_w: R_if = Ry(.)
-            d1 = dict(alpha="0", beta="0", gamma=gamma, axis=f"0, {sign}, 0", theta=theta)
-        elif which == "chi = pi":   # R_i = Rx(pi) Ry(gamma), R_f = Ry(.): R_if = Ry(.) Rx(pi) Ry(.)
-            d1 = dict(alpha="0", beta="pi", gamma=gamma, axis=f"0, {sign}, 0", theta=theta)
-        else:
-            d1 = dict(alpha=_angle(rng), beta=_angle(rng), gamma=_angle(rng), axis=_axis(rng), theta="pi")
-        notes["ex1"] = f"edge case: {which}"
-    else:
-        d1 = dict(alpha=_angle(rng), beta=_angle(rng), gamma=_angle(rng), axis=_axis(rng),
-                  theta=_angle(rng, 1, 12, nonzero=True))
-    data["ex1"] = d1
-
-    # ex2: a cylinder [m], rolled by d, turned twice
-    h, r = _grid(rng, 0.2, 1.0, 0.05), _grid(rng, 0.05, 0.3, 0.05)
-    d = str(sp.pi * sp.Rational(r) / 2) if edge["ex2"] else _grid(rng, 0.2, 3.0, 0.1)
-    if edge["ex2"]:
-        notes["ex2"] = "edge case: d = pi r / 2, a quarter turn (x_c ends along -z_w before the turns)"
-    data["ex2"] = dict(h=h, r=r, d=d, vartheta=_angle(rng, -5, 7, 6, nonzero=True),
-                       varphi=_angle(rng, -5, 7, 6, nonzero=True))
-
-    # ex3: the PPR robot's joint limits, each range longer than 2L
-    L = _grid(rng, 0.3, 1.0, 0.1)
-    Lr = sp.Rational(L)
-    q1m, q2m = _grid(rng, 0, 1.5, 0.5), _grid(rng, 0, 1.5, 0.5)
-    q1M = _decimal(sp.Rational(q1m) + 2 * Lr + sp.Rational(_grid(rng, 0.2, 2.0, 0.1)))
-    q2M = _decimal(sp.Rational(q2m) + 2 * Lr + sp.Rational(_grid(rng, 0.2, 2.0, 0.1)))
-    if edge["ex3"]:
-        q3 = ("-3*pi/4", "0")
-        notes["ex3"] = "the exam's range of q3"
-    else:
-        lo = int(rng.integers(-6, 3))                 # q3_min = lo pi/4
-        span = int(rng.integers(1, 6))                # q3_max - q3_min = span pi/4
-        q3 = (str(sp.pi * lo / 4), str(sp.pi * (lo + span) / 4))
-    data["ex3"] = dict(L=L, q1_min=q1m, q1_max=q1M, q2_min=q2m, q2_max=q2M, q3_min=q3[0], q3_max=q3[1])
-
-    # ex4: gears [cm], inertia, torque, resolution, count rate
-    data["ex4"] = dict(r_m=_grid(rng, 0.5, 2.0, 0.5), r_e=_grid(rng, 10, 60, 5), r_l=_grid(rng, 5, 40, 5),
-                       J_m=_decimal(sp.Rational(_grid(rng, 1, 20, 0.5)) / 10000), tau_m=_grid(rng, 0.5, 10, 0.5),
-                       link_resolution_deg=str(rng.choice(["0.005", "0.01", "0.02", "0.05", "0.1"])),
-                       pulse_rate=_grid(rng, 50, 1000, 50))
-
-    # ex5: L and three targets: a regular one and two of the other kinds
-    L5 = _grid(rng, 0.5, 2.0, 0.25)
-    kinds = ["regular"] + list(rng.choice(["singular-single", "singular-infinite", "none", "regular"], size=2,
-                                          replace=False))
-    targets = [_target(rng, kind, sp.Rational(L5)) for kind in kinds]
-    data["ex5"] = dict(L=L5, targets=targets)
-    notes["ex5"] = "targets drawn as: " + ", ".join(kinds)
+    for ex, spec in exam.EXERCISES.items():
+        data[ex], note = spec.draw(rng, edge.get(ex, False))
+        if note:
+            notes[ex] = note
     return {"seed": seed, "data": data, "notes": notes}
-
-
-def _axis(rng) -> str:
-    while True:
-        v = rng.integers(-2, 3, size=3)
-        if v.any():
-            return ", ".join(str(int(c)) for c in v)
-
-
-def _target(rng, kind, L) -> dict:
-    alpha = sp.pi * int(rng.integers(-5, 7)) / 6
-    c = sp.Abs(L * sp.cos(alpha))
-    pz = _grid(rng, 0, 5, 0.5)
-    if kind == "singular-infinite":
-        return dict(p_x="0", p_y="0", p_z=pz, alpha=str(sp.pi / 2 * int(rng.choice([-1, 1]))))
-    if kind == "singular-single":
-        while c == 0:
-            alpha = sp.pi * int(rng.integers(-2, 3)) / 6
-            c = sp.Abs(L * sp.cos(alpha))
-        t = sp.pi * int(rng.integers(-3, 5)) / 4
-        return dict(p_x=str(sp.nsimplify(c * sp.cos(t))), p_y=str(sp.nsimplify(c * sp.sin(t))), p_z=pz,
-                    alpha=str(alpha))
-    if kind == "none":          # strictly inside the cylinder of radius c >= L/2
-        alpha = sp.pi * int(rng.integers(-2, 3)) / 6
-        c = sp.Abs(L * sp.cos(alpha))
-        rho = c * sp.Rational(int(rng.integers(0, 5)), 5)
-        t = sp.pi * int(rng.integers(-3, 5)) / 4
-        return dict(p_x=str(sp.nsimplify(rho * sp.cos(t))), p_y=str(sp.nsimplify(rho * sp.sin(t))), p_z=pz,
-                    alpha=str(alpha))
-    while True:                 # regular: clear of the cylinder by more than 1/2 m in rho^2
-        px, py = _grid(rng, -3, 3, 0.5), _grid(rng, -3, 3, 0.5)
-        if sp.Rational(px) ** 2 + sp.Rational(py) ** 2 - c ** 2 > sp.Rational(1, 2):
-            return dict(p_x=px, p_y=py, p_z=pz, alpha=str(alpha))
 
 
 def _ex5_data(L, target):
     return dict(L=L, **target)
 
 
-# ------------------------------------------------------------------ solving and checking
 def solve_all(variant: dict) -> dict:
-    """The answers of every exercise, from robotics1.exam.solve."""
+    """Every exercise solved (:func:`robotics1.exam.solution`): a ``Solution`` per exercise,
+    a list of them for Exercise 5's targets."""
     d = variant["data"]
-    out = {ex: exam.solve(ex, d[ex], objects=True) for ex in ("ex1", "ex2", "ex3", "ex4")}
-    out["ex5"] = [exam.solve("ex5", _ex5_data(d["ex5"]["L"], t)) for t in d["ex5"]["targets"]]
+    out = {ex: exam.solution(ex, d[ex]) for ex in ("ex1", "ex2", "ex3", "ex4")}
+    out["ex5"] = [exam.solution("ex5", _ex5_data(d["ex5"]["L"], t)) for t in d["ex5"]["targets"]]
+    return out
+
+
+def answers_of(solutions: dict) -> dict:
+    """The answers (JSON-ready) of :func:`solve_all`'s solutions."""
+    return {ex: ([s.answers for s in sol] if isinstance(sol, list) else sol.answers) for ex, sol in solutions.items()}
+
+
+def check_all(variant: dict, solutions: dict) -> dict:
+    """Verify every answer by its exercise's independent route; what was checked, per exercise."""
+    d = variant["data"]
+    out = {ex: solutions[ex].check(d[ex]) for ex in ("ex1", "ex2", "ex3", "ex4")}
+    out["ex5"] = [f"target {k} {line}" for k, (t, s) in enumerate(zip(d["ex5"]["targets"], solutions["ex5"]), 1)
+                  for line in s.check(_ex5_data(d["ex5"]["L"], t))]
     return out
 
 
 def _f(text) -> float:
-    return float(exam.parse_value(text))
-
-
-def check_all(variant: dict, answers: dict) -> dict:
-    """Verify every answer by an independent route; a list of what was checked per exercise."""
-    d = variant["data"]
-    return {"ex1": check_ex1(d["ex1"], answers["ex1"]), "ex2": check_ex2(d["ex2"], answers["ex2"]),
-            "ex3": check_ex3(d["ex3"], answers["ex3"]), "ex4": check_ex4(d["ex4"], answers["ex4"]),
-            "ex5": check_ex5(d["ex5"], answers["ex5"])}
-
-
-def _close(a, b, tol, what):
-    err = float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
-    if not err <= tol:
-        raise AssertionError(f"{what}: off by {err:.3g} (allowed {tol:g})")
-    return err
-
-
-def check_ex1(d, a) -> list:
-    ang = [_f(d[k]) for k in ("alpha", "beta", "gamma")]
-    axis = np.array([_f(c) for c in d["axis"].split(",")])
-    R_i = Rotation.from_euler("ZXY", ang).as_matrix()              # scipy: upper case = intrinsic (moving)
-    R_f = Rotation.from_rotvec(axis / np.linalg.norm(axis) * _f(d["theta"])).as_matrix()
-    R_if = R_i.T @ R_f
-    done = [f"R_i, R_f, R_if equal scipy's Rotation (ZXY intrinsic, rotation vector) to "
-            f"{max(_close(a['R_i'], R_i, 1e-12, 'R_i'), _close(a['R_f'], R_f, 1e-12, 'R_f'), _close(a['R_if'], R_if, 1e-12, 'R_if')):.0e}"]
-    sigma = math.hypot(R_if[1, 0], R_if[1, 2])
-    if a["kind"] == "regular":
-        assert sigma > 1e-9 and len(a["solutions"]) == 2
-        errs = []
-        for triple in a["solutions"]:
-            errs.append(_close(Rotation.from_euler("yxy", triple).as_matrix(), R_if, 1e-10, "YXY solution"))
-            errs.append(_close(R_i @ Rotation.from_euler("yxy", triple).as_matrix() @ R_f.T, np.eye(3), 1e-10,
-                               "R_i R_if(solution) R_f^T"))
-        done.append(f"both YXY triples rebuild R_if with scipy (extrinsic yxy) and R_i R_if R_f^T = I, "
-                    f"to {max(errs):.0e}")
-    else:
-        assert sigma < 1e-9, f"singular answer but sigma = {sigma}"
-        (_, chi), (comb, value) = a["fixed"].items()
-        errs = []
-        for t in np.linspace(-3, 3, 7):
-            third = value - t if "+" in comb else t - value
-            errs.append(_close(Rotation.from_euler("yxy", [t, chi, third]).as_matrix(), R_if, 1e-10,
-                               "singular family"))
-        done.append(f"sigma from the matrix is {sigma:.1e}: singular; 7 members of the family "
-                    f"({comb} = {value:.4f}) rebuild R_if to {max(errs):.0e}")
-    return done
-
-
-def check_ex2(d, a) -> list:
-    h, r, dd, th, ph = (_f(d[k]) for k in ("h", "r", "d", "vartheta", "varphi"))
-    T = np.array(a["wTc"])
-    Rz = Rotation.from_euler("z", th).as_matrix()
-    R_in = np.array([[0, 0, 1], [1, 0, 0], [0, 1, 0]])
-    e1 = _close(T[:3, 3], Rz @ [h / 2, dd, r], 1e-12, "origin")
-    e2 = _close(T[:3, :3], Rz @ R_in @ Rotation.from_euler("z", ph - dd / r).as_matrix(), 1e-12, "rotation")
-    # rolling without slipping: the body turned by -d/r about z_c while its axis moved by d
-    return [f"origin = Rz(vartheta) (h/2, d, r) and R = Rz(vartheta) R_in Rz(varphi - d/r) by scipy, "
-            f"to {max(e1, e2):.0e}"]
-
-
-def _reachable(points, d, n_q3=361):
-    L = _f(d["L"])
-    (q1m, q1M), (q2m, q2M) = (_f(d["q1_min"]), _f(d["q1_max"])), (_f(d["q2_min"]), _f(d["q2_max"]))
-    t = np.linspace(_f(d["q3_min"]), _f(d["q3_max"]), n_q3)
-    ok = np.zeros(len(points), dtype=bool)
-    for q3 in t:
-        u, v = points[:, 0] + L * np.sin(q3), points[:, 1] - L * np.cos(q3)
-        ok |= (u >= q2m) & (u <= q2M) & (v >= q1m) & (v <= q1M)
-    return ok
-
-
-def check_ex3(d, a) -> list:
-    L = _f(d["L"])
-    lim = [(_f(d["q1_min"]), _f(d["q1_max"])), (_f(d["q2_min"]), _f(d["q2_max"])),
-           (_f(d["q3_min"]), _f(d["q3_max"]))]
-    rng = np.random.default_rng(0)
-    Q = np.column_stack([rng.uniform(*r, 5000) for r in lim])
-    tips = np.column_stack([Q[:, 1] - L * np.sin(Q[:, 2]), Q[:, 0] + L * np.cos(Q[:, 2])])
-    W = a["_boundary"]
-    assert W.contains(tips).all(), "a sampled tip lies outside the boundary"
-    V = np.array(a["vertices"])
-    t = np.linspace(*lim[2], 40001)
-    for x, y in V:
-        u, v = x + L * np.sin(t), y - L * np.cos(t)
-        tol = 1e-7       # the q3 grid step is < 1e-4 rad: cos/sin within 1e-8 of any angle
-        assert ((u >= lim[1][0] - tol) & (u <= lim[1][1] + tol) & (v >= lim[0][0] - tol)
-                & (v <= lim[0][1] + tol)).any(), f"vertex ({x}, {y}) is not reached"
-    h = max(np.ptp(V[:, 0]), np.ptp(V[:, 1])) / 250     # 250 cells across: ~6e4 cells
-    x0, x1 = V[:, 0].min() - 2 * h, V[:, 0].max() + 2 * h
-    y0, y1 = V[:, 1].min() - 2 * h, V[:, 1].max() + 2 * h
-    gx, gy = np.meshgrid(np.arange(x0 + h / 2, x1, h), np.arange(y0 + h / 2, y1, h))
-    estimate = _reachable(np.column_stack([gx.ravel(), gy.ravel()]), d).sum() * h * h
-    rel = abs(estimate - a["area"]) / a["area"]
-    assert rel < 0.01, f"grid area {estimate} vs {a['area']}"
-    return ["5000 sampled joint values: every tip inside the boundary",
-            f"every vertex P1..P{len(V)} is reached by joint values in range (search over q3)",
-            f"area by a grid of {gx.size} cells {h:.3g} m wide: {estimate:.4f}, relative difference {rel:.1e} (< 1 %)"]
-
-
-def check_ex4(d, a) -> list:
-    r_m, r_e, r_l, J_m, tau, res, rate = (_f(d[k]) for k in exam.KEYS["ex4"])
-    th_m = 1.0
-    th_e = -r_m * th_m / r_e          # equal arc lengths, opposite senses
-    th_l = -r_e * th_e / r_l
-    n = th_m / th_l
-    _close([a["n_me"], a["n_el"], a["n"]], [-th_m / th_e, -th_e / th_l, n], 1e-12 * max(1, n), "reductions")
-    grid = np.linspace(0.5 * n, 1.5 * n, 20001)
-    acc = tau / (J_m * grid + a["J_l"] / grid)
-    assert abs(grid[np.argmax(acc)] - n) <= 1e-3 * n, "the matched inertia does not maximise the acceleration"
-    _close(a["ddtheta_l"], acc.max(), 1e-9 * acc.max(), "acceleration")
-    step = lambda N: 360 / N * abs(th_l / th_e)   # noqa: E731  link degrees per count
-    assert step(a["N"]) <= res * (1 + 1e-12) and step(a["N"] - 1) > res, "N is not the least count"
-    assert 4 * a["N_e"] >= a["N"] > 4 * (a["N_e"] - 1), "disc lines"
-    _close(a["dtheta_m_turns"], rate / a["N"] * th_m / th_e, 1e-12, "motor speed")
-    return ["reductions from equal pitch-circle arcs of meshing gears (senses alternate)",
-            f"J_l maximises the link acceleration over the reduction (scan, 1e-3), acceleration equal to 1e-9",
-            f"N = {a['N']} counts resolve {res} deg on the link, {a['N'] - 1} do not; N_e = ceil(N/4)",
-            "motor speed from counts per second through the arc ratios"]
-
-
-def fk_rppr(q, L):
-    """The task vector from Table 1: the product of the four DH matrices, written out."""
-    def A(alpha, a_, d_, theta):
-        ca, sa, ct, st = math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta)
-        return np.array([[ct, -st * ca, st * sa, a_ * ct], [st, ct * ca, -ct * sa, a_ * st],
-                         [0, sa, ca, d_], [0, 0, 0, 1]])
-    q1, q2, q3, q4 = q
-    T = A(0, 0, 0, q1) @ A(math.pi / 2, 0, q2, 0) @ A(0, 0, q3, 0) @ A(0, L, 0, q4)
-    return np.array([*T[:3, 3], q4])
-
-
-def check_ex5(d, answers) -> list:
-    L = _f(d["L"])
-    done = []
-    for k, (t, a) in enumerate(zip(d["targets"], answers), start=1):
-        r_d = np.array([_f(t[c]) for c in ("p_x", "p_y", "p_z", "alpha")])
-        if a["kind"] in ("regular", "singular-single"):
-            err = max(_close(fk_rppr(q, L), r_d, 1e-9, f"FK of target {k}") for q in a["solutions"])
-            done.append(f"target {k} ({a['kind']}): the DH product of each solution gives r_d to {err:.0e}")
-        elif a["kind"] == "singular-infinite":
-            f = a["fixed"]
-            err = max(_close(fk_rppr([q1, f["q2"], f["q3"], f["q4"]], L), r_d, 1e-9, f"family of target {k}")
-                      for q1 in np.linspace(-math.pi, math.pi, 9))
-            done.append(f"target {k} (q1 free): 9 values of q1 all give r_d, to {err:.0e}")
-        else:
-            best = min(np.linalg.norm(least_squares(lambda q: fk_rppr(q, L) - r_d, x0=x0).fun)
-                       for x0 in ([0, 0, 1, 0], [2, 1, -1, 1], [-2, 0, 0.5, -1]))
-            assert best > 1e-3, f"target {k}: least squares reached it ({best})"
-            done.append(f"target {k} (none): least squares from 3 starts stays {best:.3f} away")
-    return done
+    return as_float(text)
 
 
 # ------------------------------------------------------------------ figures
 def _save(fig, path):
+    import matplotlib.pyplot as plt
+
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=FIG_DPI, metadata={"Software": None})
     plt.close(fig)
 
 
-def figures(variant: dict, answers: dict, folder: pathlib.Path) -> dict:
+def figures(variant: dict, solutions: dict, folder: pathlib.Path) -> dict:
     """Draw the variant's figures into ``folder``; their file names by role."""
     from robotics1.plotting.frames import make_3d_axes, plot_cylinder, plot_frame, plot_ground
     from robotics1.plotting.gears import plot_gear_train
     from robotics1.plotting.robots import plot_boundary
-    from robotics1.models.gear_train import gear_train
+    import matplotlib.pyplot as plt
 
-    d = variant["data"]
+    from robotics1.models.gear_train import gear_train
+    from robotics1.models.rolling_cylinder import initial_pose
+    from robotics1.models.rppr_robot import ws1_radius
+
+    d, answers = variant["data"], answers_of(solutions)
     names = {}
     # Exercise 1 (solution): RF_i and RF_f
     fig = plt.figure(figsize=(4.4, 3.6))
@@ -364,7 +129,7 @@ def figures(variant: dict, answers: dict, folder: pathlib.Path) -> dict:
     h, r = _f(d["ex2"]["h"]), _f(d["ex2"]["r"])
     T_end = np.array(answers["ex2"]["wTc"])
     for role, T in (("rest", None), ("end", T_end)):
-        T_rest = np.array([[0, 0, 1, h / 2], [1, 0, 0, 0], [0, 1, 0, r], [0, 0, 0, 1]], dtype=float)
+        T_rest = np.asarray(initial_pose(h, r), dtype=float)
         pose = T_rest if T is None else T
         span = max(h, 2 * r, 0.3) * 0.8 + (0 if T is None else np.abs(T[:2, 3]).max())
         fig = plt.figure(figsize=(4.6, 3.6))
@@ -382,7 +147,7 @@ def figures(variant: dict, answers: dict, folder: pathlib.Path) -> dict:
         names[f"ex2-{role}"] = f"ex2-{role}.png"
     # Exercise 3 (solution): the workspace with its vertices
     fig, ax = plt.subplots(figsize=(5.2, 4.2))
-    plot_boundary(answers["ex3"]["_boundary"], ax=ax, color="gold", fontsize=10)
+    plot_boundary(solutions["ex3"].result, ax=ax, color="gold", fontsize=10)
     q1m, q1M, q2m, q2M = (_f(d["ex3"][k]) for k in ("q1_min", "q1_max", "q2_min", "q2_max"))
     ax.add_patch(plt.Rectangle((q2m, q1m), q2M - q2m, q1M - q1m, fill=False, ls="--", color="0.4"))
     ax.set(xlabel="$x_w$ [m]", ylabel="$y_w$ [m]")
@@ -402,7 +167,7 @@ def figures(variant: dict, answers: dict, folder: pathlib.Path) -> dict:
     lim = 0.5
     for k, t in enumerate(d["ex5"]["targets"], start=1):
         px, py, al = _f(t["p_x"]), _f(t["p_y"]), _f(t["alpha"])
-        rad = abs(L5 * math.cos(al))
+        rad = ws1_radius(al, L5)
         color = f"C{k - 1}"
         ax.add_patch(plt.Circle((0, 0), rad, fill=False, color=color, ls="--", lw=1.2))
         ax.plot(px, py, "o", color=color, ms=7, mfc="none" if answers["ex5"][k - 1]["kind"] == "none" else color)
@@ -461,9 +226,9 @@ class Exercise:
         self.choices = {}      # key -> options, for a str answer
 
 
-def build(variant: dict, answers: dict, checks: dict, figs: dict) -> list:
+def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
     """The five exercises of the variant as text."""
-    d = variant["data"]
+    d, answers = variant["data"], answers_of(solutions)
     out = []
     # ---- 1
     e = Exercise(1, "Orientation")
@@ -493,9 +258,10 @@ def build(variant: dict, answers: dict, checks: dict, figs: dict) -> list:
                    "$\\psi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{12}, \\pm R_{32}\\}$.")
         e.boxes = _ex1_boxes(a1["sigma"], c1, p1, s1)
     else:
-        (_, chi), (comb, value) = a1["fixed"].items()
-        tex_comb = "\\phi + \\psi" if "+" in comb else "\\phi - \\psi"
-        family = (f"{_num(value)} - \\phi" if "+" in comb
+        rpy = solutions["ex1"].result             # the package's RPYSolution: the fixed combination
+        chi, value, plus = float(rpy.middle), float(rpy.value), rpy.combination == "sum"
+        tex_comb = "\\phi + \\psi" if plus else "\\phi - \\psi"
+        family = (f"{_num(value)} - \\phi" if plus
                   else f"\\phi {'-' if value >= 0 else '+'} {_num(abs(value))}")
         sol.append(f"Singular ($\\sigma = 0$, $\\chi = {_num(chi)}$): infinitely many solutions; only "
                    f"${tex_comb} = {_num(value)}$ rad is fixed: any $\\phi$ with $\\psi = {family}$ "
@@ -720,27 +486,27 @@ def _keys_html(label, e) -> str:
 
 # ------------------------------------------------------------------ writing
 def make(seed: int):
-    """Draw, solve and check one variant: (variant, answers, checks)."""
+    """Draw, solve and check one variant: (variant, solutions, checks)."""
     variant = draw(seed)
-    answers = solve_all(variant)
-    checks = check_all(variant, answers)
-    return variant, answers, checks
+    solutions = solve_all(variant)
+    checks = check_all(variant, solutions)
+    return variant, solutions, checks
 
 
 def write_variant(seed: int, out: pathlib.Path) -> dict:
     t0 = time.perf_counter()
-    variant, answers, checks = make(seed)
+    variant, solutions, checks = make(seed)
     t1 = time.perf_counter()
     if out.exists():
         shutil.rmtree(out)
-    figs = figures(variant, answers, out / "figures")
-    exercises = build(variant, answers, checks, figs)
+    figs = figures(variant, solutions, out / "figures")
+    exercises = build(variant, solutions, checks, figs)
     statement, solution = markdown(variant, exercises)
     (out / "statement.md").write_text(statement + "\n", encoding="utf-8")
     (out / "solution.md").write_text(solution + "\n", encoding="utf-8")
     (out / "page.md").write_text(page(variant, exercises, "figures") + "\n", encoding="utf-8")
     t2 = time.perf_counter()
-    return {"variant": variant, "answers": answers, "checks": checks, "solve_check_s": t1 - t0,
+    return {"variant": variant, "answers": answers_of(solutions), "solutions": solutions, "checks": checks, "solve_check_s": t1 - t0,
             "write_s": t2 - t1}
 
 
@@ -752,9 +518,9 @@ def write_practice(folder: pathlib.Path, seeds=PRACTICE_SEEDS) -> None:
     (folder / ".gitignore").write_text("# generated by robotics1 variant --practice (./run build)\n*\n")
     items = []
     for seed in seeds:
-        variant, answers, checks = make(seed)
-        figs = figures(variant, answers, folder / f"seed-{seed}")
-        exercises = build(variant, answers, checks, figs)
+        variant, solutions, checks = make(seed)
+        figs = figures(variant, solutions, folder / f"seed-{seed}")
+        exercises = build(variant, solutions, checks, figs)
         (folder / f"seed-{seed}.md").write_text(page(variant, exercises, f"seed-{seed}") + "\n", encoding="utf-8")
         edges = "; ".join(f"Exercise {ex[-1]}: {n}" for ex, n in variant["notes"].items())
         items.append(f"- [Practice set {seed}](seed-{seed}.md) — {edges}.")

@@ -1,0 +1,154 @@
+r"""Exercise 1, specified: ZXY Euler angles and an axis-angle rotation, then YXY RPY angles.
+
+``R_i`` from ZXY Euler angles (moving axes), ``R_f`` from axis-angle (the
+axis normalised), ``R_if = R_i^T R_f`` and its YXY RPY angles (fixed axes)
+with their case. For a singular ``R_if`` (``sigma = |sin chi| = 0``) the
+solutions are empty and ``fixed`` gives the middle angle and the fixed
+combination of the outer two.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import sympy as sp
+
+from ..rotations import SEQUENCES, euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
+from ..rotations import scipy_sequence
+from .spec import Answer, Control, Datum, Exercise
+
+#: the edge cases a practice variant may get
+EDGE_CASES = ("chi = 0", "chi = pi", "theta = pi")
+
+#: the JSON field of the fixed combination of a singular case, by the package's name of it
+COMBINATION_FIELD = {"sum": "phi + psi", "difference": "phi - psi"}
+
+
+def angle_on_grid(rng, lo=-11, hi=12, step=12, nonzero=False) -> str:
+    """``k pi / step`` as an exact string, ``k`` drawn in ``[lo, hi)`` (not 0 if ``nonzero``)."""
+    while True:
+        k = int(rng.integers(lo, hi))
+        if k or not nonzero:
+            return str(sp.pi * k / step)
+
+
+def _axis(rng) -> str:
+    while True:
+        v = rng.integers(-2, 3, size=3)
+        if v.any():
+            return ", ".join(str(int(c)) for c in v)
+
+
+def draw(rng, edge: bool):
+    """New data: angles on a pi/12 grid, an axis of small integers; an edge case if ``edge``."""
+    if edge:
+        which = EDGE_CASES[int(rng.integers(3))]
+        gamma, theta = angle_on_grid(rng, nonzero=True), angle_on_grid(rng, 1, 12, nonzero=True)
+        sign = int(rng.choice([-1, 1]))
+        if which == "chi = 0":      # R_i = Ry(gamma), R_f about +-y_w: R_if = Ry(.)
+            return dict(alpha="0", beta="0", gamma=gamma, axis=f"0, {sign}, 0", theta=theta), f"edge case: {which}"
+        if which == "chi = pi":     # R_i = Rx(pi) Ry(gamma), R_f = Ry(.): R_if = Ry(.) Rx(pi) Ry(.)
+            return dict(alpha="0", beta="pi", gamma=gamma, axis=f"0, {sign}, 0", theta=theta), f"edge case: {which}"
+        return (dict(alpha=angle_on_grid(rng), beta=angle_on_grid(rng), gamma=angle_on_grid(rng), axis=_axis(rng),
+                     theta="pi"), f"edge case: {which}")
+    return dict(alpha=angle_on_grid(rng), beta=angle_on_grid(rng), gamma=angle_on_grid(rng), axis=_axis(rng),
+                theta=angle_on_grid(rng, 1, 12, nonzero=True)), None
+
+
+def _matrix(M) -> list:
+    return (np.asarray(M, dtype=float) + 0.0).tolist()
+
+
+def compute(alpha, beta, gamma, axis, theta):
+    """Every answer, and the package's result of the inverse problem (``RPYSolution``)."""
+    r = np.array([float(c) for c in axis])
+    # scaled by a power of 2 first (exact): the norm of a huge axis (1e300) would
+    # overflow and that of a tiny one (1e-300) underflow to 0
+    r = np.ldexp(r, -math.frexp(float(np.max(np.abs(r))))[1])
+    r = r / np.linalg.norm(r)
+    R_i = rotation_from_euler("ZXY", tuple(float(v) for v in (alpha, beta, gamma)), axes="moving")
+    R_f = rotation_from_axis_angle(r, float(theta))
+    R_if = R_i.T @ R_f
+    sol = euler_from_rotation(R_if, "YXY", axes="fixed")
+    f = lambda v: float(v) + 0.0   # noqa: E731
+    out = {"R_i": _matrix(R_i), "R_f": _matrix(R_f), "R_if": _matrix(R_if), "kind": sol.kind,
+           "sigma": f(sol.measure), "solutions": [[f(a) for a in s] for s in sol.solutions],
+           "axis_unit": [f(c) for c in r]}
+    if sol.kind == "singular":
+        out["fixed"] = {"chi": f(sol.middle), COMBINATION_FIELD[sol.combination]: f(sol.value)}
+    return out, sol
+
+
+def check(d: dict, a: dict, solution) -> list:
+    """The answers verified by scipy's ``Rotation`` (independent of the package)."""
+    from scipy.spatial.transform import Rotation
+
+    from .parse import as_float, close
+
+    ang = [as_float(d[k]) for k in ("alpha", "beta", "gamma")]
+    axis = np.array([as_float(c) for c in str(d["axis"]).split(",")])
+    R_i = Rotation.from_euler("ZXY", ang).as_matrix()              # scipy: upper case = intrinsic (moving)
+    R_f = Rotation.from_rotvec(axis / np.linalg.norm(axis) * as_float(d["theta"])).as_matrix()
+    R_if = R_i.T @ R_f
+    worst = max(close(a["R_i"], R_i, 1e-12, "R_i"), close(a["R_f"], R_f, 1e-12, "R_f"),
+                close(a["R_if"], R_if, 1e-12, "R_if"))
+    done = [f"R_i, R_f, R_if equal scipy's Rotation (ZXY intrinsic, rotation vector) to {worst:.0e}"]
+    sigma = math.hypot(R_if[1, 0], R_if[1, 2])
+    if a["kind"] == "regular":
+        assert sigma > 1e-9 and len(a["solutions"]) == 2
+        errs = []
+        for triple in a["solutions"]:
+            errs.append(close(Rotation.from_euler("yxy", triple).as_matrix(), R_if, 1e-10, "YXY solution"))
+            errs.append(close(R_i @ Rotation.from_euler("yxy", triple).as_matrix() @ R_f.T, np.eye(3), 1e-10,
+                              "R_i R_if(solution) R_f^T"))
+        done.append(f"both YXY triples rebuild R_if with scipy (extrinsic yxy) and R_i R_if R_f^T = I, "
+                    f"to {max(errs):.0e}")
+    else:
+        assert sigma < 1e-9, f"singular answer but sigma = {sigma}"
+        field = COMBINATION_FIELD[solution.combination]
+        chi, value, plus = a["fixed"]["chi"], a["fixed"][field], solution.combination == "sum"
+        errs = []
+        for t in np.linspace(-3, 3, 7):
+            third = value - t if plus else t - value
+            errs.append(close(Rotation.from_euler("yxy", [t, chi, third]).as_matrix(), R_if, 1e-10,
+                              "singular family"))
+        done.append(f"sigma from the matrix is {sigma:.1e}: singular; 7 members of the family "
+                    f"({field} = {value:.4f}) rebuild R_if to {max(errs):.0e}")
+    return done
+
+
+_ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 36)
+
+SPEC = Exercise(
+    key="ex1",
+    title="Orientation: ZXY Euler angles, axis-angle, YXY RPY angles",
+    data=(
+        Datum("alpha", "the first ZXY Euler angle (about z)", "rad", r"\alpha"),
+        Datum("beta", "the second ZXY Euler angle (about the new x)", "rad", r"\beta"),
+        Datum("gamma", "the third ZXY Euler angle (about the new y)", "rad", r"\gamma"),
+        Datum("axis", "the rotation axis of R_f (normalised)", "", r"\mathbf{r}", assume="nonzero", size=3),
+        Datum("theta", "the rotation angle of R_f", "rad", r"\theta"),
+    ),
+    answers=(
+        Answer("R_i", "the initial orientation, from the ZXY Euler angles", "", r"\mathbf{R}_i"),
+        Answer("R_f", "the final orientation, from axis-angle", "", r"\mathbf{R}_f"),
+        Answer("R_if", "the relative rotation R_i^T R_f", "", r"\mathbf{R}_{if}"),
+        Answer("kind", "regular or singular (the YXY inverse problem)"),
+        Answer("sigma", "|sin chi|, the distance from the singularity", "", r"\sigma"),
+        Answer("solutions", "the YXY RPY angles (phi, chi, psi)", "rad", r"(\varphi, \chi, \psi)"),
+    ),
+    controls=(
+        Control("convention", "sequence", "dropdown", start=("YXY", "fixed"),
+                options=tuple((f"{seq} about {axes} axes ({scipy_sequence(seq, axes)!r} in scipy)", (seq, axes))
+                              for axes in ("moving", "fixed") for seq in SEQUENCES)),
+        Control("a1", "1st angle", **_ANGLE),
+        Control("a2", "2nd angle", **_ANGLE),
+        Control("a3", "3rd angle", **_ANGLE),
+    ),
+    compute=compute,
+    check=check,
+    draw=draw,
+    package_names={"angles[0]": "alpha", "angles[1]": "beta", "angles[2]": "gamma", "angles": "alpha, beta, gamma",
+                   "r": "axis", "R": "axis"},
+)

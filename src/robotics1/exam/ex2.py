@@ -1,0 +1,79 @@
+r"""Exercise 2, specified: the final pose of a cylinder that rolls, then turns twice.
+
+The cylinder (height ``h``, radius ``r``) rolls without slipping by ``d``
+along ``y_w``, turns by ``vartheta`` about ``z_w``, then by ``varphi`` about
+its current ``z_c``: the answer is its final pose ``wTc``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import sympy as sp
+
+from ..models.rolling_cylinder import cylinder_pose, initial_pose
+from .ex1 import angle_on_grid
+from .spec import Answer, Control, Datum, Exercise, Grid
+
+EDGE_CASE = "edge case: d = pi r / 2, a quarter turn (x_c ends along -z_w before the turns)"
+
+
+def draw(rng, edge: bool):
+    """New data: a cylinder on a 5 cm grid, a distance, two turns on a pi/6 grid; the quarter turn if ``edge``."""
+    h, r = SPEC.datum("h").grid.draw(rng), SPEC.datum("r").grid.draw(rng)
+    d = str(sp.pi * sp.Rational(r) / 2) if edge else SPEC.datum("d").grid.draw(rng)
+    data = dict(h=h, r=r, d=d, vartheta=angle_on_grid(rng, -5, 7, 6, nonzero=True),
+                varphi=angle_on_grid(rng, -5, 7, 6, nonzero=True))
+    return data, (EDGE_CASE if edge else None)
+
+
+def compute(h, r, d, vartheta, varphi):
+    """The final pose, as a nested list and as the package's 4x4 array."""
+    T = cylinder_pose(*(float(v) for v in (h, r, d, vartheta, varphi)))
+    return {"wTc": (np.asarray(T, dtype=float) + 0.0).tolist()}, T
+
+
+def check(d: dict, a: dict, pose) -> list:
+    """The pose rebuilt with scipy's ``Rotation``: rolling without slipping turns the body by
+    ``-d/r`` about ``z_c`` while its axis moves by ``d``; only the rest pose comes from the model."""
+    from scipy.spatial.transform import Rotation
+
+    from .parse import as_float, close
+
+    h, r, dd, th, ph = (as_float(d[k]) for k in SPEC.keys)
+    T = np.array(a["wTc"])
+    Rz = Rotation.from_euler("z", th).as_matrix()
+    rest = np.asarray(initial_pose(h, r), dtype=float)
+    e1 = close(T[:3, 3], Rz @ (rest[:3, 3] + [0, dd, 0]), 1e-12, "origin")
+    e2 = close(T[:3, :3], Rz @ rest[:3, :3] @ Rotation.from_euler("z", ph - dd / r).as_matrix(), 1e-12, "rotation")
+    return [f"origin = Rz(vartheta) (h/2, d, r) and R = Rz(vartheta) R_in Rz(varphi - d/r) by scipy, "
+            f"to {max(e1, e2):.0e}"]
+
+
+_ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 24)
+
+SPEC = Exercise(
+    key="ex2",
+    title="The pose of a rolling cylinder",
+    data=(
+        Datum("h", "the cylinder's height", "m", "h", assume="> 0", grid=Grid(0.2, 1.0, 0.05)),
+        Datum("r", "the cylinder's radius", "m", "r", assume="> 0", grid=Grid(0.05, 0.3, 0.05)),
+        Datum("d", "the rolled distance", "m", "d", assume=">= 0", note="(the exam's d > 0)",
+              grid=Grid(0.2, 3.0, 0.1)),
+        Datum("vartheta", "the turn about z_w", "rad", r"\vartheta"),
+        Datum("varphi", "the turn about the current z_c", "rad", r"\varphi"),
+    ),
+    answers=(Answer("wTc", "the cylinder's final pose in the world frame", "m", r"{}^w\mathbf{T}_c"),),
+    controls=(
+        Control("h", "h [m]", lo=0.1, hi=1.0, step=0.05, datum="h"),
+        Control("r", "r [m]", lo=0.05, hi=0.5, step=0.05, datum="r"),
+        Control("d", "d [m]", lo=0.0, hi=3.0, step=0.05, datum="d"),
+        Control("vartheta", "ϑ [rad]", datum="vartheta", **_ANGLE),
+        Control("varphi", "φ [rad]", datum="varphi", **_ANGLE),
+    ),
+    compute=compute,
+    check=check,
+    draw=draw,
+    package_names={"rolled angle": "rolled angle", "angle": "d/r"},
+)

@@ -1,0 +1,133 @@
+r"""Exercise 5, specified: closed-form inverse kinematics of the RPPR robot, classified.
+
+For the task target ``(p_x, p_y, p_z, alpha)`` the answer is the class of the
+inverse problem (``regular``: two solutions; ``singular-single``: one, on the
+singular cylinder; ``singular-infinite``: ``q1`` free on ``z_0``; ``none``)
+with every solution, or what is fixed when ``q1`` is free. The exam asks it
+for four targets (the data file's ``[ex5.targets]``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import sympy as sp
+
+from ..models import rppr_robot as rppr
+from .spec import Answer, Control, Datum, Exercise, Grid
+
+#: the classes, in the order of the exam's cases (the package's own tuple)
+KINDS = rppr.KINDS
+
+
+def fk_rppr(q, L):
+    """The task vector from Table 1: the product of the four DH matrices, written out
+    (independent of the package's DH code)."""
+    def A(alpha, a_, d_, theta):
+        ca, sa, ct, st = math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta)
+        return np.array([[ct, -st * ca, st * sa, a_ * ct], [st, ct * ca, -ct * sa, a_ * st],
+                         [0, sa, ca, d_], [0, 0, 0, 1]])
+    q1, q2, q3, q4 = q
+    T = A(0, 0, 0, q1) @ A(math.pi / 2, 0, q2, 0) @ A(0, 0, q3, 0) @ A(0, L, 0, q4)
+    return np.array([*T[:3, 3], q4])
+
+
+def draw_target(rng, kind: str, L) -> dict:
+    """A target of the class ``kind`` for the exact link length ``L``: on a 1/2 m grid, the
+    orientation on a pi/6 grid, its position placed against the singular cylinder
+    (:func:`robotics1.models.rppr_robot.ws1_radius`) as the class asks."""
+    alpha = sp.pi * int(rng.integers(-5, 7)) / 6
+    c = rppr.ws1_radius(alpha, L)
+    pz = SPEC.datum("p_z").grid.draw(rng)
+    if kind == "singular-infinite":
+        return dict(p_x="0", p_y="0", p_z=pz, alpha=str(sp.pi / 2 * int(rng.choice([-1, 1]))))
+    if kind == "singular-single":
+        while c == 0:
+            alpha = sp.pi * int(rng.integers(-2, 3)) / 6
+            c = rppr.ws1_radius(alpha, L)
+        t = sp.pi * int(rng.integers(-3, 5)) / 4
+        return dict(p_x=str(sp.nsimplify(c * sp.cos(t))), p_y=str(sp.nsimplify(c * sp.sin(t))), p_z=pz,
+                    alpha=str(alpha))
+    if kind == "none":          # strictly inside the cylinder of radius c >= L/2
+        alpha = sp.pi * int(rng.integers(-2, 3)) / 6
+        c = rppr.ws1_radius(alpha, L)
+        rho = c * sp.Rational(int(rng.integers(0, 5)), 5)
+        t = sp.pi * int(rng.integers(-3, 5)) / 4
+        return dict(p_x=str(sp.nsimplify(rho * sp.cos(t))), p_y=str(sp.nsimplify(rho * sp.sin(t))), p_z=pz,
+                    alpha=str(alpha))
+    while True:                 # regular: clear of the cylinder by more than 1/2 m in rho^2
+        px, py = SPEC.datum("p_x").grid.draw(rng), SPEC.datum("p_y").grid.draw(rng)
+        if sp.Rational(px) ** 2 + sp.Rational(py) ** 2 - c ** 2 > sp.Rational(1, 2):
+            return dict(p_x=px, p_y=py, p_z=pz, alpha=str(alpha))
+
+
+def draw(rng, edge: bool):
+    """A link length and three targets: a regular one and two of the other classes (or regular)."""
+    L = SPEC.datum("L").grid.draw(rng)
+    kinds = ["regular"] + list(rng.choice(["singular-single", "singular-infinite", "none", "regular"], size=2,
+                                          replace=False))
+    targets = [draw_target(rng, kind, sp.Rational(L)) for kind in kinds]
+    return dict(L=L, targets=targets), "targets drawn as: " + ", ".join(kinds)
+
+
+def compute(L, p_x, p_y, p_z, alpha):
+    """The answers, and the package's ``RPPRInverse``."""
+    res = rppr.inverse_kinematics([float(v) for v in (p_x, p_y, p_z, alpha)], float(L))
+    f = lambda v: float(v) + 0.0   # noqa: E731
+    fixed = {k: f(v) for k, v in dict(res.fixed).items()} if res.kind == "singular-infinite" else {}
+    return {"kind": res.kind, "solutions": [[f(v) for v in q] for q in res.solutions], "fixed": fixed,
+            "margin": f(res.measure), "reason": res.reason}, res
+
+
+def check(d: dict, a: dict, result=None) -> list:
+    """One target's answer verified by the written-out DH product (and least squares for ``none``)."""
+    from scipy.optimize import least_squares
+
+    from .parse import as_float, close
+
+    L = as_float(d["L"])
+    r_d = np.array([as_float(d[c]) for c in ("p_x", "p_y", "p_z", "alpha")])
+    if a["kind"] in ("regular", "singular-single"):
+        err = max(close(fk_rppr(q, L), r_d, 1e-9, "FK of the target") for q in a["solutions"])
+        return [f"({a['kind']}): the DH product of each solution gives r_d to {err:.0e}"]
+    if a["kind"] == "singular-infinite":
+        f = a["fixed"]
+        err = max(close(fk_rppr([q1, f["q2"], f["q3"], f["q4"]], L), r_d, 1e-9, "the family")
+                  for q1 in np.linspace(-math.pi, math.pi, 9))
+        return [f"(q1 free): 9 values of q1 all give r_d, to {err:.0e}"]
+    best = min(np.linalg.norm(least_squares(lambda q: fk_rppr(q, L) - r_d, x0=x0).fun)
+               for x0 in ([0, 0, 1, 0], [2, 1, -1, 1], [-2, 0, 0.5, -1]))
+    assert best > 1e-3, f"least squares reached the target ({best})"
+    return [f"(none): least squares from 3 starts stays {best:.3f} away"]
+
+
+SPEC = Exercise(
+    key="ex5",
+    title="Closed-form inverse kinematics and singularities of an RPPR robot",
+    data=(
+        Datum("L", "the last link's length", "m", "L", assume="> 0", grid=Grid(0.5, 2.0, 0.25)),
+        Datum("p_x", "the target's x", "m", "p_x", grid=Grid(-3, 3, 0.5)),
+        Datum("p_y", "the target's y", "m", "p_y", grid=Grid(-3, 3, 0.5)),
+        Datum("p_z", "the target's z", "m", "p_z", grid=Grid(0, 5, 0.5)),
+        Datum("alpha", "the target's orientation angle", "rad", r"\alpha"),
+    ),
+    answers=(
+        Answer("kind", "the class of the inverse problem (" + ", ".join(KINDS) + ")"),
+        Answer("solutions", "every solution q = (q1, q2, q3, q4)", "rad, m, m, rad", r"\mathbf{q}"),
+        Answer("fixed", "what is fixed when q1 is free (singular-infinite)", "m, m, rad"),
+    ),
+    controls=(
+        Control("p_x", "p_x [m]", lo=-3, hi=3, step=0.05, datum="p_x"),
+        Control("p_y", "p_y [m]", lo=-3, hi=3, step=0.05, datum="p_y"),
+        Control("p_z", "p_z [m]", lo=0, hi=5, step=0.05, datum="p_z"),
+        Control("alpha_d", "alpha [rad]", lo=-math.pi, hi=math.pi, step=math.pi / 24, datum="alpha"),
+        Control("L_len", "L [m]", lo=0.5, hi=2.5, step=0.1, datum="L"),
+    ),
+    compute=compute,
+    check=check,
+    draw=draw,
+    exam_target="r_d1",
+    package_names={"r_d[0]": "p_x", "r_d[1]": "p_y", "r_d[2]": "p_z", "r_d[3]": "alpha",
+                   "r_d": "(p_x, p_y, p_z, alpha)"},
+)

@@ -1,0 +1,51 @@
+"""The answers of ``robotics1 solve`` as readable text (``--decimals``)."""
+
+from __future__ import annotations
+
+__all__ = ["format_text"]
+
+_EXTRAS = ("fixed", "margin", "reason")
+
+
+def _fmt(x, decimals):
+    return f"{x + 0.0:.{decimals}f}"
+
+
+def _rows(M, decimals, indent="  "):
+    width = max(len(_fmt(v, decimals)) for row in M for v in row)
+    return "\n".join(indent + "[" + "  ".join(_fmt(v, decimals).rjust(width) for v in row) + "]" for row in M)
+
+
+def format_text(exercise: str, answers: dict, decimals: int = 4) -> str:
+    """The answers as readable text, at ``decimals`` decimals."""
+    from . import ANSWERS
+
+    lines = []
+    for key in ANSWERS[exercise] + tuple(k for k in _EXTRAS if k in answers and k not in ANSWERS[exercise]):
+        value = answers[key]
+        if key in ("R_i", "R_f", "R_if", "wTc"):
+            lines.append(f"{key} =\n{_rows(value, decimals)}")
+        elif key == "solutions":
+            names = "(phi, chi, psi) [rad]" if exercise == "ex1" else "q = (q1, q2, q3, q4) [rad, m, m, rad]"
+            body = "\n".join("  (" + ", ".join(_fmt(v, decimals) for v in s) + ")" for s in value)
+            if not body:
+                body = {"singular": "  infinitely many: only the fixed values below are determined",
+                        "singular-infinite": "  infinitely many: q1 is free, the fixed values below"}.get(
+                    answers.get("kind"), "  none")
+            lines.append(f"solutions {names}:\n{body}")
+        elif key == "vertices":
+            body = "\n".join(f"  P{k} = ({_fmt(x, decimals)}, {_fmt(y, decimals)})"
+                             for k, (x, y) in enumerate(value, start=1))
+            lines.append(f"vertices (x_w, y_w), counter-clockwise:\n{body}")
+        elif key == "pieces":
+            lines.append("pieces = " + ", ".join(f"P{k}-P{k % len(value) + 1} {p}" for k, p in enumerate(value, 1)))
+        elif key == "fixed":
+            lines.append("fixed: " + (", ".join(f"{k} = {_fmt(v, decimals)}" for k, v in value.items()) or "-"))
+        elif isinstance(value, int):
+            lines.append(f"{key} = {value}")
+        elif isinstance(value, float):
+            lines.append(f"{key} = {value:.{decimals}g}" if abs(value) >= 10 ** 5 or 0 < abs(value) < 10 ** -decimals
+                         else f"{key} = {_fmt(value, decimals)}")
+        else:
+            lines.append(f"{key} = {value}")
+    return "\n".join(lines)
