@@ -301,11 +301,11 @@ def ex5_functions() -> tuple[list[str], dict]:
            js_function("rppr_frames", (*q, L), [sp.Matrix(T) for T in chain.transforms(list(q))])]
     # the quantities that classify (rppr.inverse_kinematics): c = L cos(alpha),
     # rho = |(p_x, p_y)|, margin = rho - |c|, the fixed q2, q4
-    c_, q2_, q4_ = rppr._c_q2_q4(pz, alpha, L, backend(pz, alpha, L))
+    c_, q2_, q4_ = rppr.fixed_joints(pz, alpha, L)
     rho = Hypot(px, py)                     # math.hypot(px, py) in the package
     radius = rppr.ws1_radius(alpha, L)      # |c|
     margin = rho - radius
-    y1, x1 = rppr._atan2_args(px, py, c_, 0)
+    y1, x1 = rppr.q1_atan2_arguments(px, py, c_, 0)
     target = (px, py, pz, alpha, L)
     out.append(js_function("rppr_classify", target, {
         "c": c_, "rho": rho, "margin": margin, "radius": radius,
@@ -317,8 +317,15 @@ def ex5_functions() -> tuple[list[str], dict]:
     for sign, name in ((+1, "plus"), (-1, "minus")):
         q3 = sign * sp.sqrt(margin * (rho + radius))
         out.append(js_function(f"rppr_branch_{name}", target,
-                               [sp.atan2(*rppr._atan2_args(px, py, c_, q3)), q2_, q3, q4_]))
-    return out, {"RPPR_TOL": _default(rppr.inverse_kinematics, "tol"), "RPPR_KINDS": list(rppr.KINDS)}
+                               [sp.atan2(*rppr.q1_atan2_arguments(px, py, c_, q3)), q2_, q3, q4_]))
+    # the class: the package's decision table (rppr.CLASSIFICATION) printed as one function,
+    # the index of the first condition that holds into RPPR_CLASSES
+    m, spread, tol = sp.symbols("margin spread tol", real=True)
+    classes = [kind for kind, _ in rppr.CLASSIFICATION]
+    decide = sp.Piecewise(*((k, cond) for k, (_, cond) in enumerate(rppr.CLASSIFICATION)))
+    out.append(js_function("rppr_class_index", (m, spread, tol), decide))
+    return out, {"RPPR_TOL": _default(rppr.inverse_kinematics, "tol"), "RPPR_KINDS": list(rppr.KINDS),
+                 "RPPR_CLASSES": classes}
 
 
 # --------------------------------------------------------------------------- #

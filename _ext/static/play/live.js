@@ -438,14 +438,12 @@ const R1Live = {
     const [px, py, pz, alpha] = target;
     const k = G.rppr_classify(px, py, pz, alpha, L);
     const base = { radius: k.radius, margin: k.margin, fixed: {}, solutions: [] };
-    if (k.margin < -tol) { return { ...base, kind: "none" }; }
-    if (k.margin <= tol) {
-      if (k.rho + Math.abs(k.c) <= tol) {
-        return { ...base, kind: "singular-infinite", fixed: { q2: k.q2, q3: 0, q4: k.q4 } };
-      }
-      return { ...base, kind: "singular-single", solutions: [[k.q1_single, k.q2, 0, k.q4]] };
-    }
-    return { ...base, kind: "regular", solutions: [G.rppr_branch_plus(px, py, pz, alpha, L), G.rppr_branch_minus(px, py, pz, alpha, L)] };
+    // the class by the package's own decision table (rppr.CLASSIFICATION, generated)
+    const kind = G.consts.RPPR_CLASSES[G.rppr_class_index(k.margin, k.rho + Math.abs(k.c), tol)];
+    if (kind === "none") { return { ...base, kind: kind }; }
+    if (kind === "singular-infinite") { return { ...base, kind: kind, fixed: { q2: k.q2, q3: 0, q4: k.q4 } }; }
+    if (kind === "singular-single") { return { ...base, kind: kind, solutions: [[k.q1_single, k.q2, 0, k.q4]] }; }
+    return { ...base, kind: kind, solutions: [G.rppr_branch_plus(px, py, pz, alpha, L), G.rppr_branch_minus(px, py, pz, alpha, L)] };
   },
   rpprSummary(ik) {                    // RPPRInverse.summary
     const f = q => "(" + q.map(x => fixed(x + 0, 4)).join(", ") + ")";

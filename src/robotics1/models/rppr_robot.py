@@ -56,7 +56,7 @@ from typing import ClassVar
 import numpy as np
 import sympy as sp
 
-from .._backend import NUMERIC, inputs
+from .._backend import NUMERIC, backend, inputs
 from ..dh import DHChain, DHLink
 from ..results import InverseSolution, format_values
 from ..validation import finite, number, positive, tolerance, vector
@@ -64,6 +64,10 @@ from ..validation import finite, number, positive, tolerance, vector
 __all__ = [
     "EXAM",
     "KINDS",
+    "CLASSIFICATION",
+    "classify",
+    "fixed_joints",
+    "q1_atan2_arguments",
     "RPPRInverse",
     "dh_chain",
     "task_vector",
@@ -79,6 +83,31 @@ __all__ = [
 
 #: The four classes of the inverse problem, in the order of the exam's cases.
 KINDS = ("regular", "singular-infinite", "none", "singular-single")
+
+_margin, _spread, _tol = sp.symbols("margin spread tol", real=True)
+#: How :func:`inverse_kinematics` decides the class: the first condition that holds names
+#: it, on the signed distance ``margin = rho - |c|`` of the target from the singular
+#: cylinder, ``spread = rho + |c|`` and the tolerance ``tol`` (sympy relations of the symbols
+#: ``margin spread tol``). The live widgets' JavaScript is printed from this table
+#: (:mod:`robotics1.jsgen`): the class is decided by the same conditions in both.
+CLASSIFICATION = (
+    ("none", _margin < -_tol),
+    ("singular-infinite", (_margin <= _tol) & (_spread <= _tol)),
+    ("singular-single", _margin <= _tol),
+    ("regular", sp.true),
+)
+_CLASSIFIERS = tuple((kind, sp.lambdify((_margin, _spread, _tol), cond, "math")) for kind, cond in CLASSIFICATION)
+
+
+def classify(margin: float, spread: float, tol: float) -> str:
+    """The class of the inverse problem by :data:`CLASSIFICATION` (floats in, a kind of :data:`KINDS` out).
+
+    Examples
+    --------
+    >>> classify(0.5, 2.5, 1e-9), classify(0.0, 3.0, 1e-9), classify(0.0, 0.0, 1e-9), classify(-1.0, 2.0, 1e-9)
+    ('regular', 'singular-single', 'singular-infinite', 'none')
+    """
+    return next(kind for kind, holds in _CLASSIFIERS if holds(margin, spread, tol))
 
 #: The exam's data: the link length L [m] and the four targets r_d = (p_x, p_y, p_z, alpha).
 EXAM = {
@@ -252,7 +281,7 @@ def branch(r_d, L, sign: int = +1):
     bk, ((px, py, pz, alpha), L) = inputs({"r_d": _target(r_d), "L": _check_L(L)})
     shown = [px, py, pz, alpha]
     with np.errstate(over="ignore", invalid="ignore"):   # floats: an overflow is refused just below
-        c, q2, q4 = _c_q2_q4(pz, alpha, L, bk)
+        c, q2, q4 = fixed_joints(pz, alpha, L, bk)
         radicand = _q3_squared(px, py, c)
     radicand = finite(radicand, "r_d", shown, "p_x^2 + p_y^2 - L^2 cos^2(alpha)")
     if (radicand.is_negative if bk.symbolic else radicand < 0):
@@ -262,7 +291,7 @@ def branch(r_d, L, sign: int = +1):
             "use inverse_kinematics, which classifies the target.")
     q3 = sign * bk.sqrt(radicand)
     with np.errstate(over="ignore", invalid="ignore"):
-        y, x = _atan2_args(px, py, c, q3)
+        y, x = q1_atan2_arguments(px, py, c, q3)
     y, x = finite([y, x], "r_d", shown, "the atan2 arguments of eq. (6)")
     if (y.is_zero and x.is_zero) if bk.symbolic else (y == 0 and x == 0):
         raise ValueError(
@@ -273,8 +302,16 @@ def branch(r_d, L, sign: int = +1):
     return q if bk.symbolic else q.ravel()
 
 
-def _c_q2_q4(pz, alpha, L, bk):
-    """``c = L cos(alpha)``, and eqs. (2), (3): ``q2 = p_z - L sin(alpha)``, ``q4 = alpha``."""
+def fixed_joints(pz, alpha, L, bk=None):
+    """``c = L cos(alpha)``, and eqs. (2), (3): ``q2 = p_z - L sin(alpha)``, ``q4 = alpha``
+    (numbers or sympy expressions; ``bk``: the backend, found from the arguments if not given).
+
+    Examples
+    --------
+    >>> fixed_joints(4.0, 0.0, 1.5)
+    (1.5, 4.0, 0.0)
+    """
+    bk = backend(pz, alpha, L) if bk is None else bk
     return L * bk.cos(alpha), pz - L * bk.sin(alpha), alpha
 
 
@@ -285,8 +322,14 @@ def _q3_squared(px, py, c):
     return px * px + py * py - c * c
 
 
-def _atan2_args(px, py, c, q3):
-    """``(y, x)`` of eq. (6), ``q1 = atan2(y, x)``."""
+def q1_atan2_arguments(px, py, c, q3):
+    """``(y, x)`` of eq. (6), ``q1 = atan2(y, x)``, with ``c = L cos(alpha)`` (:func:`fixed_joints`).
+
+    Examples
+    --------
+    >>> q1_atan2_arguments(0.0, 1.5, 1.5, 0.0)
+    (2.25, 0.0)
+    """
     return py * c + px * q3, px * c - py * q3
 
 
@@ -419,7 +462,7 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     tol = tolerance(tol)
 
     with np.errstate(over="ignore", invalid="ignore"):   # an overflow is refused just below
-        c, q2, q4 = _c_q2_q4(pz, alpha, L, NUMERIC)
+        c, q2, q4 = fixed_joints(pz, alpha, L, NUMERIC)
     c = float(c)
     q2 = finite(q2, "r_d[2]", pz, f"q2 = p_z - L sin(alpha) (L = {L!r}, alpha = {alpha!r})")
     rho = finite(math.hypot(px, py), "r_d", [px, py, pz, alpha], "the distance sqrt(p_x^2 + p_y^2) from z0")
@@ -427,16 +470,17 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
     common = dict(measure=margin, r_d=(px, py, pz, alpha), L=L, tol=tol)
     radius = f"{abs(c):.4g}"
 
-    if margin < -tol:
+    kind = classify(margin, rho + abs(c), tol)
+    if kind == "none":
         return RPPRInverse(
             kind="none",
             reason=(f"out of the workspace WS1(alpha): sqrt(px^2 + py^2) = {rho:.4g} < L|cos(alpha)| = {radius}, "
                     f"q3^2 = px^2 + py^2 - L^2 cos^2(alpha) = {margin * (rho + abs(c)):.4g} < 0"),
             **common)
-    if margin <= tol:
+    if kind != "regular":
         # q1 free only where every q1 reproduces the target to within tol:
         # |(c cos q1, c sin q1) - (px, py)| <= |c| + rho
-        if rho + abs(c) <= tol:
+        if kind == "singular-infinite":
             return RPPRInverse(
                 kind="singular-infinite", solutions=(), free=("q1",),
                 fixed=(("q2", q2), ("q3", 0.0), ("q4", q4)),
@@ -465,7 +509,7 @@ def inverse_kinematics(r_d, L, tol: float = DEFAULT_TOL) -> RPPRInverse:
         else _sqrt_product(margin, 0.5 * rho + 0.5 * abs(c)) * math.sqrt(2.0)
     e_p, e_q = math.frexp(rho)[1], math.frexp(max(abs(c), q3_abs))[1]
     ps = [math.ldexp(v, -e_p) for v in (px, py)]
-    sols = tuple((NUMERIC.atan2(*_atan2_args(*ps, math.ldexp(c, -e_q), math.ldexp(s * q3_abs, -e_q))), q2,
+    sols = tuple((NUMERIC.atan2(*q1_atan2_arguments(*ps, math.ldexp(c, -e_q), math.ldexp(s * q3_abs, -e_q))), q2,
                   s * q3_abs, q4) for s in (+1, -1))
     return RPPRInverse(
         kind="regular", solutions=sols,
