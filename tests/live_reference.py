@@ -19,6 +19,7 @@ import re
 import numpy as np
 
 from robotics1 import rotations
+from robotics1.exam.ex3 import EXAM_Q3
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
 from robotics1.models import rppr_robot as rppr
 from robotics1.printing import matrix_text
@@ -66,7 +67,8 @@ def expected(widget: str, v: dict) -> dict[str, str]:
         frames = ppr_robot.dh_chain(v["L_"]).transforms((v["q1_"], v["q2_"], v["q3_deg"] * math.pi / 180))
         out = {"p": vec_text(np.asarray(frames[-1], float)[:2, 3])}
         try:
-            W = ppr_robot.workspace(v["L_"], (v["q1_min"], v["q1_max"]), (v["q2_min"], v["q2_max"]))
+            W = ppr_robot.workspace(v["L_"], (v["q1_min"], v["q1_max"]), (v["q2_min"], v["q2_max"]),
+                                    tuple(float(q) for q in EXAM_Q3))
             out["area"] = f"{float(W.area):.4f}"
         except ValueError:
             out["area"] = "— (needs q_iM − q_im > 2L for each joint)"

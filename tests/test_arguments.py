@@ -23,6 +23,9 @@ BOX = ws.rectangle_arc_workspace((0, 4), (0, 3), 1.0, (0.0, math.pi / 2))
 TRAIN = tr.GearTrain([0.5, 40.0, 10.0])
 
 # (label, function, valid keyword arguments, {argument: (bad value, name in the message)})
+#: good data of the gear train (the exam's, as floats)
+GEARS = dict(r_m=0.5, r_e=40.0, r_l=10.0, J_m=7.1e-4, tau_m=10.0, link_resolution_deg=0.01, pulse_rate=100.0)
+
 CASES = [
     ("link_acceleration", tr.link_acceleration, dict(tau_m=10, J_m=1e-3, J_l=0.3, n=20),
      {"tau_m": (NAN, "tau_m"), "J_m": (0.0, "J_m"), "J_l": (-1.0, "J_l"), "n": (-2.0, "n")}),
@@ -98,14 +101,14 @@ CASES = [
     ("ppr to_workspace", ppr_robot.to_workspace, dict(q=(1, 2, 3)), {"q": ((1, 2), "q")}),
     ("ppr from_workspace", ppr_robot.from_workspace, dict(w=(1, 2, 3)), {"w": ((1, NAN, 3), "w")}),
     ("ppr phi_range", ppr_robot.phi_range, dict(q3_range=(-1, 0)), {"q3_range": ((0, -1), "q3_range")}),
-    ("ppr joint_ranges", ppr_robot.joint_ranges, dict(q1_range=(0, 1), q2_range=(0, 1)),
+    ("ppr joint_ranges", ppr_robot.joint_ranges, dict(q1_range=(0, 1), q2_range=(0, 1), q3_range=(-1, 0)),
      {"q1_range": ((1, 0), "q1_range"), "q2_range": ((1, 0), "q2_range"), "q3_range": ((1, 0), "q3_range")}),
-    ("ppr workspace", ppr_robot.workspace, dict(L=0.5, q1_range=(0.5, 2.0), q2_range=(0.5, 2.5)),
+    ("ppr workspace", ppr_robot.workspace, dict(L=0.5, q1_range=(0.5, 2.0), q2_range=(0.5, 2.5), q3_range=(-1, 0)),
      {"L": (-0.5, "radius"), "q1_range": ((2, 1), "q1_range"), "q2_range": ((2, 1), "q2_range")}),
-    ("gear_train answers", gear_train.answers, {},
+    ("gear_train answers", gear_train.answers, GEARS,
      {"r_m": (NAN, "r_m"), "r_e": (NAN, "r_e"), "r_l": (NAN, "r_l"), "J_m": (NAN, "J_m"), "tau_m": (NAN, "tau_m"),
-      "link_resolution": (NAN, "link_resolution"), "pulse_rate": (NAN, "pulse_rate")}),
-    ("gear_train positive", gear_train.answers, {},
+      "link_resolution_deg": (NAN, "link_resolution_deg"), "pulse_rate": (NAN, "pulse_rate")}),
+    ("gear_train positive", gear_train.answers, GEARS,
      {"r_m": (-1, "radius 0"), "r_e": (-1, "radius 1"), "r_l": (0, "radius 2"), "J_m": (-1, "J_m")}),
     ("rppr task_vector", rppr_robot.task_vector, dict(q=(0, 1, 1, 0), L=1.5), {"q": ((0, 1), "q"), "L": (0, "L")}),
     ("rppr jacobian", rppr_robot.jacobian, dict(q=(0, 1, 1, 0), L=1.5), {"q": ((0, NAN, 1, 0), "q"), "L": (-1, "L")}),

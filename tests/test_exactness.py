@@ -97,9 +97,11 @@ CASES = [
     ("ppr_robot.from_workspace", ppr_robot.from_workspace, ((1, R(1, 2), pi / 4),)),
     ("ppr_robot.phi_range", ppr_robot.phi_range, ((-3 * pi / 4, 0),)),
     ("ppr_robot.workspace", ppr_robot.workspace, (R(1, 2), (R(1, 2), 2), (R(1, 2), R(5, 2)), (-3 * pi / 4, 0))),
-    ("gear_train.answers", gear_train.answers, tuple(gear_train.EXAM.values())),
+    ("gear_train.answers", gear_train.answers, (R(1, 2), 40, 10, R(71, 100000), 10, R(1, 100), 100)),
     ("rppr_robot.task_vector", rppr_robot.task_vector, ((pi / 4, R(6, 5), 1, pi / 2), R(3, 2))),
     ("rppr_robot.branch", rppr_robot.branch, ((2, 2, 4, -pi / 4), R(3, 2), -1)),
+    ("rppr_robot.fixed_joints", rppr_robot.fixed_joints, (4, -pi / 4, R(3, 2))),
+    ("rppr_robot.q1_atan2_arguments", rppr_robot.q1_atan2_arguments, (2, 2, R(3, 2), 1)),
     ("rppr_robot.jacobian", rppr_robot.jacobian, ((pi / 4, R(6, 5), 1, pi / 3), R(3, 2))),
     ("rppr_robot.jacobian_determinant", rppr_robot.jacobian_determinant, ((pi / 4, R(6, 5), -1, pi / 3), R(3, 2))),
     ("rppr_robot.ws1_radius", rppr_robot.ws1_radius, (pi / 3, R(3, 2))),
@@ -126,8 +128,8 @@ def test_the_issue_examples_are_exact():
     assert tr.GearTrain([R(1, 2), 40, 10]).reduction(0, 1) == 80
     assert isinstance(tr.GearTrain([R(1, 2), 40, 10]).reduction(0, 1), sp.Integer)
     assert tr.matched_link_inertia(R(71, 100000), 20) == R(71, 250)
-    assert gear_train.answers()["dtheta_m [rad/s]"] == -pi / 9
-    assert gear_train.answers()["dtheta_m [turns/s]"] == R(-1, 18)
+    assert gear_train.answers(R(1, 2), 40, 10, R(71, 100000), 10, R(1, 100), 100)["dtheta_m [rad/s]"] == -pi / 9
+    assert gear_train.answers(R(1, 2), 40, 10, R(71, 100000), 10, R(1, 100), 100)["dtheta_m [turns/s]"] == R(-1, 18)
     assert tr.encoder_pulses_per_turn(R(1, 100), R(1, 4)) == 144000
 
 
@@ -152,7 +154,7 @@ def test_case_list_covers_every_public_formula():
                     "workspace.sample_reachable", "ppr_robot.joint_ranges", "gear_train.gear_train",
                     "transmission.GearTrain", "dh.DHLink", "dh.DHChain", "workspace.Segment", "workspace.Arc",
                     "workspace.WorkspaceBoundary", "rotations.EulerSolution", "rotations.AxisAngleSolution",
-                    "rppr_robot.RPPRInverse"}
+                    "rppr_robot.RPPRInverse", "rppr_robot.classify"}
     modules = {"rotations": rot, "transforms": tf, "dh": dh, "workspace": ws, "transmission": tr,
                "rolling_cylinder": rolling_cylinder, "ppr_robot": ppr_robot, "gear_train": gear_train,
                "rppr_robot": rppr_robot}

@@ -26,6 +26,9 @@ from robotics1.models import rppr_robot as rppr
 
 import js_fuzz
 import live_reference as ref
+from robotics1.exam.ex3 import EXAM_Q3
+
+Q3 = tuple(float(q) for q in EXAM_Q3)   # the live widget's range of q3: the exam's
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LIVE_JS = ROOT / "_ext" / "static" / "play" / "live.js"
@@ -178,7 +181,7 @@ def test_ppr_frames_and_workspace(node):
         np.testing.assert_allclose(frames, [np.asarray(T, float) for T in want], atol=1e-13)
     got = node([("ppr_workspace", c) for c in ws_cases])
     for (q1m, q1M, q2m, q2M, L), ws in zip(ws_cases, got):
-        W = ppr_robot.workspace(L, (q1m, q1M), (q2m, q2M))
+        W = ppr_robot.workspace(L, (q1m, q1M), (q2m, q2M), Q3)
         assert math.isclose(ws["area"], float(W.area), rel_tol=1e-13)
         assert [p.kind for p in W.pieces] == consts()["PPR_PIECE_KINDS"]
         for js, p in zip(ws["pieces"], W.pieces):
@@ -196,7 +199,7 @@ def test_ppr_size_condition_is_the_packages(node):
             span = (0.0, k * ratio[which] * L)
             q1_range, q2_range = ((0.0, 3.0), span) if which == "x" else (span, (0.0, 3.0))
             try:
-                ppr_robot.workspace(L, q1_range, q2_range)
+                ppr_robot.workspace(L, q1_range, q2_range, Q3)
                 built = True
             except ValueError:
                 built = False

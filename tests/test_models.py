@@ -9,6 +9,7 @@ import pytest
 import sympy as sp
 from scipy.spatial.transform import Rotation
 
+from robotics1.exam import exam_targets, exam_values
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder, rppr_robot
 from robotics1.results import InverseSolution
 from robotics1.rotations import axis_angle_from_rotation, euler_from_rotation, rot_z
@@ -28,9 +29,10 @@ def test_cylinder_pose_against_scipy_and_the_exam():
         np.testing.assert_allclose(T[:3, 3], Rotation.from_euler("z", th).apply([h / 2, d, r]), atol=1e-12)
     printed = [[0.5632, 0.6579, 0.5000, -1.1740], [-0.3251, -0.3798, 0.8660, 0.9665],
                [0.7597, -0.6503, 0, 0.1000], [0, 0, 0, 1]]
-    exam = {k: float(v) for k, v in rolling_cylinder.EXAM.items()}
-    np.testing.assert_allclose(rolling_cylinder.cylinder_pose(**exam), printed, atol=5e-5)
-    exact = rolling_cylinder.cylinder_pose()
+    data = exam_values("ex2")                                   # the exam's data, exact
+    np.testing.assert_allclose(rolling_cylinder.cylinder_pose(**{k: float(v) for k, v in data.items()}), printed,
+                               atol=5e-5)
+    exact = rolling_cylinder.cylinder_pose(**data)
     assert exact[2, 3] == sp.Rational(1, 10) and not exact.atoms(sp.Float)
 
 
@@ -62,10 +64,12 @@ def test_ppr_tool_point_is_the_printed_formula():
 
 
 def test_ppr_workspace_boundary_is_reached_within_the_joint_ranges():
-    ex = ppr_robot.EXAMPLE
-    W = ppr_robot.workspace(ex["L"], ex["q1_range"], ex["q2_range"]).evalf()
-    ranges = [tuple(map(float, r)) for r in ppr_robot.joint_ranges(ex["q1_range"], ex["q2_range"])]
-    chain = ppr_robot.dh_chain(ex["L"])
+    d = exam_values("ex3")                                       # the book's numeric example, exact
+    ex = {"L": d["L"], "q1_range": (d["q1_min"], d["q1_max"]), "q2_range": (d["q2_min"], d["q2_max"]),
+          "q3_range": (d["q3_min"], d["q3_max"])}
+    W = ppr_robot.workspace(ex["L"], ex["q1_range"], ex["q2_range"], ex["q3_range"]).evalf()
+    ranges = [tuple(map(float, r)) for r in ppr_robot.joint_ranges(ex["q1_range"], ex["q2_range"], ex["q3_range"])]
+    chain = ppr_robot.dh_chain(float(ex["L"]))
     B = W.resample(200)
     Q = ppr_robot.from_workspace(W.preimage(B))
     assert Q.shape == (200, 3)
@@ -76,19 +80,20 @@ def test_ppr_workspace_boundary_is_reached_within_the_joint_ranges():
     with pytest.raises(ValueError, match="Expected \\(u, v, phi\\) rows of shape"):
         ppr_robot.from_workspace(np.zeros((2, 2)))
     with pytest.raises(ValueError, match="Expected q1_range to be \\(low, high\\) with low <= high"):
-        ppr_robot.joint_ranges((2, 1), (0, 1))
+        ppr_robot.joint_ranges((2, 1), (0, 1), (0, 1))
 
 
 # ------------------------------------------------------------------- gear train
 def test_gear_train_answers_by_hand():
-    a = gear_train.answers()
+    data = exam_values("ex4")
+    a = gear_train.answers(**data)
     n = sp.Integer(10) / sp.Rational(1, 2)                  # link over motor radius
     assert (a["n_me"], a["n_el"], a["n"]) == (80, sp.Rational(1, 4), n)
     assert a["J_l [kg m^2]"] == sp.Rational(71, 100000) * n**2
     assert a["ddtheta_l [rad/s^2]"] == 10 / (2 * n * sp.Rational(71, 100000))
     assert (a["N [pulses/turn]"], a["N_e [disc lines]"]) == (144000, 36000)
     assert a["dtheta_m [turns/s]"] == -80 * sp.Rational(100, 144000)
-    floats = gear_train.answers(**{k: float(v) for k, v in gear_train.EXAM.items()})
+    floats = gear_train.answers(**{k: float(v) for k, v in data.items()})
     for key, value in a.items():
         assert floats[key] == pytest.approx(float(value), rel=1e-12), key
         assert not isinstance(floats[key], sp.Basic), key
@@ -139,22 +144,26 @@ def test_q3_keeps_full_precision_near_the_singular_cylinder(margin, L, alpha, di
 
 # ------------------------------------------------------------ the exam's data
 def test_the_exam_data_are_the_exams():
+    """The data file (the one copy) against the exam's text, read by eye: the values the
+    official solution uses."""
     R = sp.Rational
-    assert rolling_cylinder.EXAM == {"h": R(1, 2), "r": R(1, 10), "d": R(3, 2), "vartheta": sp.pi / 3,
-                                     "varphi": -sp.pi / 2}
-    assert gear_train.EXAM == {"r_m": R(1, 2), "r_e": 40, "r_l": 10, "J_m": R(71, 100000), "tau_m": 10,
-                               "link_resolution": R(1, 100), "pulse_rate": 100}
+    assert exam_values("ex2") == {"h": R(1, 2), "r": R(1, 10), "d": R(3, 2), "vartheta": sp.pi / 3,
+                                  "varphi": -sp.pi / 2}
+    assert exam_values("ex4") == {"r_m": R(1, 2), "r_e": 40, "r_l": 10, "J_m": R(71, 100000), "tau_m": 10,
+                                  "link_resolution_deg": R(1, 100), "pulse_rate": 100}
     assert gear_train.GEAR_NAMES == ("motor gear", "middle gear", "link gear")
-    assert gear_train.gear_train().names == gear_train.GEAR_NAMES
-    assert gear_train.gear_train().radii == (R(1, 2), 40, 10)
-    assert ppr_robot.Q3_RANGE == (-3 * sp.pi / 4, 0)
-    assert ppr_robot.EXAMPLE == {"L": 0.5, "q1_range": (0.5, 2.0), "q2_range": (0.5, 2.5)}
-    assert rppr_robot.EXAM == {"L": R(3, 2), "targets": {"r_d1": (2, 2, 4, -sp.pi / 4), "r_d2": (0, 0, 3, sp.pi / 2),
-                                                         "r_d3": (1, 1, 2, 0), "r_d4": (0, R(3, 2), 4, 0)}}
+    assert gear_train.gear_train(R(1, 2), 40, 10).names == gear_train.GEAR_NAMES
+    assert gear_train.gear_train(R(1, 2), 40, 10).radii == (R(1, 2), 40, 10)
+    ex3 = exam_values("ex3")
+    assert (ex3["q3_min"], ex3["q3_max"]) == (-3 * sp.pi / 4, 0)
+    assert [ex3[k] for k in ("L", "q1_min", "q1_max", "q2_min", "q2_max")] == [R(1, 2), R(1, 2), 2, R(1, 2), R(5, 2)]
+    assert exam_values("ex5", "r_d1")["L"] == R(3, 2)
+    assert exam_targets() == {"r_d1": (2, 2, 4, -sp.pi / 4), "r_d2": (0, 0, 3, sp.pi / 2), "r_d3": (1, 1, 2, 0),
+                              "r_d4": (0, R(3, 2), 4, 0)}
 
 
 def test_default_cylinder_pose_is_the_printed_one_exactly():
-    T = rolling_cylinder.cylinder_pose()
+    T = rolling_cylinder.cylinder_pose(**exam_values("ex2"))
     a = -sp.Rational(3, 2) / sp.Rational(1, 10) - sp.pi / 2        # alpha + varphi
     th = sp.pi / 3
     expected = sp.Matrix([[-sp.sin(th) * sp.cos(a), sp.sin(th) * sp.sin(a), sp.cos(th),
@@ -163,9 +172,9 @@ def test_default_cylinder_pose_is_the_printed_one_exactly():
                            sp.Rational(1, 4) * sp.sin(th) + sp.Rational(3, 2) * sp.cos(th)],
                           [sp.sin(a), sp.cos(a), 0, sp.Rational(1, 10)], [0, 0, 0, 1]])
     assert sp.simplify(T - expected) == sp.zeros(4, 4)
-    assert rolling_cylinder.initial_pose() == sp.Matrix([[0, 0, 1, sp.Rational(1, 4)], [1, 0, 0, 0],
+    assert rolling_cylinder.initial_pose(sp.Rational(1, 2), sp.Rational(1, 10)) == sp.Matrix([[0, 0, 1, sp.Rational(1, 4)], [1, 0, 0, 0],
                                                          [0, 1, 0, sp.Rational(1, 10)], [0, 0, 0, 1]])
-    assert sp.simplify(rolling_cylinder.rolling() - sp.Matrix([[sp.cos(15), sp.sin(15), 0, sp.Rational(3, 2)],
+    assert sp.simplify(rolling_cylinder.rolling(sp.Rational(3, 2), sp.Rational(1, 10)) - sp.Matrix([[sp.cos(15), sp.sin(15), 0, sp.Rational(3, 2)],
                                                                [-sp.sin(15), sp.cos(15), 0, 0],
                                                                [0, 0, 1, 0], [0, 0, 0, 1]])) == sp.zeros(4, 4)
 
@@ -180,14 +189,15 @@ def test_ppr_chain_is_table_2_with_the_printed_base_and_tool():
     assert chain.tool == sp.Matrix([[0, 0, 1, 0], [0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 0, 1]])
     p = sp.simplify(chain.fk((q1, q2, q3))[:3, 3])
     assert sp.simplify(p - sp.Matrix([q2 - L * sp.sin(q3), q1 + L * sp.cos(q3), 0])) == sp.zeros(3, 1)
-    assert ppr_robot.phi_range() == (-sp.pi / 4, sp.pi / 2)
+    assert ppr_robot.phi_range((-3 * sp.pi / 4, 0)) == (-sp.pi / 4, sp.pi / 2)
     assert ppr_robot.to_workspace((q1, q2, q3)) == (q2, q1, q3 + sp.pi / 2)
     assert ppr_robot.from_workspace((q2, q1, q3 + sp.pi / 2)) == (q1, q2, q3)
-    W = ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 2.5))
+    q3_range = (-3 * math.pi / 4, 0.0)
+    W = ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 2.5), q3_range)
     assert W.x_range == (0.5, 2.5) and W.y_range == (0.5, 2.0)          # u = q2, v = q1
     with pytest.raises(ValueError, match="Expected the x range to be longer"):
-        ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 1.0))
-    ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 1.0), check_size=False)
+        ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 1.0), q3_range)
+    ppr_robot.workspace(0.5, (0.5, 2.0), (0.5, 1.0), q3_range, check_size=False)
 
 
 def test_ppr_from_workspace_rows_are_floats_and_checked():

@@ -427,8 +427,8 @@ def test_transmission_is_finite(tau_m, J_m, J_l, n):
     if train is not None:
         finite_or_named(train.reduction, 0, 2, names=["radius 0", "radius 2"])
         finite_or_named(train.angle, 0, 2, tau_m, names=["ratio", "value", "radius 0", "radius 2"])
-        finite_or_named(gear_train.answers, J_m, J_l, n, names=["radius 0", "radius 1", "radius 2", "J_m",
-                                                                "link_resolution", "link_resolution_deg",
+        finite_or_named(gear_train.answers, J_m, J_l, n, 7.1e-4, 10.0, 0.01, 100.0, names=["radius 0", "radius 1", "radius 2", "J_m",
+                                                                "link_resolution_deg",
                                                                 "pulses_per_turn", "pulse_rate", "value"])
 
 

@@ -51,25 +51,6 @@ def test_data_file_has_every_key():
         assert set(table) == set(keys), ex
 
 
-def test_data_file_agrees_with_the_models():
-    """The models keep the exam's data as defaults (EXAM): the same values as the data file, exactly."""
-    from robotics1.models import gear_train, ppr_robot, rolling_cylinder, rppr_robot
-
-    assert exam.exam_values("ex2") == rolling_cylinder.EXAM
-    ex4 = exam.exam_values("ex4")
-    ex4["link_resolution"] = ex4.pop("link_resolution_deg")
-    assert ex4 == gear_train.EXAM
-    ex3 = exam.exam_values("ex3")
-    assert (ex3["q3_min"], ex3["q3_max"]) == ppr_robot.Q3_RANGE
-    # the book's numeric example (floats in the model): the same numbers
-    assert [float(ex3[k]) for k in ("L", "q1_min", "q1_max", "q2_min", "q2_max")] == \
-        [ppr_robot.EXAMPLE["L"], *ppr_robot.EXAMPLE["q1_range"], *ppr_robot.EXAMPLE["q2_range"]]
-    assert exam.exam_values("ex5", "r_d1")["L"] == rppr_robot.EXAM["L"]
-    for name, target in rppr_robot.EXAM["targets"].items():
-        values = exam.exam_values("ex5", name)
-        assert tuple(values[k] for k in ("p_x", "p_y", "p_z", "alpha")) == target, name
-
-
 def test_exam_ex1_official():
     a = exam.solve("ex1", exam.exam_data("ex1"))
     assert_printed(a["R_i"], [[0.5, -0.7071, 0.5], [0.7071, 0, -0.7071], [0.5, 0.7071, 0.5]], 4, "R_i")

@@ -41,6 +41,7 @@ import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
 
 from robotics1 import exam, rotations
+from robotics1.exam import ex3
 from robotics1 import transmission as tr
 from robotics1._backend import backend
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
@@ -224,7 +225,7 @@ def ex3_functions() -> tuple[list[str], dict]:
     poses = ppr_robot.dh_chain(L).transforms(list(q))
     out = [js_function("ppr_frames", (*q, L), [sp.Matrix(T) for T in poses])]
     q1m, q1M, q2m, q2M = sp.symbols("q_1m q_1M q_2m q_2M", real=True)
-    W = ppr_robot.workspace(L, (q1m, q1M), (q2m, q2M))
+    W = ppr_robot.workspace(L, (q1m, q1M), (q2m, q2M), ex3.EXAM_Q3)   # the live widget: the exam's q3 range
     pieces = []
     for p in W.pieces:
         piece = {"start": list(p.start), "end": list(p.end)}
@@ -238,7 +239,7 @@ def ex3_functions() -> tuple[list[str], dict]:
     # the smallest (range / L) for which the workspace is constructed.
     ratio = {name: _smallest_ratio(name) for name in ("x", "y")}
     return out, {"PPR_PIECE_KINDS": kinds, "PPR_MIN_RATIO": ratio,
-                 "PPR_Q3_RANGE": [float(v) for v in ppr_robot.Q3_RANGE]}
+                 "PPR_Q3_RANGE": [float(v) for v in ex3.EXAM_Q3]}
 
 
 def _smallest_ratio(which: str) -> float:
@@ -250,7 +251,7 @@ def _smallest_ratio(which: str) -> float:
         mid = (lo + hi) / 2
         q1_range, q2_range = ((0.0, 100.0), (0.0, mid)) if which == "x" else ((0.0, mid), (0.0, 100.0))
         try:
-            ppr_robot.workspace(1.0, q1_range, q2_range)
+            ppr_robot.workspace(1.0, q1_range, q2_range, tuple(float(v) for v in ex3.EXAM_Q3))
             hi = mid
         except ValueError:
             lo = mid

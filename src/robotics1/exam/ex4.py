@@ -105,6 +105,6 @@ SPEC = Exercise(
     compute=compute,
     check=check,
     draw=draw,
-    package_names={"radius 0": "r_m", "radius 1": "r_e", "radius 2": "r_l", "link_resolution": "link_resolution_deg",
+    package_names={"radius 0": "r_m", "radius 1": "r_e", "radius 2": "r_l",
                    "encoder_per_link": "n_el"},
 )

@@ -3,8 +3,8 @@
 The topic modules (:mod:`robotics1.rotations`, :mod:`robotics1.transforms`,
 :mod:`robotics1.dh`, :mod:`robotics1.workspace`,
 :mod:`robotics1.transmission`) know no particular robot; a model module
-builds one from them and holds the exam's data as ``EXAM`` (exact sympy
-numbers), the default of its functions:
+builds one from them, with its data as arguments (the exam's data are in
+the exercises' specifications, :mod:`robotics1.exam`, and their data file):
 
 * :mod:`robotics1.models.rolling_cylinder`: the pose of the rolling cylinder (Exercise 2);
 * :mod:`robotics1.models.ppr_robot`: the planar PPR robot, its DH chain, joint

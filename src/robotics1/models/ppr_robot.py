@@ -15,7 +15,7 @@ Examples
 --------
 >>> to_workspace((1.0, 2.0, 0.0))
 (2.0, 1.0, 1.5707963267948966)
->>> W = workspace(0.5, (0.5, 2.0), (0.5, 2.5))
+>>> W = workspace(0.5, (0.5, 2.0), (0.5, 2.5), (-3 * np.pi / 4, 0.0))
 >>> round(W.area, 4)
 5.5285
 """
@@ -31,15 +31,8 @@ from ..transforms import transform_from
 from ..validation import positive, value_range, vector
 from ..workspace import rectangle_arc_workspace
 
-__all__ = ["Q3_RANGE", "EXAMPLE", "dh_chain", "joint_ranges", "phi_range", "to_workspace", "from_workspace",
+__all__ = ["dh_chain", "joint_ranges", "phi_range", "to_workspace", "from_workspace",
            "workspace"]
-
-#: The exam's range of the revolute joint [rad].
-Q3_RANGE = (-3 * sp.pi / 4, sp.Integer(0))
-
-#: The book's numeric example (the exam's limits are symbols): L [m] and the
-#: ranges of the prismatic joints q1, q2 [m], each longer than 2L.
-EXAMPLE = {"L": 0.5, "q1_range": (0.5, 2.0), "q2_range": (0.5, 2.5)}
 
 
 def dh_chain(L):
@@ -69,13 +62,13 @@ def dh_chain(L):
     return DHChain(table, base=base, tool=tool)
 
 
-def joint_ranges(q1_range, q2_range, q3_range=Q3_RANGE) -> tuple:
+def joint_ranges(q1_range, q2_range, q3_range) -> tuple:
     """The three joint ranges ``((q1m, q1M), (q2m, q2M), (q3m, q3M))``, checked."""
     return tuple(value_range(r, name) for r, name in ((q1_range, "q1_range"), (q2_range, "q2_range"),
                                                      (q3_range, "q3_range")))
 
 
-def phi_range(q3_range=Q3_RANGE) -> tuple:
+def phi_range(q3_range) -> tuple:
     """The directions of the last link from ``x_w``: ``q3_range + pi/2``."""
     bk, ((lo, hi),) = inputs({"q3_range": value_range(q3_range, "q3_range")})
     return lo + bk.pi / 2, hi + bk.pi / 2
@@ -100,7 +93,7 @@ def from_workspace(w):
     return v, u, phi - bk.pi / 2
 
 
-def workspace(L, q1_range, q2_range, q3_range=Q3_RANGE, check_size: bool = True):
+def workspace(L, q1_range, q2_range, q3_range, check_size: bool = True):
     """The exact workspace boundary (a :class:`robotics1.workspace.WorkspaceBoundary`)
     for the link length ``L`` and the joint ranges (numbers or symbols)."""
     (q1m, q1M), (q2m, q2M), q3r = joint_ranges(q1_range, q2_range, q3_range)

@@ -14,36 +14,29 @@ axis, ``x_c`` along ``y_w`` and ``y_c`` along ``z_w``. It then
 .. math:: {}^wT_c = R_z(\vartheta)\,{}^wT_{c,in}\,T_d\,R_z(\varphi).
 
 Every function works on numbers (float arrays out) and on sympy symbols or
-exact numbers (``sympy.Matrix`` out); its defaults are the exam's data
-``EXAM``.
+exact numbers (``sympy.Matrix`` out). The exam's data are in the exam's
+specification (:mod:`robotics1.exam.ex2`) and its data file, not here.
 
 Examples
 --------
 >>> import numpy as np
 >>> np.round(cylinder_pose(0.5, 0.1, 1.5, np.pi / 3, -np.pi / 2), 4)[:3, 3]
 array([-1.174 ,  0.9665,  0.1   ])
->>> cylinder_pose()[2, 3]
+>>> import sympy as sp
+>>> cylinder_pose(sp.Rational(1, 2), sp.Rational(1, 10), sp.Rational(3, 2), sp.pi / 3, -sp.pi / 2)[2, 3]
 1/10
 """
 
 from __future__ import annotations
-
-import sympy as sp
 
 from .._backend import inputs
 from ..rotations import rot_z
 from ..transforms import rotation_transform, transform_from
 from ..validation import finite, positive
 
-__all__ = ["EXAM", "initial_pose", "rolling", "cylinder_pose"]
+__all__ = ["initial_pose", "rolling", "cylinder_pose"]
 
-#: The exam's data: height h [m], radius r [m], rolled distance d [m], the
-#: turn vartheta about z_w and the spin varphi about z_c [rad].
-EXAM = {"h": sp.Rational(1, 2), "r": sp.Rational(1, 10), "d": sp.Rational(3, 2),
-        "vartheta": sp.pi / 3, "varphi": -sp.pi / 2}
-
-
-def initial_pose(h=EXAM["h"], r=EXAM["r"]):
+def initial_pose(h, r):
     """:math:`{}^wT_{c,in}`: RF_c at the centre ``(h/2, 0, r)``; ``x_c`` along
     ``y_w``, ``y_c`` along ``z_w``, ``z_c`` along ``x_w``.
 
@@ -57,7 +50,7 @@ def initial_pose(h=EXAM["h"], r=EXAM["r"]):
     return transform_from(bk.matrix(columns), [h / 2, 0, r])
 
 
-def rolling(d=EXAM["d"], r=EXAM["r"]):
+def rolling(d, r):
     """:math:`T_d`: rolling without slipping by ``d`` along the current ``x_c``
     (a turn of :math:`\\alpha = -d/r` about ``z_c``).
 
@@ -74,7 +67,7 @@ def rolling(d=EXAM["d"], r=EXAM["r"]):
     return transform_from(rot_z(angle), [d, 0, 0])
 
 
-def cylinder_pose(h=EXAM["h"], r=EXAM["r"], d=EXAM["d"], vartheta=EXAM["vartheta"], varphi=EXAM["varphi"]):
+def cylinder_pose(h, r, d, vartheta, varphi):
     r""":math:`{}^wT_c(h, r, d, \vartheta, \varphi) = R_z(\vartheta)\,{}^wT_{c,in}\,T_d\,R_z(\varphi)`."""
     _, (h, r, d, vartheta, varphi) = inputs({"h": h, "r": r, "d": d, "vartheta": vartheta, "varphi": varphi})
     T = rotation_transform("z", vartheta) @ initial_pose(h, r) @ rolling(d, r) @ rotation_transform("z", varphi)

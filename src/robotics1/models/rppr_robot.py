@@ -62,7 +62,6 @@ from ..results import InverseSolution, format_values
 from ..validation import finite, number, positive, tolerance, vector
 
 __all__ = [
-    "EXAM",
     "KINDS",
     "CLASSIFICATION",
     "classify",
@@ -109,16 +108,6 @@ def classify(margin: float, spread: float, tol: float) -> str:
     """
     return next(kind for kind, holds in _CLASSIFIERS if holds(margin, spread, tol))
 
-#: The exam's data: the link length L [m] and the four targets r_d = (p_x, p_y, p_z, alpha).
-EXAM = {
-    "L": sp.Rational(3, 2),
-    "targets": {
-        "r_d1": (2, 2, 4, -sp.pi / 4),
-        "r_d2": (0, 0, 3, sp.pi / 2),
-        "r_d3": (1, 1, 2, 0),
-        "r_d4": (0, sp.Rational(3, 2), 4, 0),
-    },
-}
 
 # Default tolerance [m] on the signed radial distance of the target from the
 # singular cylinder sqrt(px^2+py^2) = L|cos(alpha)|. Well above the rounding
