@@ -284,7 +284,10 @@ def ex4_functions() -> tuple[list[str], dict]:
         "n_me": train.reduction(motor, middle), "n_el": n_el, "n": n,
         "J_l": J_l, "ddtheta_l": tr.link_acceleration(tau_m, J_m, J_l, n), "counts": counts}),
         js_function("gear_speed", (r_m, r_e, r_l, rate, N),
-                    {"dtheta_m_turns": dtheta_m, "dtheta_m_rad": 2 * sp.pi * dtheta_m})]
+                    {"dtheta_m_turns": dtheta_m, "dtheta_m_rad": 2 * sp.pi * dtheta_m}),
+        # the roundings: the package's own rules (transmission.PULSES_RULE, DISC_LINES_RULE)
+        js_function("encoder_pulses", sorted(tr.PULSES_RULE.free_symbols, key=str), tr.PULSES_RULE),
+        js_function("disc_lines", sorted(tr.DISC_LINES_RULE.free_symbols, key=str), tr.DISC_LINES_RULE)]
     consts = {"PULSES_REL_TOL": _default(tr.encoder_pulses_per_turn, "rel_tol"),
               "QUADRATURE": _default(tr.disc_lines, "quadrature"),
               "GEAR_NAMES": list(names),

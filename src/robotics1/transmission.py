@@ -45,6 +45,17 @@ from .validation import finite, integer, positive, short, tolerance
 #: would need hundreds of digits of a transcendental number to round up).
 MAX_COUNTS = 2**53
 
+_counts, _rel_tol, _N, _quadrature = sp.symbols("counts rel_tol N quadrature", positive=True)
+_below = sp.floor(_counts)
+#: How :func:`encoder_pulses_per_turn` rounds the counts per turn of float data: down to the
+#: whole number below when the excess is within ``rel_tol * counts`` (the rounding of the
+#: division: 360 / (3.0 * 0.3) = 400.00000000000006), else up (a sympy expression of the symbols
+#: ``counts rel_tol``; the live widgets' JavaScript is printed from it, :mod:`robotics1.jsgen`).
+PULSES_RULE = sp.Piecewise((_below, _counts - _below <= _rel_tol * _counts), (sp.ceiling(_counts), True))
+_pulses = sp.lambdify((_counts, _rel_tol), PULSES_RULE, "math")
+#: :func:`disc_lines`: ``ceil(N / quadrature)`` (a sympy expression, printed for the live widgets).
+DISC_LINES_RULE = sp.ceiling(_N / _quadrature)
+
 __all__ = [
     "GearTrain",
     "link_acceleration",
@@ -229,10 +240,7 @@ def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9)
             return int(sp.ceiling(counts))
         except PrecisionExhausted:      # a whole number sympy cannot tell from its neighbours unsimplified
             return int(sp.ceiling(sp.simplify(counts)))
-    nearest = round(counts)
-    if abs(counts - nearest) <= rel_tol * counts:
-        return int(nearest)
-    return int(math.ceil(counts))
+    return int(_pulses(counts, rel_tol))          # PULSES_RULE
 
 
 def disc_lines(pulses_per_turn: int, quadrature: int = 4) -> int:

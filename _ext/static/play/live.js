@@ -358,19 +358,15 @@ defineWidget("ex3", 420, 360, "the PPR robot in the plane (x_w, y_w) and its pri
 // Exercise 4: the gear train's answers.
 defineWidget("ex4", 380, 190, "the three gears, to scale, with their senses of rotation", null, ({ controls, res, lay, W, H }) => {
   const C = G.consts;
-  function pulses(counts) {              // transmission.encoder_pulses_per_turn's rounding up, with its rel_tol
-    const nearest = Math.round(counts);
-    return Math.abs(counts - nearest) <= C.PULSES_REL_TOL * counts ? nearest : Math.ceil(counts);
-  }
   function update() {
     const v = values(controls);
     const J_m = v.J_m_1e4 * 1e-4;        // the notebook's slider is in units of 1e-4 kg m^2
     const a = G.gear_train(v.r_m, v.r_e, v.r_l, J_m, v.tau_m, v.link_resolution);
-    const N = pulses(a.counts);
+    const N = G.encoder_pulses(a.counts, C.PULSES_REL_TOL);   // the package's rounding (generated)
     const s = G.gear_speed(v.r_m, v.r_e, v.r_l, v.pulse_rate, N);
     const shown = [["n_me", a.n_me], ["n_el", a.n_el], ["n", a.n], ["J_l [kg m^2]", a.J_l],
                    ["ddtheta_l [rad/s^2]", a.ddtheta_l], ["N [pulses/turn]", N],
-                   ["N_e [disc lines]", Math.ceil(N / C.QUADRATURE)],
+                   ["N_e [disc lines]", G.disc_lines(N, C.QUADRATURE)],
                    ["dtheta_m [turns/s]", s.dtheta_m_turns], ["dtheta_m [rad/s]", s.dtheta_m_rad]];
     for (const [key, value] of shown) { res.set(key, key, general(value, 6)); }
     // the gears to scale, side by side and meshing
