@@ -19,6 +19,7 @@ import re
 import numpy as np
 
 from robotics1 import rotations
+from robotics1.exam import spec_of
 from robotics1.exam.ex3 import EXAM_Q3
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
 from robotics1.models import rppr_robot as rppr
@@ -76,7 +77,8 @@ def expected(widget: str, v: dict) -> dict[str, str]:
     if widget == "ex4":
         answers = gear_train.answers(v["r_m"], v["r_e"], v["r_l"], v["J_m_1e4"] * 1e-4, v["tau_m"],
                                      v["link_resolution"], v["pulse_rate"])
-        return {key: f"{float(value):.6g}" for key, value in answers.items()}
+        labels = {a.name: a.label for a in spec_of("ex4").answers}
+        return {labels[key]: f"{float(value):.6g}" for key, value in answers.items()}
     if widget == "ex5":
         res = rppr.inverse_kinematics((v["p_x"], v["p_y"], v["p_z"], v["alpha_d"]), v["L_len"])
         return {"kind": res.kind, "summary": res.describe()}

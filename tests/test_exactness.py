@@ -128,8 +128,8 @@ def test_the_issue_examples_are_exact():
     assert tr.GearTrain([R(1, 2), 40, 10]).reduction(0, 1) == 80
     assert isinstance(tr.GearTrain([R(1, 2), 40, 10]).reduction(0, 1), sp.Integer)
     assert tr.matched_link_inertia(R(71, 100000), 20) == R(71, 250)
-    assert gear_train.answers(R(1, 2), 40, 10, R(71, 100000), 10, R(1, 100), 100)["dtheta_m [rad/s]"] == -pi / 9
-    assert gear_train.answers(R(1, 2), 40, 10, R(71, 100000), 10, R(1, 100), 100)["dtheta_m [turns/s]"] == R(-1, 18)
+    assert gear_train.answers(R(1, 2), 40, 10, R(71, 100000), 10, R(1, 100), 100)["dtheta_m_rad"] == -pi / 9
+    assert gear_train.answers(R(1, 2), 40, 10, R(71, 100000), 10, R(1, 100), 100)["dtheta_m_turns"] == R(-1, 18)
     assert tr.encoder_pulses_per_turn(R(1, 100), R(1, 4)) == 144000
 
 

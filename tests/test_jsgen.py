@@ -218,9 +218,8 @@ def test_gear_train(node):
     for c, js in zip(cases, node(calls)):
         want = gear_train.answers(c["r_m"], c["r_e"], c["r_l"], c["J_m_1e4"] * 1e-4, c["tau_m"],
                              c["link_resolution"], c["pulse_rate"])
-        for key, name in (("n_me", "n_me"), ("n_el", "n_el"), ("n", "n"), ("J_l", "J_l [kg m^2]"),
-                          ("ddtheta_l", "ddtheta_l [rad/s^2]")):
-            assert math.isclose(js[key], float(want[name]), rel_tol=1e-13), key
+        for key in ("n_me", "n_el", "n", "J_l", "ddtheta_l"):
+            assert math.isclose(js[key], float(want[key]), rel_tol=1e-13), key
     assert node([("gear_train", [0.5, 40, 10, 7.1e-4, 10, 0.01])])[0]["counts"] == pytest.approx(144000, rel=1e-12)
 
 

@@ -89,10 +89,10 @@ def test_gear_train_answers_by_hand():
     a = gear_train.answers(**data)
     n = sp.Integer(10) / sp.Rational(1, 2)                  # link over motor radius
     assert (a["n_me"], a["n_el"], a["n"]) == (80, sp.Rational(1, 4), n)
-    assert a["J_l [kg m^2]"] == sp.Rational(71, 100000) * n**2
-    assert a["ddtheta_l [rad/s^2]"] == 10 / (2 * n * sp.Rational(71, 100000))
-    assert (a["N [pulses/turn]"], a["N_e [disc lines]"]) == (144000, 36000)
-    assert a["dtheta_m [turns/s]"] == -80 * sp.Rational(100, 144000)
+    assert a["J_l"] == sp.Rational(71, 100000) * n**2
+    assert a["ddtheta_l"] == 10 / (2 * n * sp.Rational(71, 100000))
+    assert (a["N"], a["N_e"]) == (144000, 36000)
+    assert a["dtheta_m_turns"] == -80 * sp.Rational(100, 144000)
     floats = gear_train.answers(**{k: float(v) for k, v in data.items()})
     for key, value in a.items():
         assert floats[key] == pytest.approx(float(value), rel=1e-12), key

@@ -364,11 +364,9 @@ defineWidget("ex4", 380, 190, "the three gears, to scale, with their senses of r
     const a = G.gear_train(v.r_m, v.r_e, v.r_l, J_m, v.tau_m, v.link_resolution);
     const N = G.encoder_pulses(a.counts, C.PULSES_REL_TOL);   // the package's rounding (generated)
     const s = G.gear_speed(v.r_m, v.r_e, v.r_l, v.pulse_rate, N);
-    const shown = [["n_me", a.n_me], ["n_el", a.n_el], ["n", a.n], ["J_l [kg m^2]", a.J_l],
-                   ["ddtheta_l [rad/s^2]", a.ddtheta_l], ["N [pulses/turn]", N],
-                   ["N_e [disc lines]", G.disc_lines(N, C.QUADRATURE)],
-                   ["dtheta_m [turns/s]", s.dtheta_m_turns], ["dtheta_m [rad/s]", s.dtheta_m_rad]];
-    for (const [key, value] of shown) { res.set(key, key, general(value, 6)); }
+    const value = { ...a, ...s, N: N, N_e: G.disc_lines(N, C.QUADRATURE) };
+    // every answer of the exercise's specification, labelled as it labels them
+    for (const [name, label] of G.answers.ex4) { res.set(label, label, general(value[name], 6)); }
     // the gears to scale, side by side and meshing
     lay.clear();
     const radii = [v.r_m, v.r_e, v.r_l], scale = Math.min((W - 20) / (2 * (radii[0] + radii[1] + radii[2])), (H - 40) / (2 * Math.max(...radii)));

@@ -13,16 +13,14 @@ import numpy as np
 from ..models import gear_train
 from .spec import Answer, Control, Datum, Exercise, Grid, finite_number
 
-#: the answers, each with the model's label and the data it comes from (named when it overflows)
-_FROM_MODEL = (
-    ("n_me", "n_me", ("r_e", "r_m")), ("n_el", "n_el", ("r_l", "r_e")), ("n", "n", ("r_l", "r_m")),
-    ("J_l", "J_l [kg m^2]", ("J_m", "r_l", "r_m")),
-    ("ddtheta_l", "ddtheta_l [rad/s^2]", ("tau_m", "J_m", "r_l", "r_m")),
-    ("N", "N [pulses/turn]", ("link_resolution_deg", "r_l", "r_e")),
-    ("N_e", "N_e [disc lines]", ("link_resolution_deg", "r_l", "r_e")),
-    ("dtheta_m_turns", "dtheta_m [turns/s]", ("pulse_rate", "link_resolution_deg", "r_m", "r_e")),
-    ("dtheta_m_rad", "dtheta_m [rad/s]", ("pulse_rate", "link_resolution_deg", "r_m", "r_e")),
-)
+#: the data each answer comes from (named when it overflows)
+_SOURCES = {
+    "n_me": ("r_e", "r_m"), "n_el": ("r_l", "r_e"), "n": ("r_l", "r_m"), "J_l": ("J_m", "r_l", "r_m"),
+    "ddtheta_l": ("tau_m", "J_m", "r_l", "r_m"), "N": ("link_resolution_deg", "r_l", "r_e"),
+    "N_e": ("link_resolution_deg", "r_l", "r_e"),
+    "dtheta_m_turns": ("pulse_rate", "link_resolution_deg", "r_m", "r_e"),
+    "dtheta_m_rad": ("pulse_rate", "link_resolution_deg", "r_m", "r_e"),
+}
 
 
 def draw(rng, edge: bool):
@@ -42,7 +40,7 @@ def compute(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate):
     a = gear_train.answers(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate)   # exact data: exact
     data = dict(r_m=r_m, r_e=r_e, r_l=r_l, J_m=J_m, tau_m=tau_m, link_resolution_deg=link_resolution_deg,
                 pulse_rate=pulse_rate)
-    return {name: finite_number(a[label], name, keys, data) for name, label, keys in _FROM_MODEL}, a
+    return {name: finite_number(a[name], name, keys, data) for name, keys in _SOURCES.items()}, a
 
 
 def check(d: dict, a: dict, exact) -> list:
@@ -90,8 +88,8 @@ SPEC = Exercise(
         Answer("ddtheta_l", "the link acceleration", "rad/s^2", r"\ddot\theta_l"),
         Answer("N", "the encoder's counts per turn (x4 quadrature)", "pulses/turn", "N"),
         Answer("N_e", "the encoder disc's lines", "disc lines", "N_e"),
-        Answer("dtheta_m_turns", "the motor speed", "turns/s", r"\dot\theta_m"),
-        Answer("dtheta_m_rad", "the motor speed", "rad/s", r"\dot\theta_m"),
+        Answer("dtheta_m_turns", "the motor speed", "turns/s", r"\dot\theta_m", short="dtheta_m"),
+        Answer("dtheta_m_rad", "the motor speed", "rad/s", r"\dot\theta_m", short="dtheta_m"),
     ),
     controls=(
         Control("r_m", "r_m [cm]", lo=0.25, hi=5, step=0.25, datum="r_m"),

@@ -170,12 +170,20 @@ class Control:
 
 @dataclasses.dataclass(frozen=True)
 class Answer:
-    """One answer of an exercise: its JSON field, what it is, its unit and symbol."""
+    """One answer of an exercise: its JSON field, what it is, its unit and symbol
+    (``short``: its name in a label, when two answers differ only by unit)."""
 
     name: str
     what: str
     unit: str = ""
     symbol: str = ""
+    short: str = ""
+
+    @property
+    def label(self) -> str:
+        """The answer as the chapters and the live widgets label it: ``J_l [kg m^2]``."""
+        name = self.short or self.name
+        return f"{name} [{self.unit}]" if self.unit else name
 
 
 @dataclasses.dataclass(frozen=True)
@@ -244,6 +252,10 @@ class Exercise:
         (``values``: start values other than :meth:`starts`, e.g. an earlier result)."""
         starts = {**self.starts(), **values}
         return {c.name: c.widget(widgets, starts[c.name]) for c in self.controls}
+
+    def answer(self, name: str) -> Answer:
+        """The answer named ``name``."""
+        return next(a for a in self.answers if a.name == name)
 
     def live_specs(self) -> dict:
         """The explorer's controls as the static page's runtime builds them."""

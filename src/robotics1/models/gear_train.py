@@ -5,9 +5,9 @@ Examples
 --------
 >>> import sympy as sp
 >>> exact = answers(sp.Rational(1, 2), 40, 10, sp.Rational(71, 100000), 10, sp.Rational(1, 100), 100)
->>> exact["n"], exact["dtheta_m [rad/s]"]
+>>> exact["n"], exact["dtheta_m_rad"]
 (20, -pi/9)
->>> round(answers(0.5, 40.0, 10.0, 7.1e-4, 10.0, 0.01, 100.0)["J_l [kg m^2]"], 6)
+>>> round(answers(0.5, 40.0, 10.0, 7.1e-4, 10.0, 0.01, 100.0)["J_l"], 6)
 0.284
 
 The exam's data are in its specification (:mod:`robotics1.exam.ex4`) and data file.
@@ -34,7 +34,9 @@ def answers(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate) -> dict:
     """Every answer of the exercise, from the package's functions: the
     reductions, the matched link inertia, the link acceleration, the encoder
     counts and disc lines, and the motor speed from the encoder's count rate.
-    Exact data give exact answers, floats give floats."""
+    Exact data give exact answers, floats give floats. Keyed by the answers' names
+    (``n_me n_el n J_l ddtheta_l N N_e dtheta_m_turns dtheta_m_rad``); their units and
+    labels are in the exercise's specification (:mod:`robotics1.exam.ex4`)."""
     bk, data = inputs({"r_m": r_m, "r_e": r_e, "r_l": r_l, "J_m": J_m, "tau_m": tau_m,
                        "link_resolution_deg": link_resolution_deg, "pulse_rate": pulse_rate})
     r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate = data
@@ -50,10 +52,10 @@ def answers(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate) -> dict:
         "n_me": train.reduction(motor, middle),
         "n_el": n_el,
         "n": n,
-        "J_l [kg m^2]": J_l,
-        "ddtheta_l [rad/s^2]": tr.link_acceleration(tau_m, J_m, J_l, n),
-        "N [pulses/turn]": N,
-        "N_e [disc lines]": tr.disc_lines(N),
-        "dtheta_m [turns/s]": dtheta_m,
-        "dtheta_m [rad/s]": 2 * bk.pi * dtheta_m,
+        "J_l": J_l,
+        "ddtheta_l": tr.link_acceleration(tau_m, J_m, J_l, n),
+        "N": N,
+        "N_e": tr.disc_lines(N),
+        "dtheta_m_turns": dtheta_m,
+        "dtheta_m_rad": 2 * bk.pi * dtheta_m,
     }
