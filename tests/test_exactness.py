@@ -154,7 +154,8 @@ def test_case_list_covers_every_public_formula():
                     "workspace.sample_reachable", "ppr_robot.joint_ranges", "gear_train.gear_train",
                     "transmission.GearTrain", "dh.DHLink", "dh.DHChain", "workspace.Segment", "workspace.Arc",
                     "workspace.WorkspaceBoundary", "rotations.EulerSolution", "rotations.AxisAngleSolution",
-                    "rppr_robot.RPPRInverse", "rppr_robot.classify"}
+                    "rppr_robot.RPPRInverse", "rppr_robot.classify",
+                    "rotations.euler_relabeling"}
     modules = {"rotations": rot, "transforms": tf, "dh": dh, "workspace": ws, "transmission": tr,
                "rolling_cylinder": rolling_cylinder, "ppr_robot": ppr_robot, "gear_train": gear_train,
                "rppr_robot": rppr_robot}

@@ -156,7 +156,12 @@ def ex1_functions() -> tuple[list[str], dict]:
     out.append(axis_angle_quantities())
     consts = {"SINGULAR_TOL": _default(rotations.euler_from_rotation, "tol"),
               "CHECK_TOL": _default(rotations.euler_from_rotation, "check_tol"),
-              "SEQUENCES": list(rotations.SEQUENCES)}
+              "SEQUENCES": list(rotations.SEQUENCES),
+              # how the inverse relabels each sequence, and the middle angle at its singularity:
+              # the package's own table (rotations.euler_relabeling)
+              "EULER_RELABEL": {f"{seq} {axes}": {**(t := rotations.euler_relabeling(seq, axes)),
+                                                  "perm": list(t["perm"])}
+                                for axes in ("moving", "fixed") for seq in rotations.SEQUENCES}}
     return out, consts
 
 

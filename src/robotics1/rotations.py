@@ -57,6 +57,7 @@ __all__ = [
     "scipy_sequence",
     "rotation_from_euler",
     "euler_from_rotation",
+    "euler_relabeling",
     "EulerSolution",
     "rotation_from_axis_angle",
     "axis_angle_from_rotation",
@@ -369,6 +370,40 @@ def _parity(i: int, j: int, k: int) -> int:
     return 1 if (i, j, k) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1
 
 
+def euler_relabeling(sequence, axes="moving") -> dict:
+    """How :func:`euler_from_rotation` solves ``sequence`` about ``axes``: the table it reads.
+
+    A fixed-axes sequence is solved as the reversed moving one (``reverse``: the angles
+    reversed after). The moving sequence ``ijk`` is relabelled to the canonical XYX (proper
+    Euler, ``proper``) or XYZ (Tait-Bryan) by the permutation ``perm = (i, j, k)`` of parity
+    ``eps`` (the angles of the canonical sequence are ``eps`` times the sequence's), and at
+    its singularity the middle angle is ``middle["sum"]`` or ``middle["difference"]``, by the
+    combination of the outer angles the matrix fixes. The live widgets' JavaScript reads the
+    same table (:mod:`robotics1.jsgen`).
+
+    Examples
+    --------
+    >>> t = euler_relabeling("ZYX")
+    >>> t["perm"], t["eps"], t["proper"], t["middle"]["sum"]
+    ((2, 1, 0), -1, False, -1.5707963267948966)
+    >>> euler_relabeling("yxy", "fixed")["moving"]
+    'YXY'
+    """
+    seq = _parse_sequence(sequence)
+    reverse = _parse_axes(axes) == "fixed"
+    moving = seq[::-1] if reverse else seq
+    idx = ["XYZ".index(ch) for ch in moving]
+    proper = idx[0] == idx[2]
+    i, j = idx[0], idx[1]
+    k = 3 - i - j  # the third axis: the one not in (i, j); idx[2] for Tait-Bryan
+    eps = _parity(i, j, k)
+    # R_j(pi) = R_j(-pi): a proper sequence reports pi for either parity
+    middle = ({"sum": 0.0, "difference": math.pi} if proper
+              else {"sum": eps * math.pi / 2, "difference": -eps * math.pi / 2})
+    return {"moving": moving, "reverse": reverse, "perm": (i, j, k), "eps": eps, "proper": proper,
+            "middle": middle}
+
+
 @dataclass(frozen=True, kw_only=True)
 class EulerSolution(InverseSolution):
     """The solution of the inverse problem for one angle sequence, in the
@@ -459,16 +494,12 @@ def _solve_moving(A: np.ndarray, seq: str, tol: float):
     """Inverse of a moving-axes sequence: (kind, sigma, solutions, middle, fixed, value).
 
     The sequence (i, j, k) is relabelled to x, y, z by the permutation P with
-    columns e_i, e_j, e_k: P^T R_{e_i}(a) P = R_x(eps a) with eps = det P, so
-    M = P^T R P is the canonical XYX (proper Euler) or XYZ (Tait-Bryan) matrix
-    of the angles eps (a, b, c).
+    columns e_i, e_j, e_k (:func:`euler_relabeling`): P^T R_{e_i}(a) P = R_x(eps a)
+    with eps = det P, so M = P^T R P is the canonical XYX (proper Euler) or XYZ
+    (Tait-Bryan) matrix of the angles eps (a, b, c).
     """
-    idx = ["XYZ".index(ch) for ch in seq]
-    proper = idx[0] == idx[2]
-    i, j = idx[0], idx[1]
-    k = 3 - i - j  # the third axis: the one not in (i, j); idx[2] for Tait-Bryan
-    eps = _parity(i, j, k)
-    perm = [i, j, k]
+    table = euler_relabeling(seq)
+    proper, eps, perm = table["proper"], table["eps"], list(table["perm"])
     M = A[np.ix_(perm, perm)]
     if proper:
         # R_x(a) R_y(b) R_x(c): M00 = cb, M01 = sb sc, M02 = sb cc, M10 = sa sb, M20 = -ca sb
@@ -507,11 +538,8 @@ def _solve_moving(A: np.ndarray, seq: str, tol: float):
         if proper and eps < 0:  # the + square root is the one with sin(b) > 0
             sols.reverse()
         return "regular", sigma, tuple(sols), None, None, None
-    if proper:
-        middle = 0.0 if use_sum else math.pi  # R_j(pi) = R_j(-pi): report pi for either parity
-    else:
-        middle = eps * (math.pi / 2 if use_sum else -math.pi / 2)
     fixed = "sum" if use_sum else "difference"
+    middle = table["middle"][fixed]
     value = eps * (S if use_sum else D)
     return "singular", sigma, (), middle, fixed, value
 

@@ -452,11 +452,9 @@ const R1Live = {
   // by M = P^T R P, evaluate the generated branch formulas, classify with SINGULAR_TOL.
   eulerInverse(R, sequence, axes, tol) {
     tol = tol === undefined ? G.consts.SINGULAR_TOL : tol;
-    const seq = axes === "fixed" ? sequence.split("").reverse().join("") : sequence;
-    const idx = seq.split("").map(ch => "XYZ".indexOf(ch)), proper = idx[0] === idx[2];
-    const i = idx[0], j = idx[1], k = proper ? 3 - i - j : idx[2];
-    const eps = [[0, 1, 2], [1, 2, 0], [2, 0, 1]].some(p => p[0] === i && p[1] === j && p[2] === k) ? 1 : -1;
-    const perm = [i, j, k], m = [];
+    // the package's relabelling of the sequence (rotations.euler_relabeling, generated)
+    const L = G.consts.EULER_RELABEL[sequence + " " + axes];
+    const proper = L.proper, eps = L.eps, perm = L.perm, m = [];
     for (const r of perm) { for (const c of perm) { m.push(R[r][c]); } }
     const f = (proper ? G.euler_proper : G.euler_tait_bryan)(...m);
     const useSum = f.use_sum >= 0;
@@ -470,11 +468,11 @@ const R1Live = {
       if (proper && eps < 0) { sols.reverse(); }
       out = { kind: "regular", sigma: f.sigma, solutions: sols };
     } else {
-      const middle = proper ? (useSum ? 0 : Math.PI) : eps * (useSum ? Math.PI / 2 : -Math.PI / 2);
+      const middle = L.middle[useSum ? "sum" : "difference"];
       out = { kind: "singular", sigma: f.sigma, solutions: [], middle: middle,
               fixed: useSum ? "sum" : "difference", value: eps * (useSum ? f.S : f.D) };
     }
-    if (axes === "fixed") {
+    if (L.reverse) {
       out.solutions = out.solutions.map(s => s.slice().reverse());
       if (out.fixed === "difference") { out.value = -out.value; }
     }
