@@ -157,6 +157,9 @@ def ex1_functions() -> tuple[list[str], dict]:
     consts = {"SINGULAR_TOL": _default(rotations.euler_from_rotation, "tol"),
               "CHECK_TOL": _default(rotations.euler_from_rotation, "check_tol"),
               "SEQUENCES": list(rotations.SEQUENCES),
+              # the texts of EulerSolution.describe and AxisAngleSolution.describe (templates)
+              "EULER_TEXTS": dict(rotations.EulerSolution.TEXTS),
+              "AXIS_ANGLE_TEXTS": dict(rotations.AxisAngleSolution.TEXTS),
               # how the inverse relabels each sequence, and the middle angle at its singularity:
               # the package's own table (rotations.euler_relabeling)
               "EULER_RELABEL": {f"{seq} {axes}": {**(t := rotations.euler_relabeling(seq, axes)),
@@ -334,6 +337,7 @@ def ex5_functions() -> tuple[list[str], dict]:
     decide = sp.Piecewise(*((k, cond) for k, (_, cond) in enumerate(rppr.CLASSIFICATION)))
     out.append(js_function("rppr_class_index", (m, spread, tol), decide))
     return out, {"RPPR_TOL": _default(rppr.inverse_kinematics, "tol"), "RPPR_KINDS": list(rppr.KINDS),
+                 "RPPR_TEXTS": dict(rppr.RPPRInverse.TEXTS),
                  "RPPR_CLASSES": classes}
 
 

@@ -125,16 +125,20 @@ class InverseSolution:
         self.free_value(t)
         raise NotImplementedError  # pragma: no cover - every free problem overrides it
 
+    #: The text of :meth:`describe`: with solutions, with a free parameter, with none
+    #: (``str.format`` templates; the live widgets fill the same ones, :mod:`robotics1.jsgen`).
+    TEXTS: ClassVar[dict] = {"solutions": "{kind}: {solutions}", "free": "{kind}: {free} free, {fixed}",
+                             "none": "{kind}: no solution"}
+
     def describe(self, decimals: int = 4) -> str:
-        """One line: the kind and the solutions (or what is free and fixed)."""
+        """One line: the kind and the solutions (or what is free and fixed), by :attr:`TEXTS`."""
         if self.solutions:
-            body = "  and  ".join(format_values(s, decimals) for s in self.solutions)
-        elif self.free:
-            fixed = ", ".join(f"{k} = {v:.{decimals}f}" for k, v in self.fixed)
-            body = f"{', '.join(self.free)} free, {fixed}"
-        else:
-            body = "no solution"
-        return f"{self.kind}: {body}"
+            return self.TEXTS["solutions"].format(
+                kind=self.kind, solutions="  and  ".join(format_values(s, decimals) for s in self.solutions))
+        if self.free:
+            return self.TEXTS["free"].format(kind=self.kind, free=", ".join(self.free),
+                                             fixed=", ".join(f"{k} = {v:.{decimals}f}" for k, v in self.fixed))
+        return self.TEXTS["none"].format(kind=self.kind)
 
     def __str__(self) -> str:
         return f"{self.describe()}  [{self.reason}]"

@@ -476,18 +476,25 @@ class EulerSolution(InverseSolution):
             t = float(t)
         return (t, self.middle, third)
 
+    #: The text of :meth:`describe` by kind (``str.format`` templates of text fields; the live
+    #: widgets fill the same templates, :mod:`robotics1.jsgen`).
+    TEXTS: ClassVar[dict] = {
+        "regular": "{sequence} ({axes} axes): regular, sigma = {sigma}, two solutions {solutions} rad",
+        "singular": ("{sequence} ({axes} axes): singular (sigma = {sigma_e} <= {tol}), middle angle = {middle}, "
+                     "only first {sign} third = {value} is fixed"),
+    }
+
     def describe(self, decimals: int = 4) -> str:
-        """One line of text naming the case and its solutions."""
+        """One line of text naming the case and its solutions (:attr:`TEXTS`)."""
         f = f"{{:.{decimals}f}}"
-        name = f"{self.sequence} ({self.axes} axes)"
         if self.kind == "regular":
-            sols = "  and  ".join(format_values(s, decimals) for s in self.solutions)
-            return f"{name}: regular, sigma = {f.format(self.measure)}, two solutions {sols} rad"
-        sign = "+" if self.combination == "sum" else "-"
-        return (
-            f"{name}: singular (sigma = {self.measure:.1e} <= {self.tol:g}), middle angle = "
-            f"{f.format(self.middle + 0.0)}, only first {sign} third = {f.format(self.value + 0.0)} is fixed"
-        )
+            return self.TEXTS["regular"].format(
+                sequence=self.sequence, axes=self.axes, sigma=f.format(self.measure),
+                solutions="  and  ".join(format_values(s, decimals) for s in self.solutions))
+        return self.TEXTS["singular"].format(
+            sequence=self.sequence, axes=self.axes, sigma_e=f"{self.measure:.1e}", tol=f"{self.tol:g}",
+            middle=f.format(self.middle + 0.0), sign="+" if self.combination == "sum" else "-",
+            value=f.format(self.value + 0.0))
 
 
 def _solve_moving(A: np.ndarray, seq: str, tol: float):
@@ -762,15 +769,18 @@ class AxisAngleSolution(InverseSolution):
             raise ValueError(f"Expected r to be a unit vector, got |r| = {norm:.6g}.")
         return (x, y, z, 0.0)
 
+    #: The text of :meth:`describe` by case (``str.format`` templates; the live widgets fill
+    #: the same ones, :mod:`robotics1.jsgen`).
+    TEXTS: ClassVar[dict] = {
+        "theta=0": "singular: theta = 0 (R = I), the axis is undefined",
+        "theta=pi": "singular: theta = pi, the two opposite axes +-{axis}",
+        "regular": "regular: theta = {theta} rad about r = {axis} (or -theta about -r)",
+    }
+
     def describe(self, decimals: int = 4) -> str:
-        """One line of text naming the case."""
-        f = f"{{:.{decimals}f}}"
-        if self.case == "theta=0":
-            return "singular: theta = 0 (R = I), the axis is undefined"
-        vec = format_values(self.axis, decimals)
-        if self.case == "theta=pi":
-            return f"singular: theta = pi, the two opposite axes +-{vec}"
-        return f"regular: theta = {f.format(self.theta)} rad about r = {vec} (or -theta about -r)"
+        """One line of text naming the case (:attr:`TEXTS`)."""
+        return self.TEXTS[self.case].format(theta=f"{self.theta:.{decimals}f}",
+                                            axis=format_values(self.axis, decimals) if self.axis is not None else "")
 
 
 def axis_angle_from_rotation(R, tol: float = SINGULAR_TOL, check_tol: float = CHECK_TOL) -> AxisAngleSolution:

@@ -134,6 +134,8 @@ function matrixText(M, d) {
   const entry = x => { const t = fixed(x, d); return (/^-0\.0*$/.test(t) ? t.slice(1) : t).padStart(d + 4); };
   return "[" + M.map(r => "[" + r.map(entry).join(" ") + "]").join("\n ") + "]";
 }
+// A template of the package's describe texts (Python's str.format fields, {name}) filled.
+function fill(template, fields) { return template.replace(/\{(\w+)\}/g, (_, k) => fields[k]); }
 function vecText(v, d) { return "(" + v.map(x => fixed(x + 0, d)).join(", ") + ")"; }
 
 // ------------------------------------------------------------------ drawing
@@ -439,14 +441,15 @@ const R1Live = {
     if (kind === "singular-single") { return { ...base, kind: kind, solutions: [[k.q1_single, k.q2, 0, k.q4]] }; }
     return { ...base, kind: kind, solutions: [G.rppr_branch_plus(px, py, pz, alpha, L), G.rppr_branch_minus(px, py, pz, alpha, L)] };
   },
-  rpprSummary(ik) {                    // RPPRInverse.summary
-    const f = q => "(" + q.map(x => fixed(x + 0, 4)).join(", ") + ")";
-    if (ik.kind === "regular") { return `regular: q+ = ${f(ik.solutions[0])}, q- = ${f(ik.solutions[1])}`; }
-    if (ik.kind === "singular-single") { return `singular-single: q = ${f(ik.solutions[0])}`; }
+  rpprSummary(ik) {                    // RPPRInverse.describe: the package's templates (RPPR_TEXTS)
+    const T = G.consts.RPPR_TEXTS, f = q => vecText(q, 4);
+    if (ik.kind === "regular") { return fill(T.regular, { plus: f(ik.solutions[0]), minus: f(ik.solutions[1]) }); }
+    if (ik.kind === "singular-single") { return fill(T["singular-single"], { q: f(ik.solutions[0]) }); }
     if (ik.kind === "singular-infinite") {
-      return "singular-infinite: q1 free, " + Object.entries(ik.fixed).map(([n, x]) => `${n} = ${fixed(x + 0, 4)}`).join(", ");
+      return fill(T.free, { kind: ik.kind, free: "q1",
+                            fixed: Object.entries(ik.fixed).map(([n, x]) => `${n} = ${fixed(x + 0, 4)}`).join(", ") });
     }
-    return "none: no solution";
+    return fill(T.none, { kind: ik.kind });
   },
   // rotations.euler_from_rotation: relabel (i, j, k) to the canonical XYX / XYZ
   // by M = P^T R P, evaluate the generated branch formulas, classify with SINGULAR_TOL.
@@ -495,24 +498,22 @@ const R1Live = {
     if (k.s <= tol) { return { kind: "singular", case: "theta=pi", theta: Math.PI, axis: r, sin_theta: k.s }; }
     return { kind: "regular", case: "regular", theta: k.theta, axis: r, sin_theta: k.s };
   },
-  axisAngleDescribe(sol) {             // AxisAngleSolution.describe(decimals=4)
-    if (sol.case === "theta=0") { return "singular: theta = 0 (R = I), the axis is undefined"; }
-    const vec = vecText(sol.axis, 4);
-    if (sol.case === "theta=pi") { return `singular: theta = pi, the two opposite axes +-${vec}`; }
-    return `regular: theta = ${fixed(sol.theta, 4)} rad about r = ${vec} (or -theta about -r)`;
+  axisAngleDescribe(sol) {             // AxisAngleSolution.describe(decimals=4): its templates
+    return fill(G.consts.AXIS_ANGLE_TEXTS[sol.case],
+                { theta: fixed(sol.theta, 4), axis: sol.axis ? vecText(sol.axis, 4) : "" });
   },
   eulerFamily(sol, t) {                // EulerSolution.family(t): (t, middle, third)
     return [t, sol.middle, wrap(sol.fixed === "sum" ? sol.value - t : t - sol.value)];
   },
-  eulerDescribe(sol) {                 // EulerSolution.describe(decimals=4)
-    const f = x => fixed(x + 0, 4), name = `${sol.sequence} (${sol.axes} axes)`;
+  eulerDescribe(sol) {                 // EulerSolution.describe(decimals=4): its templates
+    const f = x => fixed(x + 0, 4), T = G.consts.EULER_TEXTS;
     if (sol.kind === "regular") {
-      const s = sol.solutions.map(t => "(" + t.map(f).join(", ") + ")").join("  and  ");
-      return `${name}: regular, sigma = ${f(sol.sigma)}, two solutions ${s} rad`;
+      return fill(T.regular, { sequence: sol.sequence, axes: sol.axes, sigma: f(sol.sigma),
+                               solutions: sol.solutions.map(t => vecText(t, 4)).join("  and  ") });
     }
-    const sign = sol.fixed === "sum" ? "+" : "-";
-    return `${name}: singular (sigma = ${expo(sol.sigma, 1)} <= ${general(sol.tol, 6)}), middle angle = ` +
-           `${f(sol.middle)}, only first ${sign} third = ${f(sol.value)} is fixed`;
+    return fill(T.singular, { sequence: sol.sequence, axes: sol.axes, sigma_e: expo(sol.sigma, 1),
+                              tol: general(sol.tol, 6), middle: f(sol.middle), sign: sol.fixed === "sum" ? "+" : "-",
+                              value: f(sol.value) });
   },
 };
 window.R1Live = R1Live;

@@ -382,13 +382,19 @@ class RPPRInverse(InverseSolution):
         fixed = dict(self.fixed)
         return (q1, fixed["q2"], fixed["q3"], fixed["q4"])
 
+    #: The text of :meth:`describe` for the classes with solutions (``str.format`` templates;
+    #: the others use :class:`~robotics1.results.InverseSolution`'s; the live widgets fill
+    #: the same templates, :mod:`robotics1.jsgen`).
+    TEXTS: ClassVar[dict] = {**InverseSolution.TEXTS, "regular": "regular: q+ = {plus}, q- = {minus}",
+                             "singular-single": "singular-single: q = {q}"}
+
     def describe(self, decimals: int = 4) -> str:
         """The class and the solutions, in one line (``str`` adds the reason)."""
         if self.kind == "regular":
             plus, minus = (format_values(q, decimals) for q in self.solutions)
-            return f"regular: q+ = {plus}, q- = {minus}"
+            return self.TEXTS["regular"].format(plus=plus, minus=minus)
         if self.kind == "singular-single":
-            return f"singular-single: q = {format_values(self.solutions[0], decimals)}"
+            return self.TEXTS["singular-single"].format(q=format_values(self.solutions[0], decimals))
         return super().describe(decimals)
 
 
