@@ -297,8 +297,8 @@ def fixed_joints(pz, alpha, L, bk=None):
 
     Examples
     --------
-    >>> fixed_joints(4.0, 0.0, 1.5)
-    (1.5, 4.0, 0.0)
+    >>> [float(v) for v in fixed_joints(4.0, 0.0, 1.5)]
+    [1.5, 4.0, 0.0]
     """
     bk = backend(pz, alpha, L) if bk is None else bk
     return L * bk.cos(alpha), pz - L * bk.sin(alpha), alpha
