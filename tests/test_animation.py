@@ -109,3 +109,20 @@ def test_player_is_accessible():
     assert 'alt="A bar turning about z"' in mine.data and mine.player_id != default.player_id
     with pytest.raises(ValueError, match="Expected an alt text"):
         to_html(animation(n=2), alt=" ")
+
+
+def _player(frames=5):
+    fig, ax = plt.subplots(figsize=(2, 2), dpi=30)
+    (line,) = ax.plot([], [])
+    ax.set_xlim(0, frames)
+    anim = FuncAnimation(fig, lambda k: line.set_data([0, k], [0, k]), frames=frames)
+    return to_html(anim).data
+
+
+def test_animation_player_is_offline_and_deterministic():
+    first, second = _player(), _player()
+    assert first == second                      # no random ids: nbval can pin it
+    assert "http://" not in first and "https://" not in first
+    assert "fa fa-" not in first                # icons are glyphs, not a CDN font
+    assert first.count("data:image/png;base64,") == 5  # every frame embedded
+    assert len(plt.get_fignums()) == 0          # the figure was closed

@@ -101,3 +101,14 @@ def test_a_zero_dimensional_array_gives_its_scalar():
     assert bk is NUMERIC and (a, b) == (3.0, 2.5) and type(a) is float and type(b) is float
     with pytest.raises(ValueError, match=r"^Expected a to be a finite real number, got True\.$"):
         inputs({"a": np.array(True)})
+
+
+def test_dispatch_follows_the_inputs():
+    q = sp.Symbol("q")
+    assert backend(1.0, 2).name == "numeric"
+    assert backend(1.0, q).name == "symbolic"
+    assert is_symbolic([1.0, (2.0, sp.pi)])
+    assert is_symbolic(np.array([1, q], dtype=object))
+    assert not is_symbolic(np.array([1.0, 2.0]))
+    assert isinstance(backend(q).matrix([[q]]), sp.Matrix)
+    assert backend(0.0).matrix([[1]]).dtype == np.float64

@@ -101,3 +101,28 @@ def test_printed_values_may_be_exact_decimals():
     assert_printed([0.5, -0.70710678], [Decimal("0.5000"), Decimal("-0.7071")], decimals=4)
     with pytest.raises(AssertionError, match=re.escape("x: computed 0.354 does not match the printed 0.3536")):
         assert_printed(0.354, sp.Rational(3536, 10000), decimals=4, name="x")
+
+
+def test_assert_printed_tolerance_is_half_a_unit_in_the_last_place():
+    assert_printed(0.35355, 0.3536, decimals=4)
+    assert_printed(0.35365, 0.3536, decimals=4)          # exactly half-way passes
+    with pytest.raises(AssertionError, match=r"R\[1\]: computed 0.3538"):
+        assert_printed([0.1, 0.3538], [0.1, 0.3536], decimals=4, name="R")
+    assert_printed(sp.Rational(71, 250), 0.284, decimals=3)
+    with pytest.raises(ValueError, match="computed shape"):
+        assert_printed([1, 2], [1, 2, 3], decimals=0)
+    with pytest.raises(ValueError, match="Expected value to be a number"):
+        assert_printed(sp.Symbol("x"), 1.0, decimals=0)
+
+
+def test_assert_printed_tolerance_is_not_larger_than_half_a_unit():
+    """A value 1.2 half-units off fails: a doubled tolerance would let it pass."""
+    for decimals in (0, 3, 4):
+        half = 0.5 * 10.0 ** -decimals
+        assert_printed(half, 0.0, decimals=decimals)                     # on the edge: passes
+        with pytest.raises(AssertionError, match="does not match the printed"):
+            assert_printed(1.2 * half, 0.0, decimals=decimals)
+        with pytest.raises(AssertionError):
+            assert_printed([0.0, -1.2 * half], [0.0, 0.0], decimals=decimals)
+    with pytest.raises(AssertionError):                                  # the slack is 1e-12, not more
+        assert_printed(0.5e-4 + 1e-11, 0.0, decimals=4)

@@ -5,6 +5,7 @@ import pytest
 import sympy as sp
 
 from robotics1 import validation as v
+from robotics1._backend import inputs
 
 x = sp.Symbol("x")
 
@@ -183,3 +184,13 @@ def test_vector_refuses_other_types_even_for_zero_components():
         with pytest.raises(ValueError, match=r"^Expected p to hold 0 real numbers, got "):
             v.vector(bad, "p", 0)
     assert v.vector([], "p", 0) == []
+
+
+@pytest.mark.parametrize("bad", [float("inf"), float("nan"), 1j, "1", None, True, [1.0], sp.oo, sp.I])
+def test_real_refuses_what_is_not_a_finite_real(bad):
+    """validation.real, and the same refusal through the one conversion (_backend.inputs)."""
+    with pytest.raises(ValueError, match="Expected x to be a finite real number"):
+        v.real(bad, "x")
+    if not isinstance(bad, list):          # a list is a vector for inputs()
+        with pytest.raises(ValueError, match="Expected x"):
+            inputs({"x": bad})
