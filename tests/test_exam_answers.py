@@ -1,43 +1,28 @@
-"""`./run solve`: robotics1.exam and robotics1.cli.
+"""robotics1.exam's answers: the exam's data give the official solution's numbers.
 
-The exam's data (book/data) must give the official solution's numbers; other
-data are checked by independent routes (scipy's Rotation, forward kinematics
-written out here, arc lengths of the gears); bad data give one line naming the
-datum, exit code 2, no traceback.
+The exam's data (the package's exam/data/midterm-2024-11-22.toml) must give
+the official solution's numbers; other data are checked by independent routes
+(scipy's Rotation, forward kinematics written out, arc lengths of the gears);
+the values are parsed exactly and safely, and a bad one names its datum. The
+command line that prints these answers: tests/test_cli.py.
 """
 
 from __future__ import annotations
 
-import importlib.util
-import json
 import math
-import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 import sympy as sp
 from scipy.spatial.transform import Rotation
 
-from robotics1 import cli, exam
+from robotics1 import exam
 from robotics1.checks import assert_printed
-
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-SOLVE = [sys.executable, "-m", "robotics1", "solve"]   # what ./run solve runs
 
 
 def num(x) -> str:
     """A float as the command line would get it."""
     return repr(float(x))
-
-
-def solve_main(argv):
-    return cli.solve_main(list(argv))
-
-
-def run_solve(*args):
-    return subprocess.run([*SOLVE, *args], capture_output=True, text=True, cwd=ROOT)
 
 
 # ------------------------------------------------------------------ the exam's data
@@ -267,51 +252,3 @@ def test_parse_value_rejects(text, why):
     with pytest.raises(exam.DataError, match=r"^alpha: ") as err:
         exam.parse_value(text, "alpha")
     assert why in str(err.value)
-
-
-# ------------------------------------------------------------------ the command
-def test_cli_text_and_json_agree(capsys):
-    """The real process prints the text; main() in-process the JSON (no second interpreter)."""
-    args = ["ex5", "L=1.5", "p_x=2", "p_y=2", "p_z=4", "alpha=-pi/4"]
-    text = run_solve(*args)
-    assert text.returncode == 0, text.stderr
-    assert "(1.9718, 5.0607, 2.6220, -0.7854)" in text.stdout
-    assert solve_main([*args, "--json"]) == 0
-    answers = json.loads(capsys.readouterr().out)
-    assert answers["kind"] == "regular"
-    np.testing.assert_allclose(answers["solutions"][1], [-0.4010, 5.0607, -2.6220, -0.7854], atol=5e-5)
-
-
-def test_cli_exam_defaults_and_override(capsys):
-    assert solve_main(["ex4", "--exam", "pulse_rate=200", "--json"]) == 0
-    assert json.loads(capsys.readouterr().out)["dtheta_m_turns"] == pytest.approx(-80 * 200 / 144000)
-    assert solve_main(["ex5", "--exam", "r_d3"]) == 0
-    assert "kind = none" in capsys.readouterr().out
-
-
-@pytest.mark.parametrize("args, datum", [
-    (["ex3", "L=0.5", "q1_min=0", "q1_max=0.9", "q2_min=0", "q2_max=3", "q3_min=-3*pi/4", "q3_max=0"], "q1_max"),
-    (["ex3", "L=0.5", "q1_min=0", "q1_max=3", "q2_min=0", "q2_max=1", "q3_min=-3*pi/4", "q3_max=0"], "q2_max"),
-    (["ex1", "alpha=0", "beta=0", "gamma=0", "axis=0,0,0", "theta=1"], "axis"),
-    (["ex1", "alpha=0", "beta=0", "gamma=0", "axis=0,1", "theta=1"], "axis"),
-    (["ex2", "h=0.5", "r=-0.1", "d=1", "vartheta=0", "varphi=0"], "r"),
-    (["ex4", "--exam", "r_e=-40"], "r_e"),
-    (["ex2", "h=0.5", "r=0.1", "d=1", "vartheta=0"], "varphi"),
-    (["ex2", "h=0.5", "r=0.1", "d=1", "vartheta=0", "varphi=0", "phi=1"], "phi"),
-    (["ex5", "L=1.5", "p_x=a", "p_y=0", "p_z=0", "alpha=0"], "p_x"),
-    (["ex5", "L=0", "p_x=1", "p_y=0", "p_z=0", "alpha=0"], "L"),
-    (["ex6"], "exercise"),
-])
-def test_cli_bad_data_one_line_exit_2(args, datum, capsys):
-    """In-process (fast): main() returns 2 and prints one line to stderr, naming the datum."""
-    assert solve_main(args) == 2
-    out, err = capsys.readouterr()
-    lines = err.strip().splitlines()
-    assert out == "" and len(lines) == 1 and f": {datum}" in lines[0], err
-
-
-def test_cli_bad_data_process():
-    """The real process: exit code 2, one line, no traceback."""
-    r = run_solve("ex3", "L=0.5", "q1_min=0", "q1_max=0.9", "q2_min=0", "q2_max=3", "q3_min=-3*pi/4", "q3_max=0")
-    assert r.returncode == 2 and r.stdout == "" and "Traceback" not in r.stderr
-    assert r.stderr.count("\n") == 1 and "q1_max" in r.stderr
