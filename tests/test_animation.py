@@ -85,7 +85,9 @@ def test_player_ids_follow_the_animations_data_not_its_pixels():
 
 
 def test_truncated_animation_is_an_error():
-    with pytest.raises(ValueError, match=r"Expected all 4 frames under embed_limit_mb=0.001, got only 0"):
+    # how many frames fit before the limit is matplotlib's: 0 in 3.11 (it checks before adding a frame),
+    # 1 in 3.10 (after; the newest on Python 3.10); either way the truncation is an error that says so
+    with pytest.raises(ValueError, match=r"Expected all 4 frames under embed_limit_mb=0.001, got only [01] embedded"):
         to_html(animation(), embed_limit_mb=0.001)
     anim = animation()
     with pytest.raises(ValueError, match="Expected default_mode"):
