@@ -31,3 +31,5 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 def pytest_configure(config):
     config.addinivalue_line("markers", "property: a property-based test (hypothesis, or a seeded Node fuzz); "
                                        "./run fuzz runs these in the long profile")
+    config.addinivalue_line("markers", "wheel: builds the package's wheel, installs it in a new environment outside "
+                                       "the repository and runs its command (tests/test_wheel.py, about 9 s of CPU)")

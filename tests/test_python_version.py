@@ -2,7 +2,7 @@
 
 ``requires-python`` names the oldest Python on which the package imports and
 its unit tests pass. Which one that is was found by running them (3.10: see
-the commit that set it); what a test can check on any machine is the half of
+the comment beside it); what a test can check on any machine is the half of
 the claim that the source decides: no file of the package (``src/robotics1``)
 and none of its unit tests (``tests/``) uses a feature newer than the Python
 named (vermin reads the source, without running it, and knows when each
