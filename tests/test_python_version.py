@@ -8,7 +8,7 @@ and none of its unit tests (``tests/``) uses a feature newer than the Python
 named (vermin reads the source, without running it, and knows when each
 module, function, keyword argument and syntax of the standard library came).
 A feature kept behind a version check (``if sys.version_info >= (3, 11):
-import tomllib``, robotics1.exam) is not counted; a fallback written as
+import tomllib``, robotics1.exam.datafile) is not counted; a fallback written as
 ``try: import tomllib / except ImportError:`` would be, so the package uses
 the version check.
 
@@ -105,11 +105,12 @@ def test_a_3_11_construct_is_refused_at_3_10(tmp_path, code):
 
 
 def test_the_version_guarded_import_of_the_package_is_accepted_at_3_10(tmp_path):
-    """robotics1.exam's own lines, copied: vermin does not count a feature behind
-    ``if sys.version_info >= (3, 11):``."""
-    source = (ROOT / "src" / "robotics1" / "exam" / "__init__.py").read_text()
-    guard = re.search(r"^if sys\.version_info >= \(3, 11\):\n(?:    .*\n|else:.*\n)+", source, re.M)
-    assert guard and "import tomllib" in guard[0] and "import tomli as tomllib" in guard[0]
-    (tmp_path / "guarded.py").write_text("import sys\n\n" + guard[0])
+    """The package's own lines (robotics1.exam.datafile's today), copied: vermin
+    does not count a feature behind ``if sys.version_info >= (3, 11):``."""
+    guard = re.compile(r"^if sys\.version_info >= \(3, 11\):\n(?:    .*\n|else:.*\n)+", re.M)
+    found = [m[0] for f in sorted((ROOT / "src" / "robotics1").rglob("*.py")) for m in guard.finditer(f.read_text())]
+    (block,) = [b for b in found if "import tomllib" in b]
+    assert "import tomli as tomllib" in block
+    (tmp_path / "guarded.py").write_text("import sys\n\n" + block)
     r = vermin((3, 10), tmp_path)
     assert not violated(r), r.stdout + r.stderr
