@@ -85,7 +85,9 @@ def test_player_ids_follow_the_animations_data_not_its_pixels():
 
 
 def test_truncated_animation_is_an_error():
-    with pytest.raises(ValueError, match=r"Expected all 4 frames under embed_limit_mb=0.001, got only 0"):
+    # how many frames fit before the limit is matplotlib's: 0 in 3.11 (it checks before adding a frame),
+    # 1 in 3.10 (after; the newest on Python 3.10); either way the truncation is an error that says so
+    with pytest.raises(ValueError, match=r"Expected all 4 frames under embed_limit_mb=0.001, got only [01] embedded"):
         to_html(animation(), embed_limit_mb=0.001)
     anim = animation()
     with pytest.raises(ValueError, match="Expected default_mode"):
@@ -109,3 +111,20 @@ def test_player_is_accessible():
     assert 'alt="A bar turning about z"' in mine.data and mine.player_id != default.player_id
     with pytest.raises(ValueError, match="Expected an alt text"):
         to_html(animation(n=2), alt=" ")
+
+
+def _player(frames=5):
+    fig, ax = plt.subplots(figsize=(2, 2), dpi=30)
+    (line,) = ax.plot([], [])
+    ax.set_xlim(0, frames)
+    anim = FuncAnimation(fig, lambda k: line.set_data([0, k], [0, k]), frames=frames)
+    return to_html(anim).data
+
+
+def test_animation_player_is_offline_and_deterministic():
+    first, second = _player(), _player()
+    assert first == second                      # no random ids: nbval can pin it
+    assert "http://" not in first and "https://" not in first
+    assert "fa fa-" not in first                # icons are glyphs, not a CDN font
+    assert first.count("data:image/png;base64,") == 5  # every frame embedded
+    assert len(plt.get_fignums()) == 0          # the figure was closed
