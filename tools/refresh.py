@@ -24,6 +24,11 @@ from nbclient import NotebookClient
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
+# Run in each kernel before the first cell: every figure output then states its smallest
+# font size (robotics1.plotting.pngmeta), which the book's legibility test reads. Importing
+# the package does not do it (no side effects); the stored outputs are this tool's job.
+PNG_METADATA = ("--IPKernelApp.exec_lines=['from robotics1.plotting.pngmeta import enable_in_ipython; "
+                "enable_in_ipython()']")
 
 
 def refresh(path: pathlib.Path, timeout: int = 600) -> float:
@@ -35,6 +40,7 @@ def refresh(path: pathlib.Path, timeout: int = 600) -> float:
         resources={"metadata": {"path": str(path.parent)}},
         record_timing=False,      # no timestamps in cell metadata
         store_widget_state=True,  # nbclient needs it for Output widgets; dropped below (random ids)
+        extra_arguments=[PNG_METADATA],
     )
     start = time.perf_counter()
     client.execute()

@@ -18,12 +18,10 @@ workspace corner), and has a ``set_data`` (or ``set_angles``,
 matplotlib artists; every ``plot_*`` function takes ``ax=None`` as a keyword
 (a new axes when None) and returns the axes.
 
-Importing this package inside IPython (a notebook's kernel) makes figures
-display as PNG that state their smallest font size
-(:func:`~robotics1.plotting.pngmeta.enable_in_ipython`, for the book's
-legibility test): no notebook cell needs to change.
+Importing this package changes nothing outside it (no IPython hook, no
+matplotlib backend chosen). The tool that stores the chapters' outputs,
+``./run refresh``, switches on the PNG metadata that the book's legibility
+test reads (every figure output states its smallest font size) by calling
+:func:`~robotics1.plotting.pngmeta.enable_in_ipython` in each kernel before
+the first cell runs; a notebook or a test that wants it calls it too.
 """
-
-from .pngmeta import enable_in_ipython as _enable_in_ipython
-
-_enable_in_ipython()

@@ -13,9 +13,10 @@ The size is that of the texts actually drawn into that image, recorded while
 matplotlib draws it (no second draw): the tick labels of that draw included,
 none of the stale tick objects an axis keeps for reuse.
 
-Figure outputs need no change in a notebook: importing
-:mod:`robotics1.plotting` inside IPython calls :func:`enable_in_ipython`,
-which registers :func:`figure_png` as the ``image/png`` formatter of
+Figure outputs need no change in a notebook: the tool that stores them
+(``./run refresh``, ``tools/refresh.py``) calls :func:`enable_in_ipython` in
+each kernel at start-up (importing :mod:`robotics1.plotting` does nothing of
+the kind), which registers :func:`figure_png` as the ``image/png`` formatter of
 matplotlib ``Figure`` objects (what ``plt.show()``, the inline backend's
 end-of-cell display and a cell ending in ``fig`` use), after the inline
 backend's own registration. Animation frames are written by
@@ -243,8 +244,10 @@ def _inline_print_figure_kwargs(shell) -> dict:
 def enable_in_ipython(shell=None) -> bool:
     """Make IPython show matplotlib figures as PNG with their :data:`FONT_CHUNK`.
 
-    Called when :mod:`robotics1.plotting` is imported; does nothing outside
-    IPython (returns False); calling it again is harmless. The inline
+    Called explicitly, by the tool that stores the chapters' outputs
+    (``tools/refresh.py``, at each kernel's start-up) or by a notebook or
+    test that wants it (importing :mod:`robotics1.plotting` does not); does
+    nothing outside IPython (returns False); calling it again is harmless. The inline
     backend registers its own ``image/png`` formatter for ``Figure`` when it
     activates, which may come later (when the backend is first used, or,
     when it activates inside an import, after the cell has run), and would
