@@ -96,7 +96,7 @@ def moving_frame_animation(path, reference, captions, axes, alt: str, interval: 
 
     >>> R = [np.eye(3), np.eye(3)]
     >>> anim, moving = moving_frame_animation(R, (np.eye(3), "i"), ["a", "b"], (0, 0, 1), alt="x")
-    >>> anim.frames, np.allclose(moving.T[:3, :3], np.eye(3))
+    >>> anim.n_frames, np.allclose(moving.T[:3, :3], np.eye(3))
     (2, True)
     """
     path = [np.asarray(R, dtype=float) for R in path]
