@@ -3,7 +3,7 @@ r"""Printing numbers the way the exam's solution prints them: as text and as LaT
 One set of helpers for every chapter: a number, a tuple and a matrix at the
 solution's decimals (``-0.0000`` shown as ``0.0000``), as text
 (:func:`number_text`, :func:`tuple_text`, :func:`matrix_text`) or LaTeX
-(:func:`tuple_latex`, :func:`matrix_latex`, :func:`pose_columns_latex`,
+(:func:`tuple_latex`, :func:`exact_tuple_latex`, :func:`matrix_latex`, :func:`pose_columns_latex`,
 :func:`compact_trig`), and the result box that ends every step
 (:func:`result_markdown`, :func:`result_box`, with :func:`display_math` for
 its formulas), typeset whole and marked (a MyST ``admonition`` of class
@@ -27,7 +27,7 @@ import numpy as np
 from ._backend import inputs
 from .validation import integer
 
-__all__ = ["number_text", "tuple_text", "tuple_latex", "matrix_text", "print_matrix", "matrix_latex",
+__all__ = ["number_text", "tuple_text", "tuple_latex", "exact_tuple_latex", "matrix_text", "print_matrix", "matrix_latex",
            "pose_columns_latex", "compact_trig", "display_math", "result_markdown", "result_box"]
 
 
@@ -63,6 +63,29 @@ def tuple_latex(values, decimals: int = 4) -> str:
     (1.5708,\ 4.0000,\ 0.0000)
     """
     return tuple_text(values, decimals, sep=r",\ ")
+
+
+def exact_tuple_latex(values, fold_short_frac: bool = False, brackets: str = "()") -> str:
+    r"""The exact values (sympy expressions; a float as ``:g``) as a LaTeX tuple: ``(a, b)``.
+
+    ``fold_short_frac`` writes a short fraction inline (``3 \pi / 4``);
+    ``brackets`` are the opening and closing characters (``"[]"`` for an interval).
+
+    >>> import sympy as sp
+    >>> exact_tuple_latex((sp.Integer(2), -sp.pi / 4, sp.Symbol("q_1")))
+    '(2, - \\frac{\\pi}{4}, q_{1})'
+    >>> exact_tuple_latex((-3 * sp.pi / 4, 0.5), fold_short_frac=True, brackets="[]")
+    '[- 3 \\pi / 4, 0.5]'
+    """
+    import sympy as sp
+
+    if len(brackets) != 2:
+        raise ValueError(f"Expected brackets to be two characters (opening, closing), got {brackets!r}.")
+
+    def tex(v):
+        return f"{v:g}" if isinstance(v, float) else sp.latex(sp.sympify(v), fold_short_frac=fold_short_frac)
+
+    return brackets[0] + ", ".join(tex(v) for v in values) + brackets[1]
 
 
 def matrix_text(M, decimals: int = 4) -> str:
