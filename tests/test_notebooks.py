@@ -49,7 +49,8 @@ def test_every_captioned_figure_stores_an_image(path):
 
 @pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
 def test_every_animation_stores_an_offline_player(path):
-    animations = [c for c in code_cells(path) if "to_html(" in c.source]
+    # to_html(anim) in the cell, or a robotics1.plotting.chapters function that calls it
+    animations = [c for c in code_cells(path) if re.search(r"\bto_html\(|\w_animation\(", c.source)]
     assert animations, f"{path.name}: no animation"
     for cell in animations:
         html = "".join(o["data"].get("text/html", "") for o in cell.outputs if "data" in o)
@@ -94,3 +95,38 @@ def test_every_widget_has_a_static_stand_in(path):
 def test_the_exams_numbers_are_asserted_in_the_notebook(path):
     source = "\n".join(c.source for c in code_cells(path))
     assert "assert_printed(" in source, f"{path.name}: the exam's numbers are not asserted"
+
+
+# The cells rewritten to derive from the exercise specification (issue 19, on main):
+# the ipywidgets "Play" cells and the cells that read the exam's data. Not yet held to
+# the limit below; drop a marker once its cells derive from the specification.
+SPECIFICATION_CELLS = ("widgets.interact(", "exam_values(", "exam_data(", "exam_targets(")
+MAX_CELL_LINES = 25
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
+def test_every_code_cell_reads_as_a_derivation(path):
+    """At most 25 lines per code cell: figure and animation set-up lives in robotics1.plotting."""
+    long = [(i, len(c.source.splitlines())) for i, c in enumerate(code_cells(path))
+            if len(c.source.splitlines()) > MAX_CELL_LINES
+            and not any(marker in c.source for marker in SPECIFICATION_CELLS)]
+    assert not long, f"{path.name}: code cells (index, lines) longer than {MAX_CELL_LINES} lines: {long}"
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
+def test_formatting_comes_from_the_package(path):
+    """No chapter defines its own result box or number formatting: robotics1.printing has them."""
+    source = "\n".join(c.source for c in code_cells(path))
+    own = re.findall(r"^def (result|tex_numbers|tup|compact|pose_columns|tex)\(", source, flags=re.M)
+    assert not own, f"{path.name}: defines its own formatting helper(s) {own}; use robotics1.printing"
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
+def test_no_result_typed_in_markdown(path):
+    """A result box or summary with a decimal number is printed by code, never typed in Markdown."""
+    cells = nbformat.read(path, as_version=4).cells
+    for i, cell in enumerate(cells):
+        if cell.cell_type != "markdown" or not re.search(r"\{admonition\}|^## Summary", cell.source, flags=re.M):
+            continue
+        numbers = re.findall(r"(?<![\w{])-?\d+\.\d+", cell.source)
+        assert not numbers, f"{path.name}: markdown cell {i} types the number(s) {numbers} in a result or summary"
