@@ -5,7 +5,9 @@ Modules: :mod:`~robotics1.plotting.animation` (embed a ``FuncAnimation`` in a
 static page), :mod:`~robotics1.plotting.frames` (3D axes, frames, cylinders),
 :mod:`~robotics1.plotting.robots` (DH chains in 2D and 3D, planar
 workspaces), :mod:`~robotics1.plotting.gears` (gear trains),
-:mod:`~robotics1.plotting.live` (one figure redrawn in place for a widget).
+:mod:`~robotics1.plotting.live` (one figure redrawn in place for a widget),
+:mod:`~robotics1.plotting.chapters` (each chapter's figures and animations,
+one named function each, so that a chapter's cells stay short).
 
 One API: every artist class takes the axes first (``FrameArtist(ax, ...)``,
 ``CylinderArtist(ax, ...)``, ``GroundArtist(ax)``, ``RobotArtist2D(ax, chain, q)``,
