@@ -97,10 +97,6 @@ def test_the_exams_numbers_are_asserted_in_the_notebook(path):
     assert "assert_printed(" in source, f"{path.name}: the exam's numbers are not asserted"
 
 
-# The cells rewritten to derive from the exercise specification (issue 19, on main):
-# the ipywidgets "Play" cells and the cells that read the exam's data. Not yet held to
-# the limit below; drop a marker once its cells derive from the specification.
-SPECIFICATION_CELLS = ("widgets.interact(", "exam_values(", "exam_data(", "exam_targets(")
 MAX_CELL_LINES = 25
 
 
@@ -108,8 +104,7 @@ MAX_CELL_LINES = 25
 def test_every_code_cell_reads_as_a_derivation(path):
     """At most 25 lines per code cell: figure and animation set-up lives in robotics1.plotting."""
     long = [(i, len(c.source.splitlines())) for i, c in enumerate(code_cells(path))
-            if len(c.source.splitlines()) > MAX_CELL_LINES
-            and not any(marker in c.source for marker in SPECIFICATION_CELLS)]
+            if len(c.source.splitlines()) > MAX_CELL_LINES]
     assert not long, f"{path.name}: code cells (index, lines) longer than {MAX_CELL_LINES} lines: {long}"
 
 

@@ -25,13 +25,12 @@ from ..models import ppr_robot
 from ..models.rolling_cylinder import cylinder_pose
 from ..printing import print_matrix
 from ..rotations import euler_from_rotation, rotation_from_euler
+from .chapters import GREY, plot_rppr_case
 from .frames import CylinderArtist, FrameArtist, make_3d_axes, plot_frame, plot_ground
 from .live import Layer, LiveFigure
 from .robots import RobotArtist2D, plot_boundary
 
-__all__ = ["rotation_explorer", "cylinder_explorer", "ppr_explorer"]
-
-GREY = ("0.6", "0.6", "0.6")
+__all__ = ["rotation_explorer", "cylinder_explorer", "ppr_explorer", "rppr_explorer"]
 
 
 def rotation_explorer():
@@ -121,5 +120,26 @@ def ppr_explorer(q3_range):
         drawn["robot"].set_data(q)
         ax.set(**view)
         live.redraw()
+
+    return show, live
+
+
+def rppr_explorer():
+    """Exercise 5: the RPPR robot at every solution of its inverse kinematics.
+
+    ``show(p_x, p_y, p_z, alpha_d, L_len)`` replaces what
+    :func:`~robotics1.plotting.chapters.plot_rppr_case` drew (the number of solutions
+    varies: for q1 free, four values of q1) and prints the classified result."""
+    live = LiveFigure(figsize=(5, 4))
+    ax = make_3d_axes(ax=live.fig.add_subplot(projection="3d"), limits=((-3, 3), (-3, 3), (0, 5.5)),
+                      labels=("$x_0$", "$y_0$", "$z_0$"), azim=-60)
+    case = Layer(ax)
+
+    def show(p_x, p_y, p_z, alpha_d, L_len):
+        case.remove()
+        with case:
+            res = plot_rppr_case(ax, (p_x, p_y, p_z, alpha_d), L_len)
+        live.redraw()
+        print(res)
 
     return show, live
