@@ -24,6 +24,7 @@ from robotics1.exam.ex3 import EXAM_Q3
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
 from robotics1.models import rppr_robot as rppr
 from robotics1.printing import matrix_text
+from robotics1.results import format_values
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -46,8 +47,8 @@ def specs(widget: str) -> dict:
     return jsgen().widget_specs(widget)
 
 
-def vec_text(v, d: int = 4) -> str:
-    return "(" + ", ".join(f"{float(x) + 0.0:.{d}f}" for x in v) + ")"
+#: a tuple as the widgets print it: the package's results.format_values (live.js's vecText)
+vec_text = format_values
 
 
 def expected(widget: str, v: dict) -> dict[str, str]:

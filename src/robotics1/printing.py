@@ -27,7 +27,7 @@ import numpy as np
 from ._backend import inputs
 from .validation import integer
 
-__all__ = ["number_text", "tuple_text", "tuple_latex", "exact_tuple_latex", "matrix_text", "print_matrix", "matrix_latex",
+__all__ = ["number_text", "tuple_text", "tuple_latex", "exact_tuple_latex", "matrix_text", "matrix_rows_text", "print_matrix", "matrix_latex",
            "pose_columns_latex", "compact_trig", "display_math", "result_markdown", "result_box"]
 
 
@@ -97,6 +97,19 @@ def matrix_text(M, decimals: int = 4) -> str:
     A = np.round(np.array(rows), decimals) + 0.0  # floats already (numeric backend)
     width = decimals + 4
     return np.array2string(A, formatter={"float": lambda x: f"{x:{width}.{decimals}f}"})
+
+
+def matrix_rows_text(M, decimals: int = 4, indent: str = "  ") -> str:
+    """The numeric matrix ``M`` as indented rows ``[a  b  c]``, each entry by :func:`number_text`
+    and right-aligned to the widest (what ``robotics1 solve`` prints).
+
+    >>> print(matrix_rows_text([[1.0, -0.5], [0.25, 10.0]], decimals=2))
+      [ 1.00  -0.50]
+      [ 0.25  10.00]
+    """
+    texts = [[number_text(v, decimals) for v in row] for row in np.atleast_2d(_numbers(M, "M"))]
+    width = max(len(t) for row in texts for t in row)
+    return "\n".join(indent + "[" + "  ".join(t.rjust(width) for t in row) + "]" for row in texts)
 
 
 def print_matrix(M, decimals: int = 4) -> None:

@@ -38,6 +38,7 @@ import sympy as sp
 
 from robotics1 import exam
 from robotics1.exam.parse import as_float
+from robotics1.printing import matrix_latex, number_text
 
 #: The seeds of the book's Practice part (each page: ``./run variant --seed N``).
 PRACTICE_SEEDS = (1, 2, 3)
@@ -193,14 +194,6 @@ def _tex(value) -> str:
         return sp.latex(exam.parse_value(text))
 
 
-def _num(x, dec=4) -> str:
-    return f"{round(float(x), dec) + 0.0:.{dec}f}"   # no "-0.0000"
-
-
-def _pmatrix(M, dec=4) -> str:
-    return r"\begin{pmatrix} " + r" \\ ".join(" & ".join(_num(v, dec) for v in row) for row in M) + r" \end{pmatrix}"
-
-
 def _decimals_for(x, significant=4) -> int:
     """Decimals that give about ``significant`` digits (at least 0, at most 6)."""
     if x == 0:
@@ -243,16 +236,16 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
         "orientations and represent it by the RPY-type angles $(\\phi, \\chi, \\psi)$ about the fixed axes YXY "
         "(all the solutions, or what is left when they are infinitely many).")
     sol = [f"$\\boldsymbol{{R}}_i = \\boldsymbol{{R}}_z(\\alpha)\\boldsymbol{{R}}_x(\\beta)\\boldsymbol{{R}}_y(\\gamma) = "
-           f"{_pmatrix(a1['R_i'])}$, and with the unit axis "
-           f"$\\boldsymbol{{r}} = ({', '.join(_num(c) for c in a1['axis_unit'])})$, Rodrigues' formula gives "
-           f"$\\boldsymbol{{R}}_f = {_pmatrix(a1['R_f'])}$.",
-           f"$\\boldsymbol{{R}}_{{if}} = \\boldsymbol{{R}}_i^T \\boldsymbol{{R}}_f = {_pmatrix(a1['R_if'])}$, "
-           f"$\\sigma = \\sqrt{{R_{{21}}^2 + R_{{23}}^2}} = |\\sin\\chi| = {_num(a1['sigma'])}$."]
+           f"{matrix_latex(a1['R_i'])}$, and with the unit axis "
+           f"$\\boldsymbol{{r}} = ({', '.join(number_text(c) for c in a1['axis_unit'])})$, Rodrigues' formula gives "
+           f"$\\boldsymbol{{R}}_f = {matrix_latex(a1['R_f'])}$.",
+           f"$\\boldsymbol{{R}}_{{if}} = \\boldsymbol{{R}}_i^T \\boldsymbol{{R}}_f = {matrix_latex(a1['R_if'])}$, "
+           f"$\\sigma = \\sqrt{{R_{{21}}^2 + R_{{23}}^2}} = |\\sin\\chi| = {number_text(a1['sigma'])}$."]
     if a1["kind"] == "regular":
         (p1, c1, s1), (p2, c2, s2) = a1["solutions"]
         sol.append("Regular ($\\sigma \\neq 0$): two solutions, "
-                   f"$(\\phi^+, \\chi^+, \\psi^+) = ({_num(p1)}, {_num(c1)}, {_num(s1)})$ and "
-                   f"$(\\phi^-, \\chi^-, \\psi^-) = ({_num(p2)}, {_num(c2)}, {_num(s2)})$ rad, with "
+                   f"$(\\phi^+, \\chi^+, \\psi^+) = ({number_text(p1)}, {number_text(c1)}, {number_text(s1)})$ and "
+                   f"$(\\phi^-, \\chi^-, \\psi^-) = ({number_text(p2)}, {number_text(c2)}, {number_text(s2)})$ rad, with "
                    "$\\chi^\\pm = \\mathrm{ATAN2}\\{\\pm\\sigma, R_{22}\\}$, "
                    "$\\phi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{21}, \\mp R_{23}\\}$, "
                    "$\\psi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{12}, \\pm R_{32}\\}$.")
@@ -261,10 +254,10 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
         rpy = solutions["ex1"].result             # the package's RPYSolution: the fixed combination
         chi, value, plus = float(rpy.middle), float(rpy.value), rpy.combination == "sum"
         tex_comb = "\\phi + \\psi" if plus else "\\phi - \\psi"
-        family = (f"{_num(value)} - \\phi" if plus
-                  else f"\\phi {'-' if value >= 0 else '+'} {_num(abs(value))}")
-        sol.append(f"Singular ($\\sigma = 0$, $\\chi = {_num(chi)}$): infinitely many solutions; only "
-                   f"${tex_comb} = {_num(value)}$ rad is fixed: any $\\phi$ with $\\psi = {family}$ "
+        family = (f"{number_text(value)} - \\phi" if plus
+                  else f"\\phi {'-' if value >= 0 else '+'} {number_text(abs(value))}")
+        sol.append(f"Singular ($\\sigma = 0$, $\\chi = {number_text(chi)}$): infinitely many solutions; only "
+                   f"${tex_comb} = {number_text(value)}$ rad is fixed: any $\\phi$ with $\\psi = {family}$ "
                    "rebuilds $\\boldsymbol{R}_{if}$.")
         e.boxes = _ex1_boxes(a1["sigma"], chi, "free", value)
     e.solution = "\n\n".join(sol)
@@ -283,7 +276,7 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
     e.solution = (
         "With $\\alpha = -d/r$ (the roll turns the body clockwise about $z_c$), "
         "${}^w\\boldsymbol{T}_c = \\boldsymbol{T}_\\vartheta\\,{}^w\\boldsymbol{T}_c^{in}\\,\\boldsymbol{T}_d\\,"
-        f"\\boldsymbol{{T}}_\\varphi = {_pmatrix(T)}$ (the turn about the fixed $z_w$ on the left, the motions "
+        f"\\boldsymbol{{T}}_\\varphi = {matrix_latex(T)}$ (the turn about the fixed $z_w$ on the left, the motions "
         "about current axes on the right).")
     e.figures = [("statement", figs["ex2-rest"], "The cylinder at rest, with these $h$ and $r$."),
                  ("solution", figs["ex2-end"], "The cylinder in its final pose ${}^w\\boldsymbol{T}_c$.")]
@@ -302,14 +295,14 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
         f"$q_2 \\in [{_tex(d3['q2_min'])}, {_tex(d3['q2_max'])}]$ m, "
         f"$q_3 \\in [{_tex(d3['q3_min'])}, {_tex(d3['q3_max'])}]$ rad. Sketch its primary workspace, locate the "
         "corner points of its boundary and compute its area.")
-    rows = "\n".join(f"| $P_{{{k}}}$ | {_num(x)} | {_num(y)} | {p} |"
+    rows = "\n".join(f"| $P_{{{k}}}$ | {number_text(x)} | {number_text(y)} | {p} |"
                      for k, ((x, y), p) in enumerate(zip(a3["vertices"], a3["pieces"]), start=1))
     V = np.array(a3["vertices"])
     e.solution = (
         "The workspace is the rectangle of $(q_2, q_1)$ swept by the arc that the tip describes for $q_3$ in "
         "its range (a Minkowski sum). Its boundary, counter-clockwise, from each corner point to the next:\n\n"
         "| point | $x_w$ [m] | $y_w$ [m] | piece to the next |\n|---|---|---|---|\n" + rows +
-        f"\n\nIts area is ${_num(a3['area'])}$ m$^2$.")
+        f"\n\nIts area is ${number_text(a3['area'])}$ m$^2$.")
     e.figures = [("solution", figs["ex3"], "The primary workspace, its corner points, and the rectangle of "
                                           "$(q_2, q_1)$ (dashed).")]
     e.boxes = [("area", "area [m²]", a3["area"], 3), ("xmax", "largest x_w reached [m]", float(V[:, 0].max()), 3),
@@ -357,11 +350,11 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
         "[m, m, m, rad]: every solution, or the singular or empty case.")
     lines = []
     for k, (t, a) in enumerate(zip(d5["targets"], a5), start=1):
-        qs = ", ".join("$(" + ", ".join(_num(v) for v in q) + ")$" for q in a["solutions"])
+        qs = ", ".join("$(" + ", ".join(number_text(v) for v in q) + ")$" for q in a["solutions"])
         what = {"regular": f"two regular solutions $q^+$, $q^-$: {qs}",
                 "singular-single": f"singular, one solution ($q_3 = 0$, on the cylinder): {qs}",
                 "singular-infinite": "singular with infinitely many solutions: $q_1$ free, " +
-                                     ", ".join(f"${n[0]}_{n[1]} = {_num(v)}$" for n, v in a["fixed"].items()),
+                                     ", ".join(f"${n[0]}_{n[1]} = {number_text(v)}$" for n, v in a["fixed"].items()),
                 "none": "no solution: the target is inside the cylinder $p_x^2 + p_y^2 < L^2\\cos^2\\alpha$ "
                         "(outside the workspace)"}[a["kind"]]
         lines.append(f"- $\\boldsymbol{{r}}_{{d{k}}}$: {what}.")

@@ -2,18 +2,19 @@
 
 from __future__ import annotations
 
+from ..printing import matrix_rows_text, number_text
+
 __all__ = ["format_text"]
 
 _EXTRAS = ("fixed", "margin", "reason")
 
 
 def _fmt(x, decimals):
-    return f"{x + 0.0:.{decimals}f}"
+    return number_text(x, decimals)
 
 
 def _rows(M, decimals, indent="  "):
-    width = max(len(_fmt(v, decimals)) for row in M for v in row)
-    return "\n".join(indent + "[" + "  ".join(_fmt(v, decimals).rjust(width) for v in row) + "]" for row in M)
+    return matrix_rows_text(M, decimals, indent)
 
 
 def format_text(exercise: str, answers: dict, decimals: int = 4) -> str:
