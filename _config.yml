@@ -114,7 +114,7 @@ sphinx:
       - [py:class, '[0-9]+']                           # the 3 of "shape (3, 3)"
       - [py:class, '.*[\s"''{}/()\[\]].*']           # prose: "float array", '{"regular", "singular"}'
       - [py:class, '.*\.']                             # a sentence ending in a period
-      - ['py:.*', '(numpy|np|sympy|sp|matplotlib|mpl_toolkits|scipy|IPython|ipywidgets)(\..*)?']
+      - ['py:.*', '(numpy|np|sympy|sp|matplotlib|mpl_toolkits|scipy|IPython|ipywidgets|pathlib)(\..*)?']
     nb_output_stderr: warn      # stderr in a stored output (e.g. a warning) fails the -W build
     nb_merge_streams: true
     numfig: false               # figures keep the exam's numbering (Fig. 1 ... 7), see CONTRIBUTING.md

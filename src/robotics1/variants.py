@@ -51,7 +51,7 @@ def draw(seed: int) -> dict:
     """The data of every exercise for ``seed`` (values as exact strings) and the edge cases drawn.
 
     One ``numpy.random.default_rng(seed)`` draws, in this order: whether Exercises 1, 2 and 3
-    get an edge case (each with probability :data:`EDGE_RATE`), then each exercise's data by
+    get an edge case (each with probability ``EDGE_RATE``), then each exercise's data by
     its specification's ``draw`` (:mod:`robotics1.exam.ex1` ... ``ex5``), from the grids its
     data name."""
     rng = np.random.default_rng(seed)

@@ -23,7 +23,7 @@ Values are numbers or expressions, parsed exactly and safely by
 :func:`parse_value` (no ``eval``): ``"pi/6"``, ``"-3*pi/4"``, ``"7.1e-4"``
 (the rational 71/100000), ``"sqrt(2)/2"``; ``axis`` is three of them
 separated by commas. Data that break an exercise's assumptions raise
-:class:`DataError`, whose one-line message names the datum.
+:class:`~robotics1.exam.DataError`, whose one-line message names the datum.
 
 The exam's own data are in the package's ``exam/data/midterm-2024-11-22.toml``
 (:func:`load_data`, :mod:`robotics1.exam.datafile`); the chapters and

@@ -30,7 +30,7 @@ def _load(path: str) -> dict:
 
 
 def load_data(path=None) -> dict:
-    """The data file (TOML) as tables of strings; ``path`` defaults to :data:`DATA_FILE`.
+    """The data file (TOML) as tables of strings; ``path`` defaults to ``DATA_FILE``.
 
     Examples
     --------

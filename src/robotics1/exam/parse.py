@@ -3,7 +3,7 @@ r"""Data as the user types them, parsed exactly and safely: numbers and expressi
 :func:`parse_value` turns ``"pi/6"``, ``"-3*pi/4"``, ``"7.1e-4"`` (the
 rational 71/100000) or ``"sqrt(2)/2"`` into an exact sympy number, with
 Python's ``ast`` (nothing is evaluated); :func:`parse_vector` does the same
-for comma-separated vectors. Anything else raises :class:`DataError`
+for comma-separated vectors. Anything else raises :class:`~robotics1.exam.DataError`
 naming the datum.
 """
 

@@ -104,7 +104,7 @@ class Datum:
     grid: Grid | None = None         #: what practice variants draw from (None: drawn by the exercise's rule)
 
     def check(self, value) -> None:
-        """Raise :class:`DataError` naming this datum if ``value`` breaks its assumption."""
+        """Raise :class:`~robotics1.exam.DataError` naming this datum if ``value`` breaks its assumption."""
         if self.assume == "nonzero":
             if all(c == 0 for c in value):
                 raise DataError(f"{self.key}: expected a nonzero vector, got ({', '.join(map(str, value))}).")
@@ -222,7 +222,7 @@ class Exercise:
         return next(c for c in self.controls if c.name == name)
 
     def check_data(self, values: dict) -> None:
-        """Raise :class:`DataError` for the first datum that breaks an assumption."""
+        """Raise :class:`~robotics1.exam.DataError` for the first datum that breaks an assumption."""
         for d in self.data:
             d.check(values[d.key])
         self.relations(values)
