@@ -11,7 +11,6 @@ words exactly, every number to its printed digits.
 from __future__ import annotations
 
 import functools
-import importlib.util
 import math
 import pathlib
 import re

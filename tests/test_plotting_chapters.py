@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+from robotics1.exam import exam_values
 from robotics1.models import ppr_robot, rppr_robot as rppr  # noqa: E402
 from robotics1.models.rolling_cylinder import cylinder_pose  # noqa: E402
 from robotics1.plotting.chapters import (  # noqa: E402
@@ -81,7 +82,7 @@ def test_rolling_animation_carries_the_cylinder_to_the_last_pose():
 
 
 def test_cylinder_sweeps_figure_has_three_panels():
-    exam = dict(h=0.5, r=0.1, d=1.5, vartheta=np.pi / 3, varphi=-np.pi / 2)
+    exam = {k: float(v) for k, v in exam_values("ex2").items()}   # the exam's data (the data file)
     fig = cylinder_sweeps_figure(lambda name, value: cylinder_pose(**{**exam, name: value}),
                                  0.1, 0.5, 1.5, cylinder_pose(**exam))
     titles = [ax.get_title() for ax in fig.axes]
@@ -89,8 +90,12 @@ def test_cylinder_sweeps_figure_has_three_panels():
     assert fig.get_size_inches().tolist() == [6.2, 11.0]
 
 
+#: the book's numeric example of Exercise 3 (the data file), as floats
+PPR = {k: float(v) for k, v in exam_values("ex3").items()}
+
+
 def test_ppr_robot_figure_marks_the_joint_variables():
-    L = ppr_robot.EXAMPLE["L"]
+    L = PPR["L"]
     ax = ppr_robot_figure(ppr_robot.dh_chain(L), (1.0, 1.2, -np.pi / 6))
     texts = {t.get_text() for t in ax.texts}
     assert {"$q_1$", "$q_2$", "$q_3$", "$L$", "$P$"} <= texts
@@ -98,8 +103,9 @@ def test_ppr_robot_figure_marks_the_joint_variables():
 
 
 def test_workspace_trace_animation_one_frame_per_point():
-    L = ppr_robot.EXAMPLE["L"]
-    W = ppr_robot.workspace(L, ppr_robot.EXAMPLE["q1_range"], ppr_robot.EXAMPLE["q2_range"])
+    L = PPR["L"]
+    W = ppr_robot.workspace(L, (PPR["q1_min"], PPR["q1_max"]), (PPR["q2_min"], PPR["q2_max"]),
+                            (PPR["q3_min"], PPR["q3_max"]))
     path = W.resample(5)
     q_path = ppr_robot.from_workspace(W.preimage(path))
     anim = workspace_trace_animation(W, ppr_robot.dh_chain(L), q_path, path, alt="traces")

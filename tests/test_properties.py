@@ -17,7 +17,6 @@ ordinary regression test (section "Regressions").
 from __future__ import annotations
 
 import contextlib
-import importlib.util
 import io
 import json
 import math

@@ -5,7 +5,6 @@ the answers until the solution is opened."""
 from __future__ import annotations
 
 import copy
-import importlib.util
 import pathlib
 import re
 

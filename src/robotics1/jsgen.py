@@ -27,7 +27,6 @@ import contextlib
 import hashlib
 import inspect
 import json
-import math
 import pathlib
 import sys
 
@@ -36,14 +35,12 @@ try:                      # the cache's lock between processes (POSIX; elsewhere
 except ImportError:       # pragma: no cover
     fcntl = None
 
-import numpy as np
 import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
 
 from robotics1 import exam, rotations
 from robotics1.exam import ex3
 from robotics1 import transmission as tr
-from robotics1._backend import backend
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
 from robotics1.models import rppr_robot as rppr
 

@@ -27,18 +27,15 @@ build`` calls it for ``book/practice``).
 from __future__ import annotations
 
 import argparse
-import math
 import pathlib
 import shutil
 import sys
 import time
 
 import numpy as np
-import sympy as sp
 
 from robotics1 import exam
 from robotics1.exam.parse import as_float
-from robotics1.printing import matrix_latex, number_text
 
 #: The seeds of the book's Practice part (each page: ``./run variant --seed N``).
 PRACTICE_SEEDS = (1, 2, 3)
@@ -184,199 +181,16 @@ def figures(variant: dict, solutions: dict, folder: pathlib.Path) -> dict:
 
 
 # ------------------------------------------------------------------ text
-def _tex(value) -> str:
-    """A datum in LaTeX: plain decimals as typed, expressions typeset."""
-    text = str(value).strip()
-    try:
-        float(text)
-        return text
-    except ValueError:
-        return sp.latex(exam.parse_value(text))
-
-
-def _decimals_for(x, significant=4) -> int:
-    """Decimals that give about ``significant`` digits (at least 0, at most 6)."""
-    if x == 0:
-        return 4
-    return int(min(6, max(0, significant - 1 - math.floor(math.log10(abs(x))))))
-
-
-def _ex1_boxes(sigma, chi, phi, psi_or_combination):
-    """The same four boxes for a regular and a singular case (they give nothing away)."""
-    return [("sigma", "σ", sigma, 4), ("chi", "χ, the one with sin χ ≥ 0 [rad]", chi, 4),
-            ("phi", "φ of that solution [rad] (or free)", phi, 4),
-            ("psi", "ψ of that solution [rad] (if φ is free: the fixed φ + ψ or φ − ψ)", psi_or_combination, 4)]
-
-
-class Exercise:
-    """The parts of one exercise of a variant: statement, figures, solution, checks, answer boxes."""
-
-    def __init__(self, number, title):
-        self.number, self.title = number, title
-        self.statement, self.solution, self.checks = "", "", []
-        self.figures = []      # (role: "statement" | "solution", file, caption)
-        self.boxes = []        # (key, label, value, decimals)   value: float or str (choice)
-        self.choices = {}      # key -> options, for a str answer
-
-
 def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
-    """The five exercises of the variant as text."""
+    """The five exercises of the variant as text: each specification's ``texts``, with its checks."""
     d, answers = variant["data"], answers_of(solutions)
     out = []
-    # ---- 1
-    e = Exercise(1, "Orientation")
-    d1, a1 = d["ex1"], answers["ex1"]
-    axis = [exam.parse_value(c) for c in d1["axis"].split(",")]
-    e.statement = (
-        "The end-effector of a robot has an initial orientation given by the ZXY Euler angles "
-        f"$(\\alpha, \\beta, \\gamma) = ({_tex(d1['alpha'])}, {_tex(d1['beta'])}, {_tex(d1['gamma'])})$ [rad] "
-        "and must reach the final orientation given by the axis-angle pair $(\\boldsymbol{r}, \\theta)$, with "
-        f"$\\boldsymbol{{r}}$ along $({', '.join(sp.latex(c) for c in axis)})$ (normalise it) and "
-        f"$\\theta = {_tex(d1['theta'])}$ rad. Find the rotation matrix $\\boldsymbol{{R}}_{{if}}$ between the two "
-        "orientations and represent it by the RPY-type angles $(\\phi, \\chi, \\psi)$ about the fixed axes YXY "
-        "(all the solutions, or what is left when they are infinitely many).")
-    sol = [f"$\\boldsymbol{{R}}_i = \\boldsymbol{{R}}_z(\\alpha)\\boldsymbol{{R}}_x(\\beta)\\boldsymbol{{R}}_y(\\gamma) = "
-           f"{matrix_latex(a1['R_i'])}$, and with the unit axis "
-           f"$\\boldsymbol{{r}} = ({', '.join(number_text(c) for c in a1['axis_unit'])})$, Rodrigues' formula gives "
-           f"$\\boldsymbol{{R}}_f = {matrix_latex(a1['R_f'])}$.",
-           f"$\\boldsymbol{{R}}_{{if}} = \\boldsymbol{{R}}_i^T \\boldsymbol{{R}}_f = {matrix_latex(a1['R_if'])}$, "
-           f"$\\sigma = \\sqrt{{R_{{21}}^2 + R_{{23}}^2}} = |\\sin\\chi| = {number_text(a1['sigma'])}$."]
-    if a1["kind"] == "regular":
-        (p1, c1, s1), (p2, c2, s2) = a1["solutions"]
-        sol.append("Regular ($\\sigma \\neq 0$): two solutions, "
-                   f"$(\\phi^+, \\chi^+, \\psi^+) = ({number_text(p1)}, {number_text(c1)}, {number_text(s1)})$ and "
-                   f"$(\\phi^-, \\chi^-, \\psi^-) = ({number_text(p2)}, {number_text(c2)}, {number_text(s2)})$ rad, with "
-                   "$\\chi^\\pm = \\mathrm{ATAN2}\\{\\pm\\sigma, R_{22}\\}$, "
-                   "$\\phi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{21}, \\mp R_{23}\\}$, "
-                   "$\\psi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{12}, \\pm R_{32}\\}$.")
-        e.boxes = _ex1_boxes(a1["sigma"], c1, p1, s1)
-    else:
-        rpy = solutions["ex1"].result             # the package's RPYSolution: the fixed combination
-        chi, value, plus = float(rpy.middle), float(rpy.value), rpy.combination == "sum"
-        tex_comb = "\\phi + \\psi" if plus else "\\phi - \\psi"
-        family = (f"{number_text(value)} - \\phi" if plus
-                  else f"\\phi {'-' if value >= 0 else '+'} {number_text(abs(value))}")
-        sol.append(f"Singular ($\\sigma = 0$, $\\chi = {number_text(chi)}$): infinitely many solutions; only "
-                   f"${tex_comb} = {number_text(value)}$ rad is fixed: any $\\phi$ with $\\psi = {family}$ "
-                   "rebuilds $\\boldsymbol{R}_{if}$.")
-        e.boxes = _ex1_boxes(a1["sigma"], chi, "free", value)
-    e.solution = "\n\n".join(sol)
-    e.figures = [("solution", figs["ex1"], "$RF_i$ (thin) and $RF_f$ (thick) in the world frame (grey).")]
-    e.checks = checks["ex1"]
-    out.append(e)
-    # ---- 2
-    e = Exercise(2, "A rolling cylinder")
-    d2, T = d["ex2"], answers["ex2"]["wTc"]
-    e.statement = (
-        f"A cylinder of height $h = {_tex(d2['h'])}$ m and radius $r = {_tex(d2['r'])}$ m lies on the plane "
-        "$(x_w, y_w)$ as in Fig. 1 of the exam: frame $RF_c$ at its centre $(h/2, 0, r)$, $z_c$ along $x_w$, "
-        f"$x_c$ along $y_w$. It rolls without slipping by $d = {_tex(d2['d'])}$ m in the $y_w$ direction, then "
-        f"turns by $\\vartheta = {_tex(d2['vartheta'])}$ about the original $z_w$ axis, then by "
-        f"$\\varphi = {_tex(d2['varphi'])}$ about the current $z_c$ axis. Find ${{}}^w\\boldsymbol{{T}}_c$.")
-    e.solution = (
-        "With $\\alpha = -d/r$ (the roll turns the body clockwise about $z_c$), "
-        "${}^w\\boldsymbol{T}_c = \\boldsymbol{T}_\\vartheta\\,{}^w\\boldsymbol{T}_c^{in}\\,\\boldsymbol{T}_d\\,"
-        f"\\boldsymbol{{T}}_\\varphi = {matrix_latex(T)}$ (the turn about the fixed $z_w$ on the left, the motions "
-        "about current axes on the right).")
-    e.figures = [("statement", figs["ex2-rest"], "The cylinder at rest, with these $h$ and $r$."),
-                 ("solution", figs["ex2-end"], "The cylinder in its final pose ${}^w\\boldsymbol{T}_c$.")]
-    e.boxes = [("px", "x of O_c [m]", T[0][3], 4), ("py", "y of O_c [m]", T[1][3], 4),
-               ("r11", "first entry, row 1 column 1", T[0][0], 4)]
-    e.checks = checks["ex2"]
-    out.append(e)
-    # ---- 3
-    e = Exercise(3, "A PPR planar robot")
-    d3, a3 = d["ex3"], answers["ex3"]
-    e.statement = (
-        "The PPR planar robot of Fig. 2 of the exam (joint 1 slides along $y_w$, joint 2 along $x_w$, the last "
-        f"link of length $L = {_tex(d3['L'])}$ m points along $y_w$ at $q_3 = 0$) has the direct kinematics "
-        "$\\boldsymbol{p} = (q_2 - L\\sin q_3,\\ q_1 + L\\cos q_3)$ and the joint ranges "
-        f"$q_1 \\in [{_tex(d3['q1_min'])}, {_tex(d3['q1_max'])}]$ m, "
-        f"$q_2 \\in [{_tex(d3['q2_min'])}, {_tex(d3['q2_max'])}]$ m, "
-        f"$q_3 \\in [{_tex(d3['q3_min'])}, {_tex(d3['q3_max'])}]$ rad. Sketch its primary workspace, locate the "
-        "corner points of its boundary and compute its area.")
-    rows = "\n".join(f"| $P_{{{k}}}$ | {number_text(x)} | {number_text(y)} | {p} |"
-                     for k, ((x, y), p) in enumerate(zip(a3["vertices"], a3["pieces"]), start=1))
-    V = np.array(a3["vertices"])
-    e.solution = (
-        "The workspace is the rectangle of $(q_2, q_1)$ swept by the arc that the tip describes for $q_3$ in "
-        "its range (a Minkowski sum). Its boundary, counter-clockwise, from each corner point to the next:\n\n"
-        "| point | $x_w$ [m] | $y_w$ [m] | piece to the next |\n|---|---|---|---|\n" + rows +
-        f"\n\nIts area is ${number_text(a3['area'])}$ m$^2$.")
-    e.figures = [("solution", figs["ex3"], "The primary workspace, its corner points, and the rectangle of "
-                                          "$(q_2, q_1)$ (dashed).")]
-    e.boxes = [("area", "area [m²]", a3["area"], 3), ("xmax", "largest x_w reached [m]", float(V[:, 0].max()), 3),
-               ("ymin", "smallest y_w reached [m]", float(V[:, 1].min()), 3)]
-    e.checks = checks["ex3"]
-    out.append(e)
-    # ---- 4
-    e = Exercise(4, "A gear transmission")
-    d4, a4 = d["ex4"], answers["ex4"]
-    e.statement = (
-        f"In the transmission of Fig. 3 of the exam, the gears have radii $r_m = {_tex(d4['r_m'])}$, "
-        f"$r_e = {_tex(d4['r_e'])}$, $r_l = {_tex(d4['r_l'])}$ cm; the encoder is on the middle gear's axis. "
-        f"The motor inertia is $J_m = {sp.latex(sp.Float(_f(d4['J_m']), 3))}$ kg m$^2$. "
-        "(a) What link inertia $J_l$ optimises the torque transmission? (b) With it, what is the link "
-        f"acceleration for a motor torque $\\tau_m = {_tex(d4['tau_m'])}$ N m? (c) For a link resolution of "
-        f"${_tex(d4['link_resolution_deg'])}^\\circ$, how many pulses per turn (with quadrature) must the "
-        "encoder have, and how many lines its disc? (d) What is the average motor speed when the encoder counts "
-        f"${_tex(d4['pulse_rate'])}$ pulses per second?")
-    e.solution = (
-        f"$n_{{me}} = r_e/r_m = {a4['n_me']:.6g}$, $n_{{el}} = r_l/r_e = {a4['n_el']:.6g}$, "
-        f"$n = n_{{me}} n_{{el}} = r_l/r_m = {a4['n']:.6g}$. "
-        f"(a) $J_l = J_m n^2 = {a4['J_l']:.6g}$ kg m$^2$. "
-        f"(b) $\\ddot\\theta_l = \\tau_m / (2 n J_m) = {a4['ddtheta_l']:.6g}$ rad/s$^2$. "
-        f"(c) $N = \\lceil 360 / (n_{{el}} \\Delta_l) \\rceil = {a4['N']}$ pulses per turn, "
-        f"$N_e = \\lceil N/4 \\rceil = {a4['N_e']}$ lines. "
-        f"(d) $\\dot\\theta_m = -n_{{me}}\\, \\dot\\theta_e = {a4['dtheta_m_turns']:.4g}$ turns/s "
-        f"$= {a4['dtheta_m_rad']:.4g}$ rad/s (the encoder turns against the motor).")
-    e.figures = [("statement", figs["ex4"], "The gear train with these radii (a gear too small to see is drawn "
-                                          "enlarged, as its label says).")]
-    e.boxes = [("J_l", "J_l [kg m²]", a4["J_l"], _decimals_for(a4["J_l"])),
-               ("ddtheta_l", "link acceleration [rad/s²]", a4["ddtheta_l"], _decimals_for(a4["ddtheta_l"])),
-               ("N", "N [pulses/turn]", float(a4["N"]), 0), ("N_e", "N_e [disc lines]", float(a4["N_e"]), 0),
-               ("dtheta_m_rad", "motor speed [rad/s]", a4["dtheta_m_rad"], _decimals_for(a4["dtheta_m_rad"], 3))]
-    e.checks = checks["ex4"]
-    out.append(e)
-    # ---- 5
-    e = Exercise(5, "An RPPR spatial robot")
-    d5, a5 = d["ex5"], answers["ex5"]
-    listed = ", ".join(f"$\\boldsymbol{{r}}_{{d{k}}} = ({', '.join(_tex(t[c]) for c in ('p_x', 'p_y', 'p_z', 'alpha'))})$"
-                       for k, t in enumerate(d5["targets"], start=1))
-    e.statement = (
-        "For the RPPR robot of Fig. 4 and Table 1 of the exam, with the task vector "
-        "$\\boldsymbol{r} = (q_3 \\sin q_1 + L\\cos q_1 \\cos q_4,\\ -q_3\\cos q_1 + L \\sin q_1\\cos q_4,\\ "
-        f"q_2 + L\\sin q_4,\\ q_4)$ and $L = {_tex(d5['L'])}$ m, solve the inverse kinematics for {listed} "
-        "[m, m, m, rad]: every solution, or the singular or empty case.")
-    lines = []
-    for k, (t, a) in enumerate(zip(d5["targets"], a5), start=1):
-        qs = ", ".join("$(" + ", ".join(number_text(v) for v in q) + ")$" for q in a["solutions"])
-        what = {"regular": f"two regular solutions $q^+$, $q^-$: {qs}",
-                "singular-single": f"singular, one solution ($q_3 = 0$, on the cylinder): {qs}",
-                "singular-infinite": "singular with infinitely many solutions: $q_1$ free, " +
-                                     ", ".join(f"${n[0]}_{n[1]} = {number_text(v)}$" for n, v in a["fixed"].items()),
-                "none": "no solution: the target is inside the cylinder $p_x^2 + p_y^2 < L^2\\cos^2\\alpha$ "
-                        "(outside the workspace)"}[a["kind"]]
-        lines.append(f"- $\\boldsymbol{{r}}_{{d{k}}}$: {what}.")
-    e.solution = ("$q_4 = \\alpha$, $q_2 = p_z - L\\sin\\alpha$, "
-                  "$q_3 = \\pm\\sqrt{p_x^2 + p_y^2 - L^2\\cos^2\\alpha}$, "
-                  "$q_1 = \\mathrm{ATAN2}\\{p_y L\\cos\\alpha + p_x q_3,\\ p_x L\\cos\\alpha - p_y q_3\\}$; "
-                  "$q_3 = 0$ is singular. Units of $q$: [rad, m, m, rad].\n\n" + "\n".join(lines))
-    e.figures = [("solution", figs["ex5"], "The targets seen from above, each with its singular cylinder "
-                                          "of radius $L|\\cos\\alpha|$ (dashed); a hollow marker has no solution.")]
-    kinds = ["regular", "singular-single", "singular-infinite", "none"]
-    for k, a in enumerate(a5, start=1):
-        # the same boxes whatever the case, so that they give nothing away
-        e.boxes.append((f"kind{k}", f"r_d{k}: case", a["kind"], None))
-        e.choices[f"kind{k}"] = kinds
-        q1 = {"none": "none", "singular-infinite": "free"}.get(a["kind"])
-        q3 = "none" if a["kind"] == "none" else None
-        e.boxes.append((f"q1{k}", f"r_d{k}: q1 of q⁺ [rad] (or free, none)",
-                        q1 or a["solutions"][0][0], 4))
-        e.boxes.append((f"q3{k}", f"r_d{k}: q3 of q⁺ [m] (or none)",
-                        q3 or (0.0 if a["kind"] == "singular-infinite" else a["solutions"][0][2]), 4))
-    e.checks = checks["ex5"]
-    out.append(e)
+    for ex, spec in exam.EXERCISES.items():
+        sol = solutions[ex]
+        result = [s.result for s in sol] if isinstance(sol, list) else sol.result
+        e = spec.texts(d[ex], answers[ex], result, figs)
+        e.checks = checks[ex]
+        out.append(e)
     return out
 
 

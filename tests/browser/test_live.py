@@ -14,7 +14,6 @@ from the exam's data, and the static stand-in figure is still there.
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import pathlib
 import re

@@ -10,7 +10,6 @@ pages, figures with their alt text; an outline of chapters and steps)."""
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
 import pathlib
 import re
 import unicodedata
@@ -20,7 +19,7 @@ from bs4 import BeautifulSoup
 from pypdf import PdfReader
 
 from tools import pdf as pdf_tool
-from tools.book_pages import ROOT, TOC
+from tools.book_pages import TOC
 
 
 # Every number and result the official solution prints (the exam's folder,

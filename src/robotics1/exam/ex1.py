@@ -14,8 +14,11 @@ import math
 import numpy as np
 import sympy as sp
 
+from ..printing import matrix_latex, number_text
 from ..rotations import SEQUENCES, euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
 from ..rotations import scipy_sequence
+from .parse import as_float, parse_value
+from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise
 
 #: the edge cases a practice variant may get
@@ -84,7 +87,7 @@ def check(d: dict, a: dict, solution) -> list:
     """The answers verified by scipy's ``Rotation`` (independent of the package)."""
     from scipy.spatial.transform import Rotation
 
-    from .parse import as_float, close
+    from .parse import close
 
     ang = [as_float(d[k]) for k in ("alpha", "beta", "gamma")]
     axis = np.array([as_float(c) for c in str(d["axis"]).split(",")])
@@ -116,6 +119,57 @@ def check(d: dict, a: dict, solution) -> list:
         done.append(f"sigma from the matrix is {sigma:.1e}: singular; 7 members of the family "
                     f"({field} = {value:.4f}) rebuild R_if to {max(errs):.0e}")
     return done
+
+def _ex1_boxes(sigma, chi, phi, psi_or_combination):
+    """The same four boxes for a regular and a singular case (they give nothing away)."""
+    return [("sigma", "σ", sigma, 4), ("chi", "χ, the one with sin χ ≥ 0 [rad]", chi, 4),
+            ("phi", "φ of that solution [rad] (or free)", phi, 4),
+            ("psi", "ψ of that solution [rad] (if φ is free: the fixed φ + ψ or φ − ψ)", psi_or_combination, 4)]
+
+def texts(d: dict, a: dict, result, figs: dict):
+    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
+    result object; ``figs``: the figures' file names by role): its statement, solution,
+    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    e = PageText(1, "Orientation")
+    d1, a1 = d, a
+    axis = [parse_value(c) for c in d1["axis"].split(",")]
+    e.statement = (
+        "The end-effector of a robot has an initial orientation given by the ZXY Euler angles "
+        f"$(\\alpha, \\beta, \\gamma) = ({datum_latex(d1['alpha'])}, {datum_latex(d1['beta'])}, {datum_latex(d1['gamma'])})$ [rad] "
+        "and must reach the final orientation given by the axis-angle pair $(\\boldsymbol{r}, \\theta)$, with "
+        f"$\\boldsymbol{{r}}$ along $({', '.join(sp.latex(c) for c in axis)})$ (normalise it) and "
+        f"$\\theta = {datum_latex(d1['theta'])}$ rad. Find the rotation matrix $\\boldsymbol{{R}}_{{if}}$ between the two "
+        "orientations and represent it by the RPY-type angles $(\\phi, \\chi, \\psi)$ about the fixed axes YXY "
+        "(all the solutions, or what is left when they are infinitely many).")
+    sol = [f"$\\boldsymbol{{R}}_i = \\boldsymbol{{R}}_z(\\alpha)\\boldsymbol{{R}}_x(\\beta)\\boldsymbol{{R}}_y(\\gamma) = "
+           f"{matrix_latex(a1['R_i'])}$, and with the unit axis "
+           f"$\\boldsymbol{{r}} = ({', '.join(number_text(c) for c in a1['axis_unit'])})$, Rodrigues' formula gives "
+           f"$\\boldsymbol{{R}}_f = {matrix_latex(a1['R_f'])}$.",
+           f"$\\boldsymbol{{R}}_{{if}} = \\boldsymbol{{R}}_i^T \\boldsymbol{{R}}_f = {matrix_latex(a1['R_if'])}$, "
+           f"$\\sigma = \\sqrt{{R_{{21}}^2 + R_{{23}}^2}} = |\\sin\\chi| = {number_text(a1['sigma'])}$."]
+    if a1["kind"] == "regular":
+        (p1, c1, s1), (p2, c2, s2) = a1["solutions"]
+        sol.append("Regular ($\\sigma \\neq 0$): two solutions, "
+                   f"$(\\phi^+, \\chi^+, \\psi^+) = ({number_text(p1)}, {number_text(c1)}, {number_text(s1)})$ and "
+                   f"$(\\phi^-, \\chi^-, \\psi^-) = ({number_text(p2)}, {number_text(c2)}, {number_text(s2)})$ rad, with "
+                   "$\\chi^\\pm = \\mathrm{ATAN2}\\{\\pm\\sigma, R_{22}\\}$, "
+                   "$\\phi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{21}, \\mp R_{23}\\}$, "
+                   "$\\psi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{12}, \\pm R_{32}\\}$.")
+        e.boxes = _ex1_boxes(a1["sigma"], c1, p1, s1)
+    else:
+        rpy = result             # the package's RPYSolution: the fixed combination
+        chi, value, plus = float(rpy.middle), float(rpy.value), rpy.combination == "sum"
+        tex_comb = "\\phi + \\psi" if plus else "\\phi - \\psi"
+        family = (f"{number_text(value)} - \\phi" if plus
+                  else f"\\phi {'-' if value >= 0 else '+'} {number_text(abs(value))}")
+        sol.append(f"Singular ($\\sigma = 0$, $\\chi = {number_text(chi)}$): infinitely many solutions; only "
+                   f"${tex_comb} = {number_text(value)}$ rad is fixed: any $\\phi$ with $\\psi = {family}$ "
+                   "rebuilds $\\boldsymbol{R}_{if}$.")
+        e.boxes = _ex1_boxes(a1["sigma"], chi, "free", value)
+    e.solution = "\n\n".join(sol)
+    e.figures = [("solution", figs["ex1"], "$RF_i$ (thin) and $RF_f$ (thick) in the world frame (grey).")]
+    return e
+
 
 
 _ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 36)
@@ -149,6 +203,7 @@ SPEC = Exercise(
     compute=compute,
     check=check,
     draw=draw,
+    texts=texts,
     package_names={"angles[0]": "alpha", "angles[1]": "beta", "angles[2]": "gamma", "angles": "alpha, beta, gamma",
                    "r": "axis", "R": "axis"},
 )

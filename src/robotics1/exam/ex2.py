@@ -12,8 +12,11 @@ import math
 import numpy as np
 import sympy as sp
 
+from ..printing import matrix_latex
 from ..models.rolling_cylinder import cylinder_pose, initial_pose
 from .ex1 import angle_on_grid
+from .parse import as_float
+from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise, Grid
 
 EDGE_CASE = "edge case: d = pi r / 2, a quarter turn (x_c ends along -z_w before the turns)"
@@ -39,7 +42,7 @@ def check(d: dict, a: dict, pose) -> list:
     ``-d/r`` about ``z_c`` while its axis moves by ``d``; only the rest pose comes from the model."""
     from scipy.spatial.transform import Rotation
 
-    from .parse import as_float, close
+    from .parse import close
 
     h, r, dd, th, ph = (as_float(d[k]) for k in SPEC.keys)
     T = np.array(a["wTc"])
@@ -49,6 +52,30 @@ def check(d: dict, a: dict, pose) -> list:
     e2 = close(T[:3, :3], Rz @ rest[:3, :3] @ Rotation.from_euler("z", ph - dd / r).as_matrix(), 1e-12, "rotation")
     return [f"origin = Rz(vartheta) (h/2, d, r) and R = Rz(vartheta) R_in Rz(varphi - d/r) by scipy, "
             f"to {max(e1, e2):.0e}"]
+
+def texts(d: dict, a: dict, result, figs: dict):
+    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
+    result object; ``figs``: the figures' file names by role): its statement, solution,
+    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    e = PageText(2, "A rolling cylinder")
+    d2, T = d, a["wTc"]
+    e.statement = (
+        f"A cylinder of height $h = {datum_latex(d2['h'])}$ m and radius $r = {datum_latex(d2['r'])}$ m lies on the plane "
+        "$(x_w, y_w)$ as in Fig. 1 of the exam: frame $RF_c$ at its centre $(h/2, 0, r)$, $z_c$ along $x_w$, "
+        f"$x_c$ along $y_w$. It rolls without slipping by $d = {datum_latex(d2['d'])}$ m in the $y_w$ direction, then "
+        f"turns by $\\vartheta = {datum_latex(d2['vartheta'])}$ about the original $z_w$ axis, then by "
+        f"$\\varphi = {datum_latex(d2['varphi'])}$ about the current $z_c$ axis. Find ${{}}^w\\boldsymbol{{T}}_c$.")
+    e.solution = (
+        "With $\\alpha = -d/r$ (the roll turns the body clockwise about $z_c$), "
+        "${}^w\\boldsymbol{T}_c = \\boldsymbol{T}_\\vartheta\\,{}^w\\boldsymbol{T}_c^{in}\\,\\boldsymbol{T}_d\\,"
+        f"\\boldsymbol{{T}}_\\varphi = {matrix_latex(T)}$ (the turn about the fixed $z_w$ on the left, the motions "
+        "about current axes on the right).")
+    e.figures = [("statement", figs["ex2-rest"], "The cylinder at rest, with these $h$ and $r$."),
+                 ("solution", figs["ex2-end"], "The cylinder in its final pose ${}^w\\boldsymbol{T}_c$.")]
+    e.boxes = [("px", "x of O_c [m]", T[0][3], 4), ("py", "y of O_c [m]", T[1][3], 4),
+               ("r11", "first entry, row 1 column 1", T[0][0], 4)]
+    return e
+
 
 
 _ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 24)
@@ -75,5 +102,6 @@ SPEC = Exercise(
     compute=compute,
     check=check,
     draw=draw,
+    texts=texts,
     package_names={"rolled angle": "rolled angle", "angle": "d/r"},
 )

@@ -14,9 +14,11 @@ import math
 import numpy as np
 import sympy as sp
 
+from ..printing import number_text
 from ..models import ppr_robot
 from .datafile import load_data
 from .parse import as_float, parse_value
+from .text import PageText, datum_latex
 from .spec import Answer, Control, DataError, Datum, Exercise, Grid, decimal_text, show_value
 
 #: The exam's range of q3 [rad], exact (its own numbers; the data file's ``q3_min``, ``q3_max``).
@@ -106,6 +108,35 @@ def check(d: dict, a: dict, W) -> list:
             f"every vertex P1..P{len(V)} is reached by joint values in range (search over q3)",
             f"area by a grid of {gx.size} cells {h:.3g} m wide: {estimate:.4f}, relative difference {rel:.1e} (< 1 %)"]
 
+def texts(d: dict, a: dict, result, figs: dict):
+    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
+    result object; ``figs``: the figures' file names by role): its statement, solution,
+    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    e = PageText(3, "A PPR planar robot")
+    d3, a3 = d, a
+    e.statement = (
+        "The PPR planar robot of Fig. 2 of the exam (joint 1 slides along $y_w$, joint 2 along $x_w$, the last "
+        f"link of length $L = {datum_latex(d3['L'])}$ m points along $y_w$ at $q_3 = 0$) has the direct kinematics "
+        "$\\boldsymbol{p} = (q_2 - L\\sin q_3,\\ q_1 + L\\cos q_3)$ and the joint ranges "
+        f"$q_1 \\in [{datum_latex(d3['q1_min'])}, {datum_latex(d3['q1_max'])}]$ m, "
+        f"$q_2 \\in [{datum_latex(d3['q2_min'])}, {datum_latex(d3['q2_max'])}]$ m, "
+        f"$q_3 \\in [{datum_latex(d3['q3_min'])}, {datum_latex(d3['q3_max'])}]$ rad. Sketch its primary workspace, locate the "
+        "corner points of its boundary and compute its area.")
+    rows = "\n".join(f"| $P_{{{k}}}$ | {number_text(x)} | {number_text(y)} | {p} |"
+                     for k, ((x, y), p) in enumerate(zip(a3["vertices"], a3["pieces"]), start=1))
+    V = np.array(a3["vertices"])
+    e.solution = (
+        "The workspace is the rectangle of $(q_2, q_1)$ swept by the arc that the tip describes for $q_3$ in "
+        "its range (a Minkowski sum). Its boundary, counter-clockwise, from each corner point to the next:\n\n"
+        "| point | $x_w$ [m] | $y_w$ [m] | piece to the next |\n|---|---|---|---|\n" + rows +
+        f"\n\nIts area is ${number_text(a3['area'])}$ m$^2$.")
+    e.figures = [("solution", figs["ex3"], "The primary workspace, its corner points, and the rectangle of "
+                                          "$(q_2, q_1)$ (dashed).")]
+    e.boxes = [("area", "area [m²]", a3["area"], 3), ("xmax", "largest x_w reached [m]", float(V[:, 0].max()), 3),
+               ("ymin", "smallest y_w reached [m]", float(V[:, 1].min()), 3)]
+    return e
+
+
 
 _Q3_DEG = [math.degrees(float(v)) for v in EXAM_Q3]
 _LIMIT = dict(step=0.1)
@@ -142,6 +173,7 @@ SPEC = Exercise(
     assumes="q1_max - q1_min > 2L, q2_max - q2_min > 2L, q3_min <= q3_max <= q3_min + 2*pi",
     check=check,
     draw=draw,
+    texts=texts,
     package_names={"radius": "L", "x_range low": "q2_min", "x_range high": "q2_max", "x_range": "q2_min, q2_max",
                    "y_range low": "q1_min", "y_range high": "q1_max", "y_range": "q1_min, q1_max",
                    "x_m": "q2_min", "x_M": "q2_max", "y_m": "q1_min", "y_M": "q1_max",

@@ -9,8 +9,11 @@ printed as numbers.
 from __future__ import annotations
 
 import numpy as np
+import sympy as sp
 
 from ..models import gear_train
+from .parse import as_float
+from .text import PageText, datum_latex, decimals_for
 from .spec import Answer, Control, Datum, Exercise, Grid, finite_number
 
 #: the data each answer comes from (named when it overflows)
@@ -42,11 +45,44 @@ def compute(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate):
                 pulse_rate=pulse_rate)
     return {name: finite_number(a[name], name, keys, data) for name, keys in _SOURCES.items()}, a
 
+def texts(d: dict, a: dict, result, figs: dict):
+    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
+    result object; ``figs``: the figures' file names by role): its statement, solution,
+    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    e = PageText(4, "A gear transmission")
+    d4, a4 = d, a
+    e.statement = (
+        f"In the transmission of Fig. 3 of the exam, the gears have radii $r_m = {datum_latex(d4['r_m'])}$, "
+        f"$r_e = {datum_latex(d4['r_e'])}$, $r_l = {datum_latex(d4['r_l'])}$ cm; the encoder is on the middle gear's axis. "
+        f"The motor inertia is $J_m = {sp.latex(sp.Float(as_float(d4['J_m']), 3))}$ kg m$^2$. "
+        "(a) What link inertia $J_l$ optimises the torque transmission? (b) With it, what is the link "
+        f"acceleration for a motor torque $\\tau_m = {datum_latex(d4['tau_m'])}$ N m? (c) For a link resolution of "
+        f"${datum_latex(d4['link_resolution_deg'])}^\\circ$, how many pulses per turn (with quadrature) must the "
+        "encoder have, and how many lines its disc? (d) What is the average motor speed when the encoder counts "
+        f"${datum_latex(d4['pulse_rate'])}$ pulses per second?")
+    e.solution = (
+        f"$n_{{me}} = r_e/r_m = {a4['n_me']:.6g}$, $n_{{el}} = r_l/r_e = {a4['n_el']:.6g}$, "
+        f"$n = n_{{me}} n_{{el}} = r_l/r_m = {a4['n']:.6g}$. "
+        f"(a) $J_l = J_m n^2 = {a4['J_l']:.6g}$ kg m$^2$. "
+        f"(b) $\\ddot\\theta_l = \\tau_m / (2 n J_m) = {a4['ddtheta_l']:.6g}$ rad/s$^2$. "
+        f"(c) $N = \\lceil 360 / (n_{{el}} \\Delta_l) \\rceil = {a4['N']}$ pulses per turn, "
+        f"$N_e = \\lceil N/4 \\rceil = {a4['N_e']}$ lines. "
+        f"(d) $\\dot\\theta_m = -n_{{me}}\\, \\dot\\theta_e = {a4['dtheta_m_turns']:.4g}$ turns/s "
+        f"$= {a4['dtheta_m_rad']:.4g}$ rad/s (the encoder turns against the motor).")
+    e.figures = [("statement", figs["ex4"], "The gear train with these radii (a gear too small to see is drawn "
+                                          "enlarged, as its label says).")]
+    e.boxes = [("J_l", "J_l [kg m²]", a4["J_l"], decimals_for(a4["J_l"])),
+               ("ddtheta_l", "link acceleration [rad/s²]", a4["ddtheta_l"], decimals_for(a4["ddtheta_l"])),
+               ("N", "N [pulses/turn]", float(a4["N"]), 0), ("N_e", "N_e [disc lines]", float(a4["N_e"]), 0),
+               ("dtheta_m_rad", "motor speed [rad/s]", a4["dtheta_m_rad"], decimals_for(a4["dtheta_m_rad"], 3))]
+    return e
+
+
 
 def check(d: dict, a: dict, exact) -> list:
     """The answers verified from equal pitch-circle arcs, a scan over the reduction and the
     encoder's definition (independent of the package)."""
-    from .parse import as_float, close
+    from .parse import close
 
     r_m, r_e, r_l, J_m, tau, res, rate = (as_float(d[k]) for k in SPEC.keys)
     th_m = 1.0
@@ -103,6 +139,7 @@ SPEC = Exercise(
     compute=compute,
     check=check,
     draw=draw,
+    texts=texts,
     package_names={"radius 0": "r_m", "radius 1": "r_e", "radius 2": "r_l",
                    "encoder_per_link": "n_el"},
 )

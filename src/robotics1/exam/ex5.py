@@ -14,7 +14,10 @@ import math
 import numpy as np
 import sympy as sp
 
+from ..printing import number_text
 from ..models import rppr_robot as rppr
+from .parse import as_float
+from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise, Grid
 
 #: the classes, in the order of the exam's cases (the package's own tuple)
@@ -79,12 +82,55 @@ def compute(L, p_x, p_y, p_z, alpha):
     return {"kind": res.kind, "solutions": [[f(v) for v in q] for q in res.solutions], "fixed": fixed,
             "margin": f(res.measure), "reason": res.reason}, res
 
+def texts(d: dict, a: dict, result, figs: dict):
+    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
+    result object; ``figs``: the figures' file names by role): its statement, solution,
+    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    e = PageText(5, "An RPPR spatial robot")
+    d5, a5 = d, a
+    listed = ", ".join(f"$\\boldsymbol{{r}}_{{d{k}}} = ({', '.join(datum_latex(t[c]) for c in ('p_x', 'p_y', 'p_z', 'alpha'))})$"
+                       for k, t in enumerate(d5["targets"], start=1))
+    e.statement = (
+        "For the RPPR robot of Fig. 4 and Table 1 of the exam, with the task vector "
+        "$\\boldsymbol{r} = (q_3 \\sin q_1 + L\\cos q_1 \\cos q_4,\\ -q_3\\cos q_1 + L \\sin q_1\\cos q_4,\\ "
+        f"q_2 + L\\sin q_4,\\ q_4)$ and $L = {datum_latex(d5['L'])}$ m, solve the inverse kinematics for {listed} "
+        "[m, m, m, rad]: every solution, or the singular or empty case.")
+    lines = []
+    for k, (t, a) in enumerate(zip(d5["targets"], a5), start=1):
+        qs = ", ".join("$(" + ", ".join(number_text(v) for v in q) + ")$" for q in a["solutions"])
+        what = {"regular": f"two regular solutions $q^+$, $q^-$: {qs}",
+                "singular-single": f"singular, one solution ($q_3 = 0$, on the cylinder): {qs}",
+                "singular-infinite": "singular with infinitely many solutions: $q_1$ free, " +
+                                     ", ".join(f"${n[0]}_{n[1]} = {number_text(v)}$" for n, v in a["fixed"].items()),
+                "none": "no solution: the target is inside the cylinder $p_x^2 + p_y^2 < L^2\\cos^2\\alpha$ "
+                        "(outside the workspace)"}[a["kind"]]
+        lines.append(f"- $\\boldsymbol{{r}}_{{d{k}}}$: {what}.")
+    e.solution = ("$q_4 = \\alpha$, $q_2 = p_z - L\\sin\\alpha$, "
+                  "$q_3 = \\pm\\sqrt{p_x^2 + p_y^2 - L^2\\cos^2\\alpha}$, "
+                  "$q_1 = \\mathrm{ATAN2}\\{p_y L\\cos\\alpha + p_x q_3,\\ p_x L\\cos\\alpha - p_y q_3\\}$; "
+                  "$q_3 = 0$ is singular. Units of $q$: [rad, m, m, rad].\n\n" + "\n".join(lines))
+    e.figures = [("solution", figs["ex5"], "The targets seen from above, each with its singular cylinder "
+                                          "of radius $L|\\cos\\alpha|$ (dashed); a hollow marker has no solution.")]
+    kinds = ["regular", "singular-single", "singular-infinite", "none"]
+    for k, a in enumerate(a5, start=1):
+        # the same boxes whatever the case, so that they give nothing away
+        e.boxes.append((f"kind{k}", f"r_d{k}: case", a["kind"], None))
+        e.choices[f"kind{k}"] = kinds
+        q1 = {"none": "none", "singular-infinite": "free"}.get(a["kind"])
+        q3 = "none" if a["kind"] == "none" else None
+        e.boxes.append((f"q1{k}", f"r_d{k}: q1 of q⁺ [rad] (or free, none)",
+                        q1 or a["solutions"][0][0], 4))
+        e.boxes.append((f"q3{k}", f"r_d{k}: q3 of q⁺ [m] (or none)",
+                        q3 or (0.0 if a["kind"] == "singular-infinite" else a["solutions"][0][2]), 4))
+    return e
+
+
 
 def check(d: dict, a: dict, result=None) -> list:
     """One target's answer verified by the written-out DH product (and least squares for ``none``)."""
     from scipy.optimize import least_squares
 
-    from .parse import as_float, close
+    from .parse import close
 
     L = as_float(d["L"])
     r_d = np.array([as_float(d[c]) for c in ("p_x", "p_y", "p_z", "alpha")])
@@ -127,6 +173,7 @@ SPEC = Exercise(
     compute=compute,
     check=check,
     draw=draw,
+    texts=texts,
     exam_target="r_d1",
     package_names={"r_d[0]": "p_x", "r_d[1]": "p_y", "r_d[2]": "p_z", "r_d[3]": "alpha",
                    "r_d": "(p_x, p_y, p_z, alpha)"},

@@ -1,10 +1,16 @@
-"""The answers of ``robotics1 solve`` as readable text (``--decimals``)."""
+"""The exercises as text: the answers of ``robotics1 solve`` (``--decimals``), and the parts of
+an exercise's page (:class:`PageText`) that each specification's ``texts`` writes."""
 
 from __future__ import annotations
 
-from ..printing import matrix_rows_text, number_text
+import math
 
-__all__ = ["format_text"]
+import sympy as sp
+
+from ..printing import matrix_rows_text, number_text
+from .parse import parse_value
+
+__all__ = ["format_text", "PageText", "datum_latex", "decimals_for"]
 
 _EXTRAS = ("fixed", "margin", "reason")
 
@@ -50,3 +56,31 @@ def format_text(exercise: str, answers: dict, decimals: int = 4) -> str:
         else:
             lines.append(f"{key} = {value}")
     return "\n".join(lines)
+
+
+def datum_latex(value) -> str:
+    """A datum in LaTeX: plain decimals as typed, expressions typeset."""
+    text = str(value).strip()
+    try:
+        float(text)
+        return text
+    except ValueError:
+        return sp.latex(parse_value(text))
+
+
+def decimals_for(x, significant=4) -> int:
+    """Decimals that give about ``significant`` digits (at least 0, at most 6)."""
+    if x == 0:
+        return 4
+    return int(min(6, max(0, significant - 1 - math.floor(math.log10(abs(x))))))
+
+
+class PageText:
+    """The parts of one exercise of a variant's page: statement, figures, solution, checks, answer boxes."""
+
+    def __init__(self, number, title):
+        self.number, self.title = number, title
+        self.statement, self.solution, self.checks = "", "", []
+        self.figures = []      # (role: "statement" | "solution", file, caption)
+        self.boxes = []        # (key, label, value, decimals)   value: float or str (choice)
+        self.choices = {}      # key -> options, for a str answer
