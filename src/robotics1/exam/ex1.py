@@ -129,7 +129,7 @@ def _ex1_boxes(sigma, chi, phi, psi_or_combination):
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
     result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
     e = PageText(1, "Orientation")
     d1, a1 = d, a
     axis = [parse_value(c) for c in d1["axis"].split(",")]

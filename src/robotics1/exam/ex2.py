@@ -56,7 +56,7 @@ def check(d: dict, a: dict, pose) -> list:
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
     result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
     e = PageText(2, "A rolling cylinder")
     d2, T = d, a["wTc"]
     e.statement = (

@@ -111,7 +111,7 @@ def check(d: dict, a: dict, W) -> list:
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
     result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
     e = PageText(3, "A PPR planar robot")
     d3, a3 = d, a
     e.statement = (

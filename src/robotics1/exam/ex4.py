@@ -48,7 +48,7 @@ def compute(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate):
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
     result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
     e = PageText(4, "A gear transmission")
     d4, a4 = d, a
     e.statement = (

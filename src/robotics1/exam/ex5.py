@@ -85,7 +85,7 @@ def compute(L, p_x, p_y, p_z, alpha):
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
     result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as text with $math$ (a :class:`~robotics1.exam.text.PageText`)."""
+    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
     e = PageText(5, "An RPPR spatial robot")
     d5, a5 = d, a
     listed = ", ".join(f"$\\boldsymbol{{r}}_{{d{k}}} = ({', '.join(datum_latex(t[c]) for c in ('p_x', 'p_y', 'p_z', 'alpha'))})$"

@@ -206,7 +206,7 @@ class Exercise:
     check: Callable | None = None               #: (data, answers) -> the list of independent checks passed
     draw: Callable | None = None                #: rng -> (data as exact strings, a note on the case drawn)
     #: (data, answers, the package's result, figure files) -> the exercise's page text (statement,
-    #: solution, figures, answer boxes), with $math$
+    #: solution, figures, answer boxes), as Markdown with inline math
     texts: Callable | None = None
     #: Exercise 5's exam data hold four targets: the one the explorer starts at
     exam_target: str | None = None
