@@ -425,6 +425,68 @@ def test_axe_no_serious_violations(at, label, name):
     assert not found, f"{name} at {label}: " + "; ".join(found)
 
 
+# The page scrolled up from its foot to its top, with STOPS stops spread over its height (axe
+# flattens the whole page for each run: a few seconds on the API page): at each, while the
+# theme's "Back to top" button shows, axe-core's colour-contrast rule on that button alone,
+# and the button's own background (opaque: then what it floats over cannot change its
+# contrast). The page at the top, as the tests leave it, hides the button: the axe test above
+# never sees it.
+SCROLLED_UP_CONTRAST = """async (stops) => {
+    const button = document.getElementById('pst-back-to-top');
+    const frame = () => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const out = {stops: 0, shown: 0, failures: []};
+    const foot = document.documentElement.scrollHeight - innerHeight;
+    if (foot < 2) return out;
+    window.scrollTo(0, foot);
+    await frame();
+    for (let k = 1; k <= stops; k++) {
+        window.scrollTo(0, Math.max(1, Math.round(foot * (1 - k / stops))));
+        await frame();
+        out.stops += 1;
+        const style = getComputedStyle(button);
+        if (style.display === 'none') continue;
+        out.shown += 1;
+        const at = `at ${Math.round(scrollY)} px`;
+        const bg = style.backgroundColor.match(/[\\d.]+/g).map(Number);
+        if (bg.length > 3 && bg[3] < 1 || style.opacity !== '1') {
+            out.failures.push(`${at}: see-through (background ${style.backgroundColor}, opacity ${style.opacity})`);
+        }
+        const r = await axe.run({include: [['#pst-back-to-top']]},
+                                {runOnly: ['color-contrast'], resultTypes: ['violations', 'incomplete'], preload: false});
+        for (const v of r.violations) for (const n of v.nodes) out.failures.push(`${at} fails: ${n.failureSummary}`);
+        for (const v of r.incomplete) for (const n of v.nodes) out.failures.push(`${at}, cannot be checked: ${n.failureSummary}`);
+    }
+    window.scrollTo(0, 0);
+    return out;
+}"""
+STOPS = 8
+
+
+@pytest.mark.parametrize("label", ["phone"])
+@pytest.mark.parametrize("name", PAGES)
+def test_back_to_top_contrast_when_scrolled(at, label, name):
+    """The floating "Back to top" button (below 1200 px, shown while the reader scrolls up)
+    is opaque and passes axe-core's colour contrast wherever it floats, checked at STOPS places
+    while scrolling the shared page (open, where there is something to open) up from its foot;
+    the page is left at the top, as it was."""
+    if not AXE.is_file():
+        pytest.fail(f"Expected axe-core at {AXE} (./run test installs it with npm ci), got nothing.")
+    page = at(label, name).page
+    state = "open" if page.evaluate(HAS_SOMETHING_TO_OPEN) else "closed"
+    page = at(label, name, state).page
+    if not page.evaluate("() => !!window.axe"):
+        page.add_script_tag(content=AXE.read_text(encoding="utf-8"))
+    try:
+        seen = page.evaluate(SCROLLED_UP_CONTRAST, STOPS)
+    finally:
+        page.evaluate("() => window.scrollTo(0, 0)")
+        page.wait_for_function("() => window.scrollY === 0"
+                               " && getComputedStyle(document.getElementById('pst-back-to-top')).display === 'none'")
+    assert seen["shown"] == seen["stops"], (
+        f"{name} at {label}: the button showed at {seen['shown']} of {seen['stops']} stops scrolling up")
+    assert not seen["failures"], f"{name} at {label} ({state}): " + "; ".join(seen["failures"][:3])
+
+
 # ------------------------------------------------------------------ with the solutions open
 # (on the page opened as a reader does: at(..., "open"))
 
