@@ -82,3 +82,37 @@
     start();
   }
 })();
+
+/* The solutions' toggles, named by what they show (WCAG 2.5.3, label in name).
+   sphinx-togglebutton's button in a solution's title shows "Click to show" /
+   "Click to hide" (its data-toggle-hint, drawn by CSS ::before at 768 px and
+   wider) but is named aria-label="Toggle hidden content", which does not
+   contain that text (axe-core cannot see text drawn by CSS, so it reports
+   nothing). Each such button is named by its hint followed by the title it
+   sits in ("Click to show Solution"), renamed whenever togglebutton changes
+   the hint; aria-expanded, set by togglebutton, still tells the state. */
+(function () {
+  "use strict";
+  function name(button) {
+    var hint = button.getAttribute("data-toggle-hint");
+    if (!hint) return;
+    var title = button.closest(".admonition-title");
+    var words = title ? title.textContent.replace(/\s+/g, " ").trim() : "";
+    var label = words ? hint + " " + words : hint;
+    if (button.getAttribute("aria-label") !== label) button.setAttribute("aria-label", label);
+  }
+  function start() {
+    document.querySelectorAll("button.toggle-button[data-toggle-hint]").forEach(name);
+    if (window.MutationObserver) {
+      new MutationObserver(function (changes) {
+        changes.forEach(function (c) { if (c.target.matches("button.toggle-button")) name(c.target); });
+      }).observe(document.body, {attributes: true, attributeFilter: ["data-toggle-hint"], subtree: true});
+    }
+  }
+  // after sphinx-togglebutton, whose script comes first and adds its buttons on DOMContentLoaded
+  if (document.readyState === "loading") {
+    document.addEventListener("DOMContentLoaded", start);
+  } else {
+    start();
+  }
+})();
