@@ -425,6 +425,25 @@ def test_axe_no_serious_violations(at, label, name):
     assert not found, f"{name} at {label}: " + "; ".join(found)
 
 
+@pytest.mark.parametrize("name", PAGES)
+def test_toggle_names_contain_their_hint(at, name):
+    """WCAG 2.5.3 (label in name) where axe-core cannot look: each solution toggle shows its hint
+    ("Click to show", drawn by sphinx-togglebutton's CSS ::before at 1280 px), and its accessible
+    name (its aria-label, _static/book.js) contains that hint, closed and open."""
+    names = """() => [...document.querySelectorAll('.bd-article button.toggle-button')].map(b => {
+        const c = getComputedStyle(b, '::before').content;
+        return {id: b.id, shown: c && c !== 'none' && c !== 'normal' ? JSON.parse(c) : '',
+                label: b.getAttribute('aria-label') || ''};
+    })"""
+    states = ["closed", "open"] if at("laptop", name).page.evaluate(HAS_SOMETHING_TO_OPEN) else ["closed"]
+    bad = []
+    for state in states:
+        for b in at("laptop", name, state).page.evaluate(names):
+            if not b["shown"].strip() or b["shown"].strip().lower() not in b["label"].lower():
+                bad.append(f"{state} #{b['id']}: shows {b['shown']!r}, named {b['label']!r}")
+    assert not bad, f"{name}: " + "; ".join(bad[:3])
+
+
 # The page scrolled up from its foot to its top, with STOPS stops spread over its height (axe
 # flattens the whole page for each run: a few seconds on the API page): at each, while the
 # theme's "Back to top" button shows, axe-core's colour-contrast rule on that button alone,
