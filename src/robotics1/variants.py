@@ -17,7 +17,7 @@ reduction for the gears, the DH product written out and a least-squares
 search for the RPPR robot. A failed check stops the tool (exit code 1).
 
 Writes ``_build/variants/seed-N/``: ``statement.md`` and ``solution.md``
-(Markdown with $math$), ``page.md`` (the same as a page in the book's style:
+(Markdown with inline math), ``page.md`` (the same as a page in the book's style:
 exercise statements, solutions in dropdowns, answer boxes checked in the
 page) and ``figures/``. ``--practice DIR`` writes the book's Practice part
 instead: one page per seed of ``PRACTICE_SEEDS`` and an index (``./run
@@ -195,7 +195,7 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
 
 
 def markdown(variant, exercises, figure_dir="figures") -> tuple[str, str]:
-    """statement.md and solution.md (plain Markdown with $math$)."""
+    """statement.md and solution.md (plain Markdown with inline math)."""
     seed = variant["seed"]
     st = [f"# Practice variant, seed {seed}", "",
           f"New data for the five exercises of the Robotics 1 midterm of 22 November 2024 "
