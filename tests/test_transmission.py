@@ -136,3 +136,38 @@ def test_a_ratio_that_overflows_is_named_in_the_error():
     with pytest.raises(ValueError, match=r"^Expected radius 1 such that the reduction radius 1 / radius 0 "
                                          r"\(radius 0 = 1e-200\) is finite, got 1e\+200\.$"):
         train.angle(0, given=1, value=1.0)
+
+
+# ------------------------------------------------------------------ refusals at the edges of floats
+@pytest.mark.parametrize("call, message", [
+    (lambda: tr.link_acceleration(1.0, 1e300, 1.0, 1e10),
+     "Expected n such that J_m n^2 + J_l (J_m = 1e+300, J_l = 1.0) is finite, got 10000000000.0."),
+    (lambda: tr.link_acceleration(1e300, 1e-300, 0.0, 1e-10),
+     "Expected n such that n tau_m / (J_m n^2 + J_l) (tau_m = 1e+300) is finite, got 1e-10."),
+    (lambda: tr.optimal_reduction(1e-300, 1e300),
+     "Expected J_l such that J_l / J_m (J_m = 1e-300) is finite, got 1e+300."),
+    (lambda: tr.speed_from_pulse_rate(1e300, 1e-300),
+     "Expected pulse_rate such that pulse_rate / pulses_per_turn (pulses_per_turn = 1e-300) is finite, got 1e+300."),
+])
+def test_a_result_beyond_floats_is_refused_naming_the_datum(call, message):
+    """Each overflow is refused with the datum it comes from, its value and what overflowed."""
+    with pytest.raises(ValueError) as err:
+        call()
+    assert str(err.value) == message
+
+
+def test_counts_per_turn_up_to_2_to_the_53_exactly():
+    """2**53 counts per turn are the most a float counts exactly: accepted at the limit (floats and
+    exact data), refused one count beyond (exact data are compared exactly: 2**53 + 1 rounds to the
+    float 2**53), with the data named."""
+    res = 360 / 2**53                                     # exactly 2**53 counts with encoder_per_link = 1
+    assert tr.encoder_pulses_per_turn(res, 1.0) == 2**53
+    assert tr.encoder_pulses_per_turn(sp.Rational(360, 2**53), 1) == 2**53
+    with pytest.raises(ValueError) as err:
+        tr.encoder_pulses_per_turn(sp.Rational(360, 2**53 + 1), 1)
+    assert str(err.value).startswith("Expected link_resolution_deg such that the counts per turn 360 / (encoder_per_link "
+                                     "* link_resolution_deg) are at most 2**53, got ")
+    assert "(with encoder_per_link = 1: 9.007e+15 counts)." in str(err.value)
+    # exact data with a whole number of counts: the ceiling, exactly
+    assert tr.encoder_pulses_per_turn(sp.Rational(1, 100), sp.Rational(1, 4)) == 144000
+    assert tr.encoder_pulses_per_turn(sp.Rational(360, 7), 1) == 7

@@ -230,7 +230,8 @@ def encoder_pulses_per_turn(link_resolution_deg, encoder_per_link, rel_tol=1e-9)
     rel_tol = tolerance(rel_tol, "rel_tol")
     step = k * res                      # a float product may underflow to 0: no counts then
     size = float(sp.N(360 / step, 20)) if bk.symbolic else (360 / step if step > 0 else math.inf)
-    if not size <= MAX_COUNTS:
+    # exact data compared exactly: 2**53 + 1 counts round to the float 2**53
+    if not (bool(360 / step <= MAX_COUNTS) if bk.symbolic else size <= MAX_COUNTS):
         raise ValueError(f"Expected link_resolution_deg such that the counts per turn 360 / (encoder_per_link "
                          f"* link_resolution_deg) are at most 2**53, got {short(link_resolution_deg)} (with "
                          f"encoder_per_link = {short(encoder_per_link)}: {size:.4g} counts).")
