@@ -146,6 +146,10 @@ def test_a_ratio_that_overflows_is_named_in_the_error():
      "Expected n such that n tau_m / (J_m n^2 + J_l) (tau_m = 1e+300) is finite, got 1e-10."),
     (lambda: tr.optimal_reduction(1e-300, 1e300),
      "Expected J_l such that J_l / J_m (J_m = 1e-300) is finite, got 1e+300."),
+    (lambda: tr.link_acceleration(1.0, 1e-300, 0.0, 1e-100),
+     "Expected n such that J_m n^2 + J_l is not 0 in floats (J_m = 1e-300, J_l = 0.0), got 1e-100."),
+    (lambda: tr.GearTrain([1.0, 1e-300]).angle(1, given=0, value=1e300),
+     "Expected value such that the angle ratio * value (ratio = -9.999999999999999e+299) is finite, got 1e+300."),
     (lambda: tr.speed_from_pulse_rate(1e300, 1e-300),
      "Expected pulse_rate such that pulse_rate / pulses_per_turn (pulses_per_turn = 1e-300) is finite, got 1e+300."),
 ])
