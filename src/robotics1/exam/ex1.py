@@ -126,10 +126,9 @@ def _ex1_boxes(sigma, chi, phi, psi_or_combination):
             ("phi", "φ of that solution [rad] (or free)", phi, 4),
             ("psi", "ψ of that solution [rad] (if φ is free: the fixed φ + ψ or φ − ψ)", psi_or_combination, 4)]
 
+
 def texts(d: dict, a: dict, result, figs: dict):
-    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
-    result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
+    """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(1, "Orientation")
     d1, a1 = d, a
     axis = [parse_value(c) for c in d1["axis"].split(",")]
@@ -169,7 +168,6 @@ def texts(d: dict, a: dict, result, figs: dict):
     e.solution = "\n\n".join(sol)
     e.figures = [("solution", figs["ex1"], "$RF_i$ (thin) and $RF_f$ (thick) in the world frame (grey).")]
     return e
-
 
 
 _ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 36)

@@ -53,10 +53,9 @@ def check(d: dict, a: dict, pose) -> list:
     return [f"origin = Rz(vartheta) (h/2, d, r) and R = Rz(vartheta) R_in Rz(varphi - d/r) by scipy, "
             f"to {max(e1, e2):.0e}"]
 
+
 def texts(d: dict, a: dict, result, figs: dict):
-    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
-    result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
+    """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(2, "A rolling cylinder")
     d2, T = d, a["wTc"]
     e.statement = (
@@ -75,7 +74,6 @@ def texts(d: dict, a: dict, result, figs: dict):
     e.boxes = [("px", "x of O_c [m]", T[0][3], 4), ("py", "y of O_c [m]", T[1][3], 4),
                ("r11", "first entry, row 1 column 1", T[0][0], 4)]
     return e
-
 
 
 _ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 24)

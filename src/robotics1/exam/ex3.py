@@ -108,10 +108,9 @@ def check(d: dict, a: dict, W) -> list:
             f"every vertex P1..P{len(V)} is reached by joint values in range (search over q3)",
             f"area by a grid of {gx.size} cells {h:.3g} m wide: {estimate:.4f}, relative difference {rel:.1e} (< 1 %)"]
 
+
 def texts(d: dict, a: dict, result, figs: dict):
-    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
-    result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
+    """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(3, "A PPR planar robot")
     d3, a3 = d, a
     e.statement = (
@@ -135,7 +134,6 @@ def texts(d: dict, a: dict, result, figs: dict):
     e.boxes = [("area", "area [m²]", a3["area"], 3), ("xmax", "largest x_w reached [m]", float(V[:, 0].max()), 3),
                ("ymin", "smallest y_w reached [m]", float(V[:, 1].min()), 3)]
     return e
-
 
 
 _Q3_DEG = [math.degrees(float(v)) for v in EXAM_Q3]

@@ -45,10 +45,9 @@ def compute(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate):
                 pulse_rate=pulse_rate)
     return {name: finite_number(a[name], name, keys, data) for name, keys in _SOURCES.items()}, a
 
+
 def texts(d: dict, a: dict, result, figs: dict):
-    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
-    result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
+    """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(4, "A gear transmission")
     d4, a4 = d, a
     e.statement = (
@@ -76,7 +75,6 @@ def texts(d: dict, a: dict, result, figs: dict):
                ("N", "N [pulses/turn]", float(a4["N"]), 0), ("N_e", "N_e [disc lines]", float(a4["N_e"]), 0),
                ("dtheta_m_rad", "motor speed [rad/s]", a4["dtheta_m_rad"], decimals_for(a4["dtheta_m_rad"], 3))]
     return e
-
 
 
 def check(d: dict, a: dict, exact) -> list:

@@ -82,10 +82,9 @@ def compute(L, p_x, p_y, p_z, alpha):
     return {"kind": res.kind, "solutions": [[f(v) for v in q] for q in res.solutions], "fixed": fixed,
             "margin": f(res.measure), "reason": res.reason}, res
 
+
 def texts(d: dict, a: dict, result, figs: dict):
-    """This exercise's page for the data ``d`` and answers ``a`` (``result``: the package's
-    result object; ``figs``: the figures' file names by role): its statement, solution,
-    figures and answer boxes, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`)."""
+    """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(5, "An RPPR spatial robot")
     d5, a5 = d, a
     listed = ", ".join(f"$\\boldsymbol{{r}}_{{d{k}}} = ({', '.join(datum_latex(t[c]) for c in ('p_x', 'p_y', 'p_z', 'alpha'))})$"
@@ -123,7 +122,6 @@ def texts(d: dict, a: dict, result, figs: dict):
         e.boxes.append((f"q3{k}", f"r_d{k}: q3 of q⁺ [m] (or none)",
                         q3 or (0.0 if a["kind"] == "singular-infinite" else a["solutions"][0][2]), 4))
     return e
-
 
 
 def check(d: dict, a: dict, result=None) -> list:

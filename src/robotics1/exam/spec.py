@@ -205,8 +205,10 @@ class Exercise:
     assumes: str = ""
     check: Callable | None = None               #: (data, answers) -> the list of independent checks passed
     draw: Callable | None = None                #: rng -> (data as exact strings, a note on the case drawn)
-    #: (data, answers, the package's result, figure files) -> the exercise's page text (statement,
-    #: solution, figures, answer boxes), as Markdown with inline math
+    #: ``texts(d, a, result, figs)``: the exercise's page for the data ``d`` and answers ``a``
+    #: (``result``: the package's result object; ``figs``: the figures' file names by role): its
+    #: statement, solution, figures and answer boxes, as Markdown with inline math (a
+    #: :class:`~robotics1.exam.text.PageText`)
     texts: Callable | None = None
     #: Exercise 5's exam data hold four targets: the one the explorer starts at
     exam_target: str | None = None
