@@ -18,6 +18,8 @@ from ..printing import matrix_latex, number_text
 from ..rotations import SEQUENCES, euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
 from ..rotations import scipy_sequence
 from .parse import as_float, parse_value
+from .grading import (Alternative, Box, Group, combination, degree_misses, equal, matrix_boxes,
+                      matrix_conditions, value_box, word)
 from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise
 
@@ -170,6 +172,88 @@ def texts(d: dict, a: dict, result, figs: dict):
     return e
 
 
+_ROWS = (("1", "one solution"), ("2", "the other solution"))
+_TRIPLE = ("phi", "chi", "psi")
+
+
+def _triples(R) -> list:
+    """The YXY triples of a (wrong) matrix, as a mistake would give them (two, or one of a singular case)."""
+    sol = euler_from_rotation(np.asarray(R, dtype=float), "YXY", axes="fixed")
+    if sol.kind == "regular":
+        return [[float(v) for v in t] for t in sol.solutions]
+    return []
+
+
+def _rows_hold(angles: list) -> tuple:
+    """Conditions: row k of the boxes holds ``angles[k]`` (a triple)."""
+    return tuple(c for (n, _), t in zip(_ROWS, angles)
+                 for c in equal([f"{a}{n}" for a in _TRIPLE], t, angle=True))
+
+
+def grading(d: dict, a: dict, result) -> tuple:
+    """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): the whole of
+    ``R_if``, sigma, and both YXY triples in either order (a singular case: any member of
+    the family, or "free" and the fixed combination), with the near misses of the usual mistakes."""
+    R_i, R_f, R_if = (np.array(a[k]) for k in ("R_i", "R_f", "R_if"))
+    ang = [as_float(d[k]) for k in ("alpha", "beta", "gamma")]
+    R_i_fixed = rotation_from_euler("ZXY", tuple(ang), axes="fixed")
+    wrong_R = [(R_if.T, "This is R_ifᵀ = R_fᵀ R_i: the relative rotation is R_if = R_iᵀ R_f, "
+                        "R_i's transpose on the left."),
+               (R_f @ R_i.T, "This is R_f R_iᵀ, the rotation from RF_i to RF_f seen in the world frame; "
+                             "R_if = R_iᵀ R_f is the same rotation seen in RF_i."),
+               (R_i @ R_f, "R_i R_f: the transpose of R_i is missing, R_if = R_iᵀ R_f."),
+               (R_i_fixed.T @ R_f, "ZXY Euler angles turn about the moving axes: R_i = R_z(α) R_x(β) R_y(γ) "
+                                   "(post-multiplied), not about the fixed ones.")]
+    mat = Group("R_if", "R_if", matrix_boxes("R_if", r"\boldsymbol{R}_{if}", 3, 3),
+                (Alternative(matrix_conditions("R_if", R_if, 3, 3)),),
+                tuple(Alternative(matrix_conditions("R_if", M, 3, 3), hint) for M, hint in wrong_R))
+    sigma = Group("sigma", "σ", (Box("sigma", r"$\sigma = |\sin\chi|$"),),
+                  (Alternative((value_box("sigma", a["sigma"]),)),),
+                  (Alternative((value_box("sigma", -a["sigma"]),), "σ is |sin χ| = √(R₂₁² + R₂₃²) ≥ 0."),))
+    boxes = tuple(Box(f"{n}{k}", f"${{\\{n}}}$ of {what} [rad]") for k, what in _ROWS
+                  for n in _TRIPLE)
+    misses = []
+    if a["kind"] == "regular":
+        plus, minus = a["solutions"]
+        right = (Alternative(_rows_hold([plus, minus])), Alternative(_rows_hold([minus, plus])))
+        same = "Both rows hold the same solution: the other one has χ of the opposite sign."
+        misses += [Alternative(_rows_hold([plus, plus]), same),
+                   Alternative(_rows_hold([minus, minus]), same)]
+        mixed = ("φ, χ and ψ come from different solutions: the sign taken for σ in χ = ATAN2{±σ, R₂₂} "
+                 "fixes the signs in φ and ψ too.")
+        for k, _ in _ROWS:
+            for s, t in ((plus, minus), (minus, plus)):
+                for mix in ((t[0], s[1], s[2]), (s[0], s[1], t[2]), (t[0], s[1], t[2])):
+                    misses.append(Alternative(equal([f"{n}{k}" for n in _TRIPLE], mix, angle=True), mixed))
+            swapped = math.atan2(R_if[1, 1], a["sigma"])
+            misses.append(Alternative((value_box(f"chi{k}", swapped, angle=True),),
+                                      "ATAN2 takes the sine first: χ = ATAN2{±σ, R₂₂}."))
+        for M, hint in wrong_R:
+            for t in _triples(M):
+                for k, _ in _ROWS:
+                    misses.append(Alternative(equal([f"{n}{k}" for n in _TRIPLE], t, angle=True),
+                                              "These angles are of another matrix: " + hint))
+        misses += degree_misses(right, {b.key for b in boxes})
+    else:
+        rpy = result
+        chi, value, plus = float(rpy.middle), float(rpy.value), rpy.combination == "sum"
+        sign = 1 if plus else -1
+        family = lambda k: (value_box(f"chi{k}", chi, angle=True),   # noqa: E731
+                            combination({f"phi{k}": 1, f"psi{k}": sign}, value, angle=True))
+        free = lambda k: (value_box(f"chi{k}", chi, angle=True), word(f"phi{k}", "free"),   # noqa: E731
+                          value_box(f"psi{k}", value, angle=True))
+        right = tuple(Alternative(r1 + r2) for r1 in (family("1"), free("1")) for r2 in (family("2"), free("2")))
+        other = ("φ − ψ" if plus else "φ + ψ")
+        for k, _ in _ROWS:
+            misses.append(Alternative((value_box(f"chi{k}", chi, angle=True),
+                                       combination({f"phi{k}": 1, f"psi{k}": -sign}, value, angle=True)),
+                                      f"For χ = {number_text(chi)} only {'φ + ψ' if plus else 'φ − ψ'} is "
+                                      f"fixed, not {other}: write R_if with sin χ = 0 and read the sum of "
+                                      "the outer angles from it."))
+    angles = Group("angles", "(φ, χ, ψ)", boxes, right, tuple(misses))
+    return (mat, sigma, angles)
+
+
 _ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 36)
 
 SPEC = Exercise(
@@ -202,6 +286,7 @@ SPEC = Exercise(
     check=check,
     draw=draw,
     texts=texts,
+    grading=grading,
     package_names={"angles[0]": "alpha", "angles[1]": "beta", "angles[2]": "gamma", "angles": "alpha, beta, gamma",
                    "r": "axis", "R": "axis"},
 )

@@ -16,6 +16,7 @@ from ..printing import matrix_latex
 from ..models.rolling_cylinder import cylinder_pose, initial_pose
 from .ex1 import angle_on_grid
 from .parse import as_float
+from .grading import Alternative, Box, Group, equal, matrix_boxes, matrix_conditions
 from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise, Grid
 
@@ -78,6 +79,34 @@ def texts(d: dict, a: dict, result, figs: dict):
 
 _ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 24)
 
+def grading(d: dict, a: dict, result) -> tuple:
+    """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): every entry of the
+    orientation and of the position of ${}^w T_c$, with the near misses of the usual mistakes."""
+    h, r, dist, th, ph = (as_float(d[k]) for k in SPEC.keys)
+    T = np.array(a["wTc"])
+    wrong = [(cylinder_pose(h, r, dist, th, ph + 2 * dist / r),
+              "The roll turns the body clockwise about z_c: α = −d/r, not +d/r."),
+             (cylinder_pose(h, r, dist, th, ph + dist / r),
+              "Rolling without slipping also turns the body: T_d = Trans_x(d) R_z(−d/r), not the translation alone."),
+             (cylinder_pose(h, r, dist, th + ph, 0.0),
+              "φ turns about the current z_c, so its rotation post-multiplies (on the right); here it was "
+              "applied about the fixed z_w."),
+             (cylinder_pose(h, r, dist, 0.0, th + ph),
+              "ϑ turns about the original (fixed) z_w, so its rotation pre-multiplies (on the left); here it "
+              "was applied about the current axis.")]
+    transposed = [(T[:3, :3].T, "This is the transpose: the columns of ʷR_c are x_c, y_c, z_c in the world frame.")]
+    R = Group("R", "ʷR_c", matrix_boxes("R", r"{}^w\boldsymbol{R}_c", 3, 3),
+              (Alternative(matrix_conditions("R", T, 3, 3)),),
+              tuple(Alternative(matrix_conditions("R", M, 3, 3), hint) for M, hint in wrong + transposed))
+    keys = ("p_x", "p_y", "p_z")
+    p_boxes = tuple(Box(k, f"${k}$ of $O_c$ [m]") for k in keys)
+    p_wrong = [(M[:3, 3], hint) for M, hint in wrong if not np.allclose(M[:3, 3], T[:3, 3])]
+    p_wrong.append(((h / 2, dist, r), "The turn ϑ about z_w moves the centre too: O_c = R_z(ϑ) (h/2, d, r)."))
+    p = Group("p", "O_c", p_boxes, (Alternative(equal(keys, T[:3, 3])),),
+              tuple(Alternative(equal(keys, v), hint) for v, hint in p_wrong))
+    return (R, p)
+
+
 SPEC = Exercise(
     key="ex2",
     title="The pose of a rolling cylinder",
@@ -101,5 +130,6 @@ SPEC = Exercise(
     check=check,
     draw=draw,
     texts=texts,
+    grading=grading,
     package_names={"rolled angle": "rolled angle", "angle": "d/r"},
 )

@@ -18,6 +18,7 @@ from ..printing import number_text
 from ..models import ppr_robot
 from .datafile import load_data
 from .parse import as_float, parse_value
+from .grading import Alternative, Box, Group, value_box
 from .text import PageText, datum_latex
 from .spec import Answer, Control, DataError, Datum, Exercise, Grid, decimal_text, show_value
 
@@ -136,6 +137,24 @@ def texts(d: dict, a: dict, result, figs: dict):
     return e
 
 
+def grading(d: dict, a: dict, result) -> tuple:
+    """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): the area and the
+    extreme coordinates, with the near misses of leaving out the last link."""
+    L, q1m, q1M, q2m, q2M = (as_float(d[k]) for k in ("L", "q1_min", "q1_max", "q2_min", "q2_max"))
+    V = np.array(a["vertices"])
+    link = "The last link reaches beyond the prismatic joints: "
+    rows = [("area", "area [m²]", a["area"], 3, [((q1M - q1m) * (q2M - q2m),
+              "That is the rectangle of (q₂, q₁) alone: the workspace is that rectangle swept by the arc "
+              "of the last link (a Minkowski sum).")]),
+            ("xmax", "largest $x_w$ reached [m]", float(V[:, 0].max()), 3,
+             [(q2M, link + "x_w = q₂ − L sin q₃.")]),
+            ("ymin", "smallest $y_w$ reached [m]", float(V[:, 1].min()), 3,
+             [(q1m, link + "y_w = q₁ + L cos q₃.")])]
+    return tuple(Group(k, label, (Box(k, label, dec),), (Alternative((value_box(k, v),)),),
+                       tuple(Alternative((value_box(k, m),), hint) for m, hint in misses))
+                 for k, label, v, dec, misses in rows)
+
+
 _Q3_DEG = [math.degrees(float(v)) for v in EXAM_Q3]
 _LIMIT = dict(step=0.1)
 
@@ -172,6 +191,7 @@ SPEC = Exercise(
     check=check,
     draw=draw,
     texts=texts,
+    grading=grading,
     package_names={"radius": "L", "x_range low": "q2_min", "x_range high": "q2_max", "x_range": "q2_min, q2_max",
                    "y_range low": "q1_min", "y_range high": "q1_max", "y_range": "q1_min, q1_max",
                    "x_m": "q2_min", "x_M": "q2_max", "y_m": "q1_min", "y_M": "q1_max",

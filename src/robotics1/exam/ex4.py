@@ -8,11 +8,14 @@ printed as numbers.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import sympy as sp
 
 from ..models import gear_train
 from .parse import as_float
+from .grading import Alternative, Box, Group, value_box
 from .text import PageText, datum_latex, decimals_for
 from .spec import Answer, Control, Datum, Exercise, Grid, finite_number
 
@@ -102,6 +105,39 @@ def check(d: dict, a: dict, exact) -> list:
             "motor speed from counts per second through the arc ratios"]
 
 
+def grading(d: dict, a: dict, result) -> tuple:
+    """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): the five answers of
+    the exam's questions, with the near misses of the usual mistakes."""
+    J_m, tau, res = (as_float(d[k]) for k in ("J_m", "tau_m", "link_resolution_deg"))
+    n, n_me, n_el = a["n"], a["n_me"], a["n_el"]
+    up = lambda x: float(math.ceil(x - 1e-9))   # noqa: E731  (N is a whole number: a count)
+    rows = [("J_l", "$J_l$ [kg m²]", a["J_l"], decimals_for(a["J_l"]), [
+                (J_m * n, "J_l is J_m n, not J_m n²: the inertia seen through a reduction n grows with its square."),
+                (J_m / n ** 2, "The link side sees the motor's inertia multiplied by n², not divided: J_l = n² J_m."),
+                (J_m * n_me ** 2, "n_me² only: the reduction is the whole train's, n = n_me n_el = r_l/r_m.")]),
+            ("ddtheta_l", r"link acceleration $\ddot\theta_l$ [rad/s²]", a["ddtheta_l"],
+             decimals_for(a["ddtheta_l"]), [
+                (tau / (n * J_m), "The motor drives J_m and the link's J_l/n² = J_m too: the inertia at the "
+                                  "motor is 2 J_m."),
+                (tau * n / (2 * J_m), "The link turns n times slower than the motor: divide by n, not multiply."),
+                (tau / (2 * J_m), "That is the motor's acceleration: the link's is n times smaller.")]),
+            ("N", "$N$ [pulses/turn]", float(a["N"]), 0, [
+                (up(360 / res), "The encoder is on the middle gear, which turns 1/n_el times the link: "
+                                "N = ⌈360 / (n_el Δ_l)⌉."),
+                (up(360 * n_el / res), "n_el the other way round: the middle gear turns 1/n_el times the link."),
+                (float(a["N"]) - 1, "Round up: the resolution must be at least as fine as asked.")]),
+            ("N_e", "$N_e$ [disc lines]", float(a["N_e"]), 0, [
+                (float(a["N"]), "Quadrature counts 4 edges per line: N_e = ⌈N/4⌉."),
+                (float(a["N_e"]) - 1, "Round up: a line less would not give N pulses.")]),
+            ("dtheta_m_rad", r"motor speed $\dot\theta_m$ [rad/s]", a["dtheta_m_rad"],
+             decimals_for(a["dtheta_m_rad"], 3), [
+                (-a["dtheta_m_rad"], "The encoder's gear turns against the motor's: θ̇_m = −n_me θ̇_e."),
+                (a["dtheta_m_turns"], "That is in turns per second: rad/s asked, one turn is 2π rad.")])]
+    return tuple(Group(k, label, (Box(k, label, dec),), (Alternative((value_box(k, v),)),),
+                       tuple(Alternative((value_box(k, m),), hint) for m, hint in misses if m != v))
+                 for k, label, v, dec, misses in rows)
+
+
 SPEC = Exercise(
     key="ex4",
     title="A gear transmission with an encoder",
@@ -138,6 +174,7 @@ SPEC = Exercise(
     check=check,
     draw=draw,
     texts=texts,
+    grading=grading,
     package_names={"radius 0": "r_m", "radius 1": "r_e", "radius 2": "r_l",
                    "encoder_per_link": "n_el"},
 )

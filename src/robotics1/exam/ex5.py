@@ -17,6 +17,7 @@ import sympy as sp
 from ..printing import number_text
 from ..models import rppr_robot as rppr
 from .parse import as_float
+from .grading import Alternative, Box, Group, degree_misses, equal, word
 from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise, Grid
 
@@ -146,6 +147,61 @@ def check(d: dict, a: dict, result=None) -> list:
     return [f"(none): least squares from 3 starts stays {best:.3f} away"]
 
 
+KINDS = ("regular", "singular-single", "singular-infinite", "none")
+
+#: The hint for a case picked wrongly: (the right case, the case picked) -> the step to look at again
+KIND_HINTS = {
+    "regular": "q3 = ±√(p_x² + p_y² − L² cos² α) is not zero here: two solutions, one per sign.",
+    "singular-single": "p_x² + p_y² = L² cos² α here: q3 = 0, the two solutions coincide (singular).",
+    "singular-infinite": "The target is on z₀ and cos α = 0: q3 = 0 and q1 drops out of the task "
+                         "vector, any q1 solves.",
+    "none": "p_x² + p_y² < L² cos² α here: q3² would be negative, no solution (outside the workspace).",
+}
+
+
+def grading(d: dict, a: list, result) -> tuple:
+    """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): per target its case
+    and its joint values (either branch; ``free`` or ``none`` where that is the case), with the
+    near misses of the usual mistakes."""
+    L = as_float(d["L"])
+    groups = []
+    for k, (t, ak) in enumerate(zip(d["targets"], a), start=1):
+        kind = ak["kind"]
+        groups.append(Group(f"kind{k}", f"r_d{k}: case", (Box(f"kind{k}", f"$\\boldsymbol{{r}}_{{d{k}}}$: case",
+                                                              None, KINDS),),
+                            (Alternative((word(f"kind{k}", kind),)),),
+                            tuple(Alternative((word(f"kind{k}", other),), KIND_HINTS[kind])
+                                  for other in KINDS if other != kind)))
+        keys = tuple(f"q{j}{k}" for j in range(1, 5))
+        units = ("rad", "m", "m", "rad")
+        boxes = tuple(Box(q, f"$\\boldsymbol{{r}}_{{d{k}}}$: $q_{j}$ [{u}] (or free, none)", 4)
+                      for j, (q, u) in enumerate(zip(keys, units), start=1))
+        ang = lambda vals: (equal(keys[:1], vals[:1], angle=True) + equal(keys[1:3], vals[1:3])   # noqa: E731
+                            + equal(keys[3:], vals[3:], angle=True))
+        misses = []
+        if kind in ("regular", "singular-single"):
+            right = tuple(Alternative(ang(q)) for q in ak["solutions"])
+            alpha, p_z = as_float(t["alpha"]), as_float(t["p_z"])
+            misses.append(Alternative(equal(keys[1:2], [p_z + L * math.sin(alpha)]),
+                                      "q2 = p_z − L sin α: the last link rises by L sin q4."))
+            if kind == "regular":
+                (p1, _, p3, _), (m1, _, m3, _) = ak["solutions"]
+                mixed = "q1 depends on the sign of q3: take q1 and q3 of the same branch."
+                misses += [Alternative(equal(keys[:1], [p1], angle=True) + equal(keys[2:3], [m3]), mixed),
+                           Alternative(equal(keys[:1], [m1], angle=True) + equal(keys[2:3], [p3]), mixed)]
+            misses += degree_misses(right, {keys[0], keys[3]})
+        elif kind == "singular-infinite":
+            f = ak["fixed"]
+            right = (Alternative((word(keys[0], "free"),) + equal(keys[1:3], [f["q2"], f["q3"]])
+                                 + equal(keys[3:], [f["q4"]], angle=True)),)
+        else:
+            right = (Alternative(tuple(word(q, "none") for q in keys)),)
+        misses += [Alternative((word(keys[0], w),), KIND_HINTS[kind])
+                   for w in ("free", "none") if not any(c.value == w for c in right[0].conditions)]
+        groups.append(Group(f"q{k}", f"r_d{k}: q", boxes, right, tuple(misses)))
+    return tuple(groups)
+
+
 SPEC = Exercise(
     key="ex5",
     title="Closed-form inverse kinematics and singularities of an RPPR robot",
@@ -172,6 +228,7 @@ SPEC = Exercise(
     check=check,
     draw=draw,
     texts=texts,
+    grading=grading,
     exam_target="r_d1",
     package_names={"r_d[0]": "p_x", "r_d[1]": "p_y", "r_d[2]": "p_z", "r_d[3]": "alpha",
                    "r_d": "(p_x, p_y, p_z, alpha)"},

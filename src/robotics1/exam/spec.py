@@ -210,6 +210,9 @@ class Exercise:
     #: statement, solution, figures and answer boxes, as Markdown with inline math (a
     #: :class:`~robotics1.exam.text.PageText`)
     texts: Callable | None = None
+    #: ``grading(d, a, result)``: the groups of the answer key for the data ``d`` and answers ``a``
+    #: (:mod:`robotics1.exam.grading`): every right alternative, and the near misses with their hints
+    grading: Callable | None = None
     #: Exercise 5's exam data hold four targets: the one the explorer starts at
     exam_target: str | None = None
 
