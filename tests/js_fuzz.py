@@ -1,8 +1,9 @@
 """Fuzzing the page's JavaScript in Node (shared by tests/test_js_fuzz.py and tests/test_jsgen.py).
 
 * ``_static/check-answer.js`` (the practice pages' answer boxes): any typed
-  string gives a verdict and no exception, and a number outside the
-  tolerance (half a unit of the last decimal asked) is never accepted.
+  string gives a verdict and no exception, the package's verdict
+  (``robotics1.exam.grading``), and a number outside the tolerance (half a
+  unit of the last decimal asked) is never accepted.
 * The live widgets (``robotics1.jsgen``'s generated module with the runtime
   ``_ext/static/play/live.js``): for any setting of the controls within their
   ranges (on the sliders' steps, the ends included), no displayed number --
@@ -34,7 +35,7 @@ CASES = FUZZ_CASES * (50 if LONG else 1)
 #: Control settings of the live widgets (each an update of one widget): 100 in
 #: the fixed profile, 50 times as many in the long one.
 WIDGET_CASES = 100 * (50 if LONG else 1)
-SLACK = 1e-9   # check-answer.js's own rounding slack, relative to the tolerance
+SLACK = 1e-9   # the answer checks' rounding slack, relative to the tolerance (robotics1.exam.grading.SLACK)
 
 # A stand-in DOM: elements with attributes, children, text, listeners and classes.
 FAKE_DOM = r"""
@@ -64,39 +65,12 @@ Elem.prototype.querySelectorAll = function (sel) { const hits = [];   // ".class
 Elem.prototype.querySelector = function (sel) { return this.querySelectorAll(sel)[0] || null; };
 """
 
-CHECK_RUNNER = FAKE_DOM + r"""
+# check-answer.js's grading function on cases of one-box groups (its module.exports, no DOM)
+CHECK_RUNNER = r"""
 const fs = require("fs");
+const api = require(process.argv[2]);
 const cases = JSON.parse(fs.readFileSync(0, "utf8"));
-const out = [];
-for (const c of cases) {
-  const keyEl = new Elem("span"); keyEl.classList.add("answer-key");
-  keyEl.setAttribute("data-key", "k"); keyEl.setAttribute("data-value", c.want);
-  const row = new Elem("div"), field = new Elem(c.select ? "select" : "input"), verdict = new Elem("span");
-  verdict.classList.add("check-answer-verdict");
-  row.appendChild(field); row.appendChild(verdict);
-  field.setAttribute("data-answer", c.present ? "k" : "other");
-  if (c.decimals !== null) { field.setAttribute("data-decimals", c.decimals); }
-  const form = new Elem("form");
-  globalThis.document = { readyState: "complete", querySelectorAll(sel) {
-    if (sel === ".answer-key[data-key]") { return [keyEl]; }
-    if (sel === "form.check-answer [data-answer]") { return [field]; }
-    if (sel === "form.check-answer") { return [form]; }
-    return []; } };
-  delete require.cache[require.resolve(process.argv[2])];
-  let error = null;
-  const verdicts = [];
-  try {
-    require(process.argv[2]);
-    field.value = c.typed;
-    field.fire("input");
-    verdicts.push([verdict.textContent, row.classList.contains("right"), row.classList.contains("wrong")]);
-    field.fire("keydown", { key: "Enter", preventDefault() {} });
-    field.fire("change");
-    verdicts.push([verdict.textContent, row.classList.contains("right"), row.classList.contains("wrong")]);
-  } catch (err) { error = String(err && err.stack || err); }
-  out.push({ error: error, verdicts: verdicts });
-}
-process.stdout.write(JSON.stringify(out));
+process.stdout.write(JSON.stringify(cases.map(c => api.gradeGroup(c.group, c.typed))));
 """
 
 WIDGET_RUNNER = FAKE_DOM + r"""

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import copy
 import pathlib
+import json
 import re
 
 import numpy as np
@@ -155,8 +156,12 @@ def test_page_keeps_keys_inside_the_solutions(written):
     parts = re.split(r"```\{solution-start\}[^\n]*\n(?:.*?\n)*?```\n|```\{solution-end\}\n```\n", text)
     outside = "".join(parts[0::2])
     inside = "".join(re.findall(r"```\{solution-start\}.*?```\{solution-end\}", text, flags=re.S))
-    assert "answer-key" not in outside and inside.count("answer-key") >= 15
-    assert outside.count('data-answer="') == inside.count('data-key="')
+    assert "answer-key" not in outside and inside.count('class="answer-key"') == 5
+    keys = [json.loads(k) for k in re.findall(r'<script type="application/json" class="answer-key" '
+                                              r'data-exercise="p\d+-ex\d">(.*?)</script>', inside)]
+    boxes = [k for key in keys for g in key["groups"] for k in g["tols"]]
+    # every box of the forms has its key, and no number of a key is outside
+    assert sorted(re.findall(r'data-answer="([^"]+)"', outside)) == sorted(boxes) and len(boxes) >= 40
 
 
 def test_toc_lists_the_practice_seeds():

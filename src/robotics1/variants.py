@@ -35,6 +35,7 @@ import time
 import numpy as np
 
 from robotics1 import exam
+from robotics1.exam import grading
 from robotics1.exam.parse import as_float
 
 #: The seeds of the book's Practice part (each page: ``./run variant --seed N``).
@@ -190,6 +191,7 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
         result = [s.result for s in sol] if isinstance(sol, list) else sol.result
         e = spec.texts(d[ex], answers[ex], result, figs)
         e.checks = checks[ex]
+        e.key = grading.AnswerKey(ex, spec.grading(d[ex], answers[ex], result))
         out.append(e)
     return out
 
@@ -222,7 +224,8 @@ def page(variant, exercises, figure_dir: str, title: str | None = None) -> str:
            f"New data for the five exercises of the exam, drawn by `./run variant --seed {seed}`: each answer "
            "is computed by the same functions as the chapters and verified by an independent route. Try each "
            "exercise, type your numbers in the boxes (a tick appears when a number is right to the decimals "
-           "asked; a case is picked from its list), then open the solution.", ""]
+           "asked; a case is picked from its list; every correct alternative counts, and a wrong group of boxes "
+           "gets a hint), then open the solution.", ""]
     for e in exercises:
         label = f"{p}-ex{e.number}"
         out += [f"## Exercise {e.number} — {e.title}", "",
@@ -263,32 +266,70 @@ def _md_escape(text: str) -> str:
     return text.replace("*", "\\*").replace("_", "\\_").replace("$", "\\$")
 
 
+def _math_html(text: str) -> str:
+    """Markdown with inline ``$math$`` as HTML that MathJax typesets (the class Sphinx gives inline math)."""
+    parts = _html_escape(text).split("$")
+    return "".join(p if k % 2 == 0 else f'<span class="math notranslate nohighlight">\\({p}\\)</span>'
+                   for k, p in enumerate(parts))
+
+
+def _asked(decimals) -> str:
+    if decimals is None:
+        return ""
+    what = "a whole number" if decimals == 0 else f"{decimals} decimal{'s' if decimals != 1 else ''}"
+    return f' <span class="check-answer-asked">({what})</span>'
+
+
+def _field_html(ident: str, box, aria: str = "") -> str:
+    if box.choices:
+        opts = "".join(f'<option value="{o}">{o}</option>' for o in box.choices)
+        return (f'<select id="in-{ident}" data-answer="{box.key}"{aria}><option value="">choose…</option>{opts}'
+                "</select>")
+    return (f'<input id="in-{ident}" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" '
+            f'size="9" data-answer="{box.key}"{aria}>')
+
+
+_MARK = '<span class="check-answer-verdict" aria-hidden="true"></span>'
+
+
+def _group_html(label: str, group) -> str:
+    """One group of boxes: a matrix as a grid of entries, other boxes one per row; its verdict and hint."""
+    import re
+
+    decimals = {b.decimals for b in group.boxes}
+    if group.symbol:
+        cells = [re.fullmatch(r"(.+)_(\d)(\d)", b.key) for b in group.boxes]
+        cols = max(int(c.group(3)) for c in cells)
+        entries = []
+        for b, c in zip(group.boxes, cells):
+            aria = f' aria-label="{_html_escape(group.title)}, row {c.group(2)}, column {c.group(3)}"'
+            entries.append(f'<span class="check-answer-box">{_field_html(f"{label}-{b.key}", b, aria)}{_MARK}</span>')
+        asked = _asked(decimals.pop() if len(decimals) == 1 else None)
+        legend = f"{_math_html(f'${group.symbol}$')}, every entry{asked}"
+        body = f'<div class="check-answer-matrix" style="--cols: {cols}">{"".join(entries)}</div>'
+    else:
+        rows = []
+        for b in group.boxes:
+            ident = f"{label}-{b.key}"
+            rows.append(f'<div class="check-answer-box check-answer-row"><label for="in-{ident}">'
+                        f'{_math_html(b.label)}{_asked(b.decimals)}</label> {_field_html(ident, b)}{_MARK}</div>')
+        legend = _html_escape(group.title)
+        body = "".join(rows)
+    return (f'<fieldset class="check-answer-group" data-group="{group.name}"><legend>{legend}</legend>{body}'
+            '<p class="check-answer-foot"><span class="check-answer-status" aria-live="polite"></span> '
+            '<span class="check-answer-hint" aria-live="polite"></span></p></fieldset>')
+
+
 def _boxes_html(label, e) -> str:
-    rows = []
-    for key, text, value, dec in e.boxes:
-        ident = f"{label}-{key}"
-        if dec is None:
-            opts = "".join(f'<option value="{o}">{o}</option>' for o in e.choices[key])
-            field = (f'<select id="in-{ident}" data-answer="{ident}"><option value="">choose…</option>{opts}'
-                     "</select>")
-            asked = ""
-        else:
-            field = (f'<input id="in-{ident}" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" '
-                     f'size="10" data-answer="{ident}" data-decimals="{dec}">')
-            asked = f' <span class="check-answer-asked">({dec} decimal{"s" if dec != 1 else ""})</span>' if dec \
-                else ' <span class="check-answer-asked">(a whole number)</span>'
-        rows.append(f'<div class="check-answer-row"><label for="in-{ident}">{_html_escape(text)}{asked}</label> '
-                    f'{field} <span class="check-answer-verdict" aria-live="polite"></span></div>')
     return (f'<form class="check-answer" data-exercise="{label}" autocomplete="off">'
-            f'<p class="check-answer-title">Check your answers</p>{"".join(rows)}</form>')
+            f'<p class="check-answer-title">Check your answers</p>'
+            f'{"".join(_group_html(label, g) for g in e.key.groups)}</form>')
 
 
 def _keys_html(label, e) -> str:
-    keys = []
-    for key, _, value, dec in e.boxes:
-        v = value if isinstance(value, str) else repr(float(value))
-        keys.append(f'<span class="answer-key" hidden data-key="{label}-{key}" data-value="{v}"></span>')
-    return "".join(keys)
+    """The answer key, as the page's script reads it (inside the closed solution; ``</`` escaped)."""
+    text = e.key.dumps().replace("</", "<\\/")
+    return f'<script type="application/json" class="answer-key" data-exercise="{label}">{text}</script>'
 
 
 # ------------------------------------------------------------------ writing

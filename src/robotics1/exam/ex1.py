@@ -18,8 +18,7 @@ from ..printing import matrix_latex, number_text
 from ..rotations import SEQUENCES, euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
 from ..rotations import scipy_sequence
 from .parse import as_float, parse_value
-from .grading import (Alternative, Box, Group, combination, degree_misses, equal, matrix_boxes,
-                      matrix_conditions, value_box, word)
+from .grading import Alternative, Box, Group, combination, degree_misses, equal, matrix_group, value_box, word
 from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise
 
@@ -122,13 +121,6 @@ def check(d: dict, a: dict, solution) -> list:
                     f"({field} = {value:.4f}) rebuild R_if to {max(errs):.0e}")
     return done
 
-def _ex1_boxes(sigma, chi, phi, psi_or_combination):
-    """The same four boxes for a regular and a singular case (they give nothing away)."""
-    return [("sigma", "σ", sigma, 4), ("chi", "χ, the one with sin χ ≥ 0 [rad]", chi, 4),
-            ("phi", "φ of that solution [rad] (or free)", phi, 4),
-            ("psi", "ψ of that solution [rad] (if φ is free: the fixed φ + ψ or φ − ψ)", psi_or_combination, 4)]
-
-
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(1, "Orientation")
@@ -156,7 +148,6 @@ def texts(d: dict, a: dict, result, figs: dict):
                    "$\\chi^\\pm = \\mathrm{ATAN2}\\{\\pm\\sigma, R_{22}\\}$, "
                    "$\\phi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{21}, \\mp R_{23}\\}$, "
                    "$\\psi^\\pm = \\mathrm{ATAN2}\\{\\pm R_{12}, \\pm R_{32}\\}$.")
-        e.boxes = _ex1_boxes(a1["sigma"], c1, p1, s1)
     else:
         rpy = result             # the package's RPYSolution: the fixed combination
         chi, value, plus = float(rpy.middle), float(rpy.value), rpy.combination == "sum"
@@ -166,7 +157,6 @@ def texts(d: dict, a: dict, result, figs: dict):
         sol.append(f"Singular ($\\sigma = 0$, $\\chi = {number_text(chi)}$): infinitely many solutions; only "
                    f"${tex_comb} = {number_text(value)}$ rad is fixed: any $\\phi$ with $\\psi = {family}$ "
                    "rebuilds $\\boldsymbol{R}_{if}$.")
-        e.boxes = _ex1_boxes(a1["sigma"], chi, "free", value)
     e.solution = "\n\n".join(sol)
     e.figures = [("solution", figs["ex1"], "$RF_i$ (thin) and $RF_f$ (thick) in the world frame (grey).")]
     return e
@@ -204,9 +194,7 @@ def grading(d: dict, a: dict, result) -> tuple:
                (R_i @ R_f, "R_i R_f: the transpose of R_i is missing, R_if = R_iᵀ R_f."),
                (R_i_fixed.T @ R_f, "ZXY Euler angles turn about the moving axes: R_i = R_z(α) R_x(β) R_y(γ) "
                                    "(post-multiplied), not about the fixed ones.")]
-    mat = Group("R_if", "R_if", matrix_boxes("R_if", r"\boldsymbol{R}_{if}", 3, 3),
-                (Alternative(matrix_conditions("R_if", R_if, 3, 3)),),
-                tuple(Alternative(matrix_conditions("R_if", M, 3, 3), hint) for M, hint in wrong_R))
+    mat = matrix_group("R_if", "R_if", r"\boldsymbol{R}_{if}", R_if, 3, 3, wrong_R)
     sigma = Group("sigma", "σ", (Box("sigma", r"$\sigma = |\sin\chi|$"),),
                   (Alternative((value_box("sigma", a["sigma"]),)),),
                   (Alternative((value_box("sigma", -a["sigma"]),), "σ is |sin χ| = √(R₂₁² + R₂₃²) ≥ 0."),))

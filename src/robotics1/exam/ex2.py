@@ -16,7 +16,7 @@ from ..printing import matrix_latex
 from ..models.rolling_cylinder import cylinder_pose, initial_pose
 from .ex1 import angle_on_grid
 from .parse import as_float
-from .grading import Alternative, Box, Group, equal, matrix_boxes, matrix_conditions
+from .grading import Alternative, Box, Group, equal, matrix_group
 from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise, Grid
 
@@ -72,8 +72,6 @@ def texts(d: dict, a: dict, result, figs: dict):
         "about current axes on the right).")
     e.figures = [("statement", figs["ex2-rest"], "The cylinder at rest, with these $h$ and $r$."),
                  ("solution", figs["ex2-end"], "The cylinder in its final pose ${}^w\\boldsymbol{T}_c$.")]
-    e.boxes = [("px", "x of O_c [m]", T[0][3], 4), ("py", "y of O_c [m]", T[1][3], 4),
-               ("r11", "first entry, row 1 column 1", T[0][0], 4)]
     return e
 
 
@@ -95,9 +93,7 @@ def grading(d: dict, a: dict, result) -> tuple:
               "ϑ turns about the original (fixed) z_w, so its rotation pre-multiplies (on the left); here it "
               "was applied about the current axis.")]
     transposed = [(T[:3, :3].T, "This is the transpose: the columns of ʷR_c are x_c, y_c, z_c in the world frame.")]
-    R = Group("R", "ʷR_c", matrix_boxes("R", r"{}^w\boldsymbol{R}_c", 3, 3),
-              (Alternative(matrix_conditions("R", T, 3, 3)),),
-              tuple(Alternative(matrix_conditions("R", M, 3, 3), hint) for M, hint in wrong + transposed))
+    R = matrix_group("R", "ʷR_c", r"{}^w\boldsymbol{R}_c", T, 3, 3, wrong + transposed)
     keys = ("p_x", "p_y", "p_z")
     p_boxes = tuple(Box(k, f"${k}$ of $O_c$ [m]") for k in keys)
     p_wrong = [(M[:3, 3], hint) for M, hint in wrong if not np.allclose(M[:3, 3], T[:3, 3])]

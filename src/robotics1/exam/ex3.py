@@ -124,7 +124,6 @@ def texts(d: dict, a: dict, result, figs: dict):
         "corner points of its boundary and compute its area.")
     rows = "\n".join(f"| $P_{{{k}}}$ | {number_text(x)} | {number_text(y)} | {p} |"
                      for k, ((x, y), p) in enumerate(zip(a3["vertices"], a3["pieces"]), start=1))
-    V = np.array(a3["vertices"])
     e.solution = (
         "The workspace is the rectangle of $(q_2, q_1)$ swept by the arc that the tip describes for $q_3$ in "
         "its range (a Minkowski sum). Its boundary, counter-clockwise, from each corner point to the next:\n\n"
@@ -132,8 +131,6 @@ def texts(d: dict, a: dict, result, figs: dict):
         f"\n\nIts area is ${number_text(a3['area'])}$ m$^2$.")
     e.figures = [("solution", figs["ex3"], "The primary workspace, its corner points, and the rectangle of "
                                           "$(q_2, q_1)$ (dashed).")]
-    e.boxes = [("area", "area [m²]", a3["area"], 3), ("xmax", "largest x_w reached [m]", float(V[:, 0].max()), 3),
-               ("ymin", "smallest y_w reached [m]", float(V[:, 1].min()), 3)]
     return e
 
 

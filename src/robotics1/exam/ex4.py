@@ -73,10 +73,6 @@ def texts(d: dict, a: dict, result, figs: dict):
         f"$= {a4['dtheta_m_rad']:.4g}$ rad/s (the encoder turns against the motor).")
     e.figures = [("statement", figs["ex4"], "The gear train with these radii (a gear too small to see is drawn "
                                           "enlarged, as its label says).")]
-    e.boxes = [("J_l", "J_l [kg m²]", a4["J_l"], decimals_for(a4["J_l"])),
-               ("ddtheta_l", "link acceleration [rad/s²]", a4["ddtheta_l"], decimals_for(a4["ddtheta_l"])),
-               ("N", "N [pulses/turn]", float(a4["N"]), 0), ("N_e", "N_e [disc lines]", float(a4["N_e"]), 0),
-               ("dtheta_m_rad", "motor speed [rad/s]", a4["dtheta_m_rad"], decimals_for(a4["dtheta_m_rad"], 3))]
     return e
 
 

@@ -111,17 +111,6 @@ def texts(d: dict, a: dict, result, figs: dict):
                   "$q_3 = 0$ is singular. Units of $q$: [rad, m, m, rad].\n\n" + "\n".join(lines))
     e.figures = [("solution", figs["ex5"], "The targets seen from above, each with its singular cylinder "
                                           "of radius $L|\\cos\\alpha|$ (dashed); a hollow marker has no solution.")]
-    kinds = ["regular", "singular-single", "singular-infinite", "none"]
-    for k, a in enumerate(a5, start=1):
-        # the same boxes whatever the case, so that they give nothing away
-        e.boxes.append((f"kind{k}", f"r_d{k}: case", a["kind"], None))
-        e.choices[f"kind{k}"] = kinds
-        q1 = {"none": "none", "singular-infinite": "free"}.get(a["kind"])
-        q3 = "none" if a["kind"] == "none" else None
-        e.boxes.append((f"q1{k}", f"r_d{k}: q1 of q⁺ [rad] (or free, none)",
-                        q1 or a["solutions"][0][0], 4))
-        e.boxes.append((f"q3{k}", f"r_d{k}: q3 of q⁺ [m] (or none)",
-                        q3 or (0.0 if a["kind"] == "singular-infinite" else a["solutions"][0][2]), 4))
     return e
 
 

@@ -41,14 +41,15 @@ import re
 
 __all__ = ["SLACK", "DEGREE_TOL", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
            "answer_key", "parse_typed", "value_box", "word", "equal", "combination", "matrix_boxes",
-           "matrix_conditions", "degree_misses"]
+           "matrix_conditions", "matrix_group", "degree_misses"]
 
 #: Relative slack on every tolerance: binary rounding only, never a digit.
 SLACK = 1e-9
 #: Tolerance of a "degrees instead of radians" near miss [deg]: a value typed to one decimal of a degree.
 DEGREE_TOL = 0.05
 
-_NUMBER = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
+_NUMBER = re.compile(r"^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$")
+_SPACE = re.compile(r"^[ \t\n\r\f\v\u00a0]+|[ \t\n\r\f\v\u00a0]+$")   # the same in check-answer.js
 
 
 def parse_typed(text):
@@ -62,7 +63,7 @@ def parse_typed(text):
         return None
     if isinstance(text, (int, float)) and not isinstance(text, bool):
         return float(text)
-    t = str(text).strip().replace("\u2212", "-").replace(",", ".")
+    t = _SPACE.sub("", str(text)).replace("\u2212", "-").replace(",", ".")
     if t == "":
         return None
     if _NUMBER.match(t):
@@ -120,6 +121,7 @@ class Group:
     boxes: tuple[Box, ...]
     right: tuple[Alternative, ...]
     misses: tuple[Alternative, ...] = ()
+    symbol: str = ""     #: a matrix's LaTeX, when the boxes are its entries (``PREFIX_ij``)
 
 
 # ------------------------------------------------------------------ building keys
@@ -154,6 +156,14 @@ def matrix_conditions(prefix: str, M, rows: int, cols: int) -> tuple[Condition, 
     return tuple(value_box(f"{prefix}_{i + 1}{j + 1}", M[i][j]) for i in range(rows) for j in range(cols))
 
 
+def matrix_group(name: str, title: str, symbol: str, M, rows: int, cols: int, wrong=()) -> Group:
+    """The group of every entry of ``M`` (its first ``rows`` x ``cols``), with the near misses
+    ``wrong``: ``(matrix, hint)`` pairs."""
+    return Group(name, title, matrix_boxes(name, symbol, rows, cols),
+                 (Alternative(matrix_conditions(name, M, rows, cols)),),
+                 tuple(Alternative(matrix_conditions(name, W, rows, cols), hint) for W, hint in wrong), symbol)
+
+
 def degree_misses(alternatives, keys, hint=None) -> tuple[Alternative, ...]:
     """The near misses "the same angles in degrees" of each alternative, for the boxes ``keys``."""
     hint = hint or "Degrees? The angles are asked in radians (multiply degrees by π/180)."
@@ -185,6 +195,8 @@ def _holds(cond: Condition, tols: dict, values: dict):
     if cond.tol is not None:
         tol = cond.tol
     diff = total - cond.value
+    if not math.isfinite(diff):          # "1e999" typed: never right
+        return False
     if cond.angle:
         diff = diff - 2 * math.pi * math.floor(diff / (2 * math.pi) + 0.5)
     return abs(diff) <= tol * (1 + SLACK)

@@ -76,11 +76,10 @@ def decimals_for(x, significant=4) -> int:
 
 
 class PageText:
-    """The parts of one exercise of a variant's page: statement, figures, solution, checks, answer boxes."""
+    """The parts of one exercise of a variant's page: statement, figures, solution, checks (the
+    answer boxes come from the exercise's answer key, :mod:`robotics1.exam.grading`)."""
 
     def __init__(self, number, title):
         self.number, self.title = number, title
         self.statement, self.solution, self.checks = "", "", []
         self.figures = []      # (role: "statement" | "solution", file, caption)
-        self.boxes = []        # (key, label, value, decimals)   value: float or str (choice)
-        self.choices = {}      # key -> options, for a str answer
