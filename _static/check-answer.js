@@ -124,6 +124,25 @@
     return node ? JSON.parse(node.textContent) : null;
   }
 
+  // A hint's text, its $math$ typeset by the page's MathJax (loaded by the page itself; plain
+  // TeX stays readable if it is not there). data-hint keeps the text as the key has it.
+  function setHint(el, text) {
+    el.textContent = "";
+    el.setAttribute("data-hint", text);
+    if (!text) { return; }
+    var parts = ("Hint: " + text).split("$");
+    for (var i = 0; i < parts.length; i++) {
+      if (i % 2 === 0) { el.appendChild(document.createTextNode(parts[i])); continue; }
+      var span = document.createElement("span");
+      span.className = "math notranslate nohighlight";
+      span.textContent = "\\(" + parts[i] + "\\)";
+      el.appendChild(span);
+    }
+    if (window.MathJax && window.MathJax.typesetPromise) {
+      window.MathJax.typesetPromise([el]).catch(function () {});
+    }
+  }
+
   function show(form, fieldset, group, final) {
     var fields = fieldset.querySelectorAll("[data-answer]"), typed = {}, i;
     for (i = 0; i < fields.length; i++) { typed[fields[i].getAttribute("data-answer")] = fields[i].value; }
@@ -142,12 +161,12 @@
     var hint = fieldset.querySelector(".check-answer-hint");
     fieldset.classList.remove("right", "wrong");
     status.textContent = "";
-    hint.textContent = "";
+    setHint(hint, "");
     if (verdict.status === "right") {
       fieldset.classList.add("right"); status.textContent = "\u2714 right";
     } else if (verdict.status === "wrong" && final) {
       fieldset.classList.add("wrong"); status.textContent = "\u2718 not this one";
-      if (verdict.hint) { hint.textContent = "Hint: " + verdict.hint; }
+      if (verdict.hint) { setHint(hint, verdict.hint); }
     }
   }
 

@@ -90,7 +90,7 @@ def test_the_issue_s_near_misses():
     R = k1.group("R_if")
     right = _box_values(R, R.right[0])
     transposed = {f"R_if_{i}{j}": f"{right[f'R_if_{j}{i}']:.4f}" for i in (1, 2, 3) for j in (1, 2, 3)}
-    assert "R_ifᵀ" in k1.grade(transposed, groups=("R_if",)).hints[0]
+    assert r"\boldsymbol{R}_{if}^T" in k1.grade(transposed, groups=("R_if",)).hints[0]
     angles = k1.group("angles")
     plus, minus = (_box_values(angles, a) for a in angles.right)
     typed = {k: f"{v:.4f}" for k, v in plus.items()}

@@ -41,7 +41,9 @@ from robotics1.exam.parse import as_float
 #: The seeds of the book's Practice part (each page: ``./run variant --seed N``).
 PRACTICE_SEEDS = (1, 2, 3)
 EDGE_RATE = 1 / 3        # how often an exercise gets an edge case
-FIG_DPI = 80             # the figures stay light (a page with five of them is ~0.3 MB)
+#: dpi of the variants' figures: their smallest text (9 pt) is 12.5 px at natural size, over the
+#: chapters' 11 CSS px; palette PNGs keep a page's six figures near 0.2 MB
+FIG_DPI = 100
 
 
 # ------------------------------------------------------------------ drawing, solving, checking
@@ -95,10 +97,14 @@ def _f(text) -> float:
 
 # ------------------------------------------------------------------ figures
 def _save(fig, path):
+    """The figure as a palette PNG that says its smallest text size (as the chapters' figures do:
+    :func:`robotics1.plotting.pngmeta.figure_png`), so that the browser tests can check it."""
     import matplotlib.pyplot as plt
 
+    from robotics1.plotting.pngmeta import figure_png, palette_png
+
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=FIG_DPI, metadata={"Software": None})
+    path.write_bytes(palette_png(figure_png(fig, dpi=FIG_DPI, metadata={"Software": None})))
     plt.close(fig)
 
 
@@ -313,7 +319,7 @@ def _group_html(label: str, group) -> str:
             ident = f"{label}-{b.key}"
             rows.append(f'<div class="check-answer-box check-answer-row"><label for="in-{ident}">'
                         f'{_math_html(b.label)}{_asked(b.decimals)}</label> {_field_html(ident, b)}{_MARK}</div>')
-        legend = _html_escape(group.title)
+        legend = _math_html(group.title)
         body = "".join(rows)
     return (f'<fieldset class="check-answer-group" data-group="{group.name}"><legend>{legend}</legend>{body}'
             '<p class="check-answer-foot"><span class="check-answer-status" aria-live="polite"></span> '
@@ -379,8 +385,10 @@ def write_practice(folder: pathlib.Path, seeds=PRACTICE_SEEDS) -> None:
         "verified by an independent route before the page is written. Some sets hold the edge cases the "
         "exam asks about: a singular RPY case, a target on the singular cylinder or outside the workspace.", "",
         "Each page works like a chapter: the statement and its figures first, the solutions hidden until you "
-        "open them, and boxes that tell you at once, in the page and offline, whether a number you typed is "
-        "right (to half a unit of the last decimal asked) without showing the answer.", "",
+        "open them, and boxes that tell you at once, in the page and offline, whether what you typed is "
+        "right (to half a unit of the last decimal asked) without showing the answer. Every correct answer "
+        "counts: either solution of an inverse problem, in either order, angles modulo 2π, any member of a "
+        "singular family; a wrong group of boxes gets a hint on the step that most likely went wrong.", "",
         *items, ""]), encoding="utf-8")
 
 

@@ -24,6 +24,7 @@ import pytest
 
 from tools.book_pages import PAGES, ROOT, WIDTHS, local_path, recheck_scroll
 CHAPTERS = [p for p in PAGES if re.fullmatch(r".*exercise\d+", p)]
+PRACTICE = [p for p in PAGES if re.fullmatch(r"book/practice/seed-\d+", p)]
 MIN_TEXT_PX = 11.0             # smallest text in a figure, in CSS px at its displayed width at 1280
 FONT_CHUNK = "robotics1:min-text-pt"   # PNG tEXt chunk: smallest font size in the image, in points
 AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
@@ -157,6 +158,34 @@ def test_phone_page_never_scrolls_sideways(at, name):
                   && e.checkVisibility()).slice(0, 5).map(e => e.tagName + '.' + e.className)})""")
     assert widths["page"] <= widths["screen"], \
         f"{name}: the page is {widths['page']} px wide on a {widths['screen']} px screen: {widths['culprits']}"
+
+
+@pytest.mark.parametrize("name", CHAPTERS + PRACTICE)
+def test_widgets_and_answer_boxes_fit_their_column_on_a_phone(at, name):
+    """At 390 px with every solution open, nothing of a live widget (controls, read-outs, its
+    drawing) or of an answer form (labels, boxes, verdicts, hints) pokes out of it, and neither
+    pokes out of the text column."""
+    page = at("phone", name, "open").page
+    out = page.evaluate("""() => {
+        const column = document.querySelector('.bd-article').getBoundingClientRect(), bad = [];
+        for (const root of document.querySelectorAll('.bd-article .r1-live, .bd-article form.check-answer')) {
+            if (!root.checkVisibility()) continue;
+            const box = root.getBoundingClientRect();
+            if (box.left < column.left - 1 || box.right > column.right + 1)
+                bad.push(`${root.className} ${Math.round(box.left)}..${Math.round(box.right)} outside the column`);
+            for (const el of root.querySelectorAll('*')) {
+                // an SVG clips what it draws to its own box: the svg element is checked, not its shapes
+                if (el.tagName === 'OPTION' || el.ownerSVGElement || !el.checkVisibility()
+                    || el.closest('[data-book-scroll]')) continue;
+                const r = el.getBoundingClientRect();
+                if (r.width && (r.left < box.left - 1 || r.right > box.right + 1))
+                    bad.push(`${el.tagName}.${el.className.baseVal ?? el.className} in ${root.className}: `
+                             + `${Math.round(r.left)}..${Math.round(r.right)} outside ${Math.round(box.left)}..${Math.round(box.right)}`);
+            }
+        }
+        return bad;
+    }""")
+    assert not out, f"{name} at 390 px: " + "; ".join(out[:6])
 
 
 @pytest.mark.parametrize("name", PAGES)
@@ -542,7 +571,7 @@ def test_visible_code_lines_not_more_than_prose(at, name):
         f"{name}: {counts['code']} visible code lines, {counts['prose']} prose lines (fold set-up/plot/check code)"
 
 
-@pytest.mark.parametrize("name", pages_for("test_figure_text_legible", CHAPTERS))
+@pytest.mark.parametrize("name", pages_for("test_figure_text_legible", CHAPTERS + PRACTICE))
 def test_figure_text_legible(at, book, name):
     """Every text in every figure and animation frame is >= 11 CSS px at its displayed width at 1280.
 

@@ -13,11 +13,36 @@ from tools.book_pages import PAGES
 PRACTICE = [p for p in PAGES if re.fullmatch(r"book/practice/seed-\d+", p)]
 
 BOXES = """() => [...document.querySelectorAll('form.check-answer [data-answer]')].map(f => {
-    const key = [...document.querySelectorAll('.answer-key')].find(k => k.dataset.key === f.dataset.answer);
-    return {id: f.id, tag: f.tagName, decimals: f.dataset.decimals === undefined ? null : +f.dataset.decimals,
-            key: key ? key.dataset.value : null, keyInSolution: !!(key && key.closest('.solution')),
-            options: f.tagName === 'SELECT' ? [...f.options].map(o => o.value).filter(Boolean) : []};
+    const form = f.closest('form'), group = f.closest('fieldset').dataset.group;
+    const node = document.querySelector(`script.answer-key[data-exercise="${form.dataset.exercise}"]`);
+    const key = node ? JSON.parse(node.textContent).groups.find(g => g.name === group) : null;
+    // the value of the box in the key's first right alternative (a number or a word), if one condition gives it
+    const cond = key ? key.right[0].find(c => c.terms.length === 1 && c.terms[0][0] === f.dataset.answer) : null;
+    const tol = key ? key.tols[f.dataset.answer] : null;
+    return {id: f.id, tag: f.tagName, box: f.dataset.answer, group, form: form.dataset.exercise,
+            decimals: tol ? Math.round(-Math.log10(2 * tol)) : null,
+            key: cond ? String(cond.value) : null, keyInSolution: !!(node && node.closest('.solution'))};
 })"""
+
+# Sets the typed values of one group, fires the events a reader's typing fires (input on each
+# box, then change on the last: leaving it), and reads the group's verdict, hint and boxes.
+TYPE_GROUP = """([form, group, typed]) => {
+    const set = document.querySelector(`form[data-exercise="${form}"] fieldset[data-group="${group}"]`);
+    const fields = [...set.querySelectorAll('[data-answer]')];
+    for (const f of fields) { f.value = typed[f.dataset.answer] ?? ''; f.dispatchEvent(new Event('input')); }
+    fields[fields.length - 1].dispatchEvent(new Event('change'));
+    return {status: set.classList.contains('right') ? 'right' : set.classList.contains('wrong') ? 'wrong' : '',
+            text: set.querySelector('.check-answer-status').textContent,
+            hint: set.querySelector('.check-answer-hint').getAttribute('data-hint') || '',
+            boxes: Object.fromEntries(fields.map(f => [f.dataset.answer,
+                f.closest('.check-answer-box').classList.contains('right') ? 'right' :
+                f.closest('.check-answer-box').classList.contains('wrong') ? 'wrong' : '']))};
+}"""
+
+def _boxes(page):
+    """The page's boxes (BOXES), their decimals as ints (the browser gives numbers as floats)."""
+    return [dict(b, decimals=None if b["decimals"] is None else int(b["decimals"])) for b in page.evaluate(BOXES)]
+
 
 SEEN = """el => el.checkVisibility({checkOpacity: true, checkVisibilityCSS: true})
                   && el.getBoundingClientRect().height > 0"""
@@ -56,14 +81,14 @@ def test_statements_first_solutions_hidden(visits, practice_page):
 def test_no_answer_in_the_visible_page(visits, practice_page):
     """Every answer key sits in a closed solution, and no answer (at the decimals asked) is in the visible text."""
     page = visits(practice_page).page
-    boxes = page.evaluate(BOXES)
+    boxes = _boxes(page)
     assert len(boxes) >= 15, f"{practice_page}: only {len(boxes)} answer boxes"
-    assert all(b["key"] is not None and b["keyInSolution"] for b in boxes), \
+    assert all(b["keyInSolution"] for b in boxes), \
         f"{practice_page}: a box without its key inside a solution: {[b['id'] for b in boxes if not b['keyInSolution']]}"
     visible = page.evaluate("() => document.querySelector('.bd-article').innerText")
     leaked = []
     for b in boxes:
-        if b["decimals"] is None or not re.fullmatch(r"-?[\d.e+-]+", b["key"]):
+        if b["decimals"] is None or b["key"] is None or not re.fullmatch(r"-?[\d.e+-]+", b["key"]):
             continue
         value = float(b["key"])
         if abs(round(value, 2) - value) < 1e-9:      # 0.5, 2.25, 144000: may also be data
@@ -74,49 +99,88 @@ def test_no_answer_in_the_visible_page(visits, practice_page):
 
 
 def _verdict(page, field_id):
-    return page.evaluate("""id => { const row = document.getElementById(id).parentNode;
-        return {right: row.classList.contains('right'), wrong: row.classList.contains('wrong'),
-                text: row.querySelector('.check-answer-verdict').textContent}; }""", field_id)
+    return page.evaluate("""id => { const box = document.getElementById(id).closest('.check-answer-box');
+        return {right: box.classList.contains('right'), wrong: box.classList.contains('wrong'),
+                text: box.querySelector('.check-answer-verdict').textContent}; }""", field_id)
 
 
-@pytest.mark.parametrize("practice_page", PRACTICE[:2])
-def test_right_answer_ticks_wrong_does_not(fresh, practice_page):
+def _keys(practice_page):
+    """The package's answer keys of this practice set (the same data as ``./run variant --seed N``)."""
+    from robotics1 import variants
+    from robotics1.exam.grading import answer_key
+
+    seed = int(practice_page.rsplit("-", 1)[1])
+    data = variants.draw(seed)["data"]
+    return {f"p{seed}-{ex}": answer_key(ex, data[ex]) for ex in data}
+
+
+@pytest.mark.parametrize("practice_page", PRACTICE)
+def test_every_alternative_and_near_miss_through_the_boxes(fresh, practice_page):
+    """Each group of boxes takes every right alternative (several ways of typing each) and refuses
+    every near miss with its hint, in the page, exactly as the package grades them; the
+    verdict never shows the answer."""
+    import random
+
+    from grading_cases import garbage, miss_cases, right_cases
+    from robotics1.exam.grading import grade_group
+
     visit = fresh(practice_page)
     page = visit.page
-    boxes = page.evaluate(BOXES)
-    numeric = [b for b in boxes if b["tag"] == "INPUT" and re.fullmatch(r"-?[\d.e+-]+", b["key"])]
-    words = [b for b in boxes if b["tag"] == "INPUT" and not re.fullmatch(r"-?[\d.e+-]+", b["key"])]
+    rng = random.Random(5)
+    seen = {"right": 0, "hint": 0}
+    for form, key in _keys(practice_page).items():
+        for g in key.groups:
+            cases = right_cases(g, rng, per_alt=1) + [t for t, _ in miss_cases(g, rng)] + garbage(g, rng)[:2]
+            picks = {b.key: b.choices for b in g.boxes if b.choices}
+            for typed in cases:
+                # a drop-down holds one of its cases or nothing
+                typed = {k: (v.strip().lower() if v.strip().lower() in picks[k] else "") if k in picks else v
+                         for k, v in typed.items()}
+                got = page.evaluate(TYPE_GROUP, [form, g.name, typed])
+                want = grade_group(g, typed)
+                status = want["status"] if want["status"] in ("right", "wrong") else ""
+                assert got["status"] == status, (practice_page, form, g.name, typed, got, want)
+                assert got["hint"] == (want["hint"] if want["hint"] and status == "wrong" else ""), \
+                    (practice_page, form, g.name, typed, got, want)
+                assert got["boxes"] == {k: v if v in ("right", "wrong") else "" for k, v in want["boxes"].items()}
+                seen["right"] += status == "right"
+                seen["hint"] += bool(got["hint"])
+    assert seen["right"] >= 20 and seen["hint"] >= 20, seen
+    problems = visit.problems()
+    assert not problems, f"{practice_page}: " + "; ".join(problems)
+
+
+@pytest.mark.parametrize("practice_page", PRACTICE[:1])
+def test_typing_ticks_a_right_number_and_marks_a_wrong_one(fresh, practice_page):
+    """Real typing: a right number ticks at once, a wrong one is marked after Enter; a case is
+    picked from its list."""
+    visit = fresh(practice_page)
+    page = visit.page
+    boxes = _boxes(page)
+    numeric = [b for b in boxes if b["tag"] == "INPUT" and b["key"] and re.fullmatch(r"-?[\d.e+-]+", b["key"])
+               and b["form"].endswith(("ex3", "ex4"))]
     choices = [b for b in boxes if b["tag"] == "SELECT"]
     assert numeric and choices
     for b in numeric:
         value, d = float(b["key"]), b["decimals"]
         unit = 10.0 ** -d
         field = page.locator(f"#{b['id']}")
-        right = [f"{value:.{d}f}", f"{value + 0.4 * unit:.{d + 2}f}", f"{value - 0.4 * unit:.{d + 2}f}"]
-        wrong = [f"{value + 0.6 * unit:.{d + 2}f}", f"{value - 0.6 * unit:.{d + 2}f}", f"{-value - 1:.{d}f}", "abc"]
-        for text in right:
+        for text in [f"{value:.{d}f}", f"{value + 0.4 * unit:.{d + 2}f}", f"{value - 0.4 * unit:.{d + 2}f}"]:
             field.fill(text)          # ticks at once, while typing
             v = _verdict(page, b["id"])
             assert v["right"] and "✔" in v["text"], f"{practice_page}: {b['id']}: {text!r} (key {value}) not ticked"
-        for text in wrong:
+        for text in [f"{value + 0.6 * unit:.{d + 2}f}", f"{value - 0.6 * unit:.{d + 2}f}", f"{-value - 1:.{d}f}", "abc"]:
             field.fill(text)
             assert not _verdict(page, b["id"])["right"], f"{practice_page}: {b['id']}: {text!r} ticked (key {value})"
             field.press("Enter")
             v = _verdict(page, b["id"])
             assert v["wrong"] and not v["right"], f"{practice_page}: {b['id']}: {text!r} not marked wrong after Enter"
             assert b["key"] not in v["text"], "the verdict shows the answer"
-    for b in words:
-        field = page.locator(f"#{b['id']}")
-        field.fill(b["key"].upper())
-        assert _verdict(page, b["id"])["right"], f"{practice_page}: {b['id']}: the word {b['key']!r} not ticked"
-        field.fill("0.5")
-        field.press("Enter")
-        assert not _verdict(page, b["id"])["right"]
     for b in choices:
         field = page.locator(f"#{b['id']}")
         field.select_option(b["key"])
         assert _verdict(page, b["id"])["right"], f"{practice_page}: {b['id']}: the right case not ticked"
-        other = next(o for o in b["options"] if o != b["key"])
+        other = next(o for o in ("regular", "none") if o != b["key"])
         field.select_option(other)
         v = _verdict(page, b["id"])
         assert v["wrong"] and not v["right"], f"{practice_page}: {b['id']}: a wrong case {other!r} is not marked wrong"
@@ -133,8 +197,8 @@ def test_solutions_open_and_show_the_answers(pages, practice_page):
     closed = [sol["name"] for sol in visit.opening["after"] if sol["shown"] == 0]
     assert not closed, f"{practice_page}: solutions that do not open when clicked: {closed}"
     text = page.evaluate("() => document.querySelector('.bd-article').innerText")
-    boxes = page.evaluate(BOXES)
-    shown = [b for b in boxes if b["decimals"] is not None and re.fullmatch(r"-?[\d.e+-]+", b["key"])
+    boxes = _boxes(page)
+    shown = [b for b in boxes if b["decimals"] is not None and b["key"] and re.fullmatch(r"-?[\d.e+-]+", b["key"])
              and f"{float(b['key']):.{b['decimals']}f}" in text]
     assert len(shown) >= len(boxes) // 3, f"{practice_page}: the opened solutions show few of the answers"
     assert page.locator(".bd-article .solution figure img").count() >= 3

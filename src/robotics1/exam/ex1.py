@@ -187,40 +187,41 @@ def grading(d: dict, a: dict, result) -> tuple:
     R_i, R_f, R_if = (np.array(a[k]) for k in ("R_i", "R_f", "R_if"))
     ang = [as_float(d[k]) for k in ("alpha", "beta", "gamma")]
     R_i_fixed = rotation_from_euler("ZXY", tuple(ang), axes="fixed")
-    wrong_R = [(R_if.T, "This is R_ifᵀ = R_fᵀ R_i: the relative rotation is R_if = R_iᵀ R_f, "
-                        "R_i's transpose on the left."),
-               (R_f @ R_i.T, "This is R_f R_iᵀ, the rotation from RF_i to RF_f seen in the world frame; "
-                             "R_if = R_iᵀ R_f is the same rotation seen in RF_i."),
-               (R_i @ R_f, "R_i R_f: the transpose of R_i is missing, R_if = R_iᵀ R_f."),
-               (R_i_fixed.T @ R_f, "ZXY Euler angles turn about the moving axes: R_i = R_z(α) R_x(β) R_y(γ) "
-                                   "(post-multiplied), not about the fixed ones.")]
-    mat = matrix_group("R_if", "R_if", r"\boldsymbol{R}_{if}", R_if, 3, 3, wrong_R)
-    sigma = Group("sigma", "σ", (Box("sigma", r"$\sigma = |\sin\chi|$"),),
+    wrong_R = [(R_if.T, r"This is $\boldsymbol{R}_{if}^T = \boldsymbol{R}_f^T \boldsymbol{R}_i$: the relative rotation is "
+                        r"$\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$, the transpose of $\boldsymbol{R}_i$ on the left."),
+               (R_f @ R_i.T, r"This is $\boldsymbol{R}_f \boldsymbol{R}_i^T$, the rotation from $RF_i$ to $RF_f$ seen in the world "
+                             r"frame; $\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$ is the same rotation seen in $RF_i$."),
+               (R_i @ R_f, r"$\boldsymbol{R}_i \boldsymbol{R}_f$: the transpose of $\boldsymbol{R}_i$ is missing, "
+                            r"$\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$."),
+               (R_i_fixed.T @ R_f, r"ZXY Euler angles turn about the moving axes: $\boldsymbol{R}_i = \boldsymbol{R}_z(\alpha) "
+                                   r"\boldsymbol{R}_x(\beta) \boldsymbol{R}_y(\gamma)$ (post-multiplied), not about the fixed ones.")]
+    mat = matrix_group("R_if", r"$\boldsymbol{R}_{if}$", r"\boldsymbol{R}_{if}", R_if, 3, 3, wrong_R)
+    sigma = Group("sigma", r"$\sigma$", (Box("sigma", r"$\sigma = |\sin\chi|$"),),
                   (Alternative((value_box("sigma", a["sigma"]),)),),
-                  (Alternative((value_box("sigma", -a["sigma"]),), "σ is |sin χ| = √(R₂₁² + R₂₃²) ≥ 0."),))
+                  (Alternative((value_box("sigma", -a["sigma"]),), r"$\sigma = |\sin\chi| = \sqrt{R_{21}^2 + R_{23}^2} \geq 0$."),))
     boxes = tuple(Box(f"{n}{k}", f"${{\\{n}}}$ of {what} [rad]") for k, what in _ROWS
                   for n in _TRIPLE)
     misses = []
     if a["kind"] == "regular":
         plus, minus = a["solutions"]
         right = (Alternative(_rows_hold([plus, minus])), Alternative(_rows_hold([minus, plus])))
-        same = "Both rows hold the same solution: the other one has χ of the opposite sign."
+        same = r"Both rows hold the same solution: the other one has $\chi$ of the opposite sign."
         misses += [Alternative(_rows_hold([plus, plus]), same),
                    Alternative(_rows_hold([minus, minus]), same)]
-        mixed = ("φ, χ and ψ come from different solutions: the sign taken for σ in χ = ATAN2{±σ, R₂₂} "
-                 "fixes the signs in φ and ψ too.")
+        mixed = (r"$\phi$, $\chi$ and $\psi$ come from different solutions: the sign taken for $\sigma$ in "
+                 r"$\chi = \mathrm{ATAN2}\{\pm\sigma, R_{22}\}$ fixes the signs in $\phi$ and $\psi$ too.")
         for k, _ in _ROWS:
             for s, t in ((plus, minus), (minus, plus)):
                 for mix in ((t[0], s[1], s[2]), (s[0], s[1], t[2]), (t[0], s[1], t[2])):
                     misses.append(Alternative(equal([f"{n}{k}" for n in _TRIPLE], mix, angle=True), mixed))
             swapped = math.atan2(R_if[1, 1], a["sigma"])
             misses.append(Alternative((value_box(f"chi{k}", swapped, angle=True),),
-                                      "ATAN2 takes the sine first: χ = ATAN2{±σ, R₂₂}."))
+                                      r"ATAN2 takes the sine first: $\chi = \mathrm{ATAN2}\{\pm\sigma, R_{22}\}$."))
         for M, hint in wrong_R:
             for t in _triples(M):
                 for k, _ in _ROWS:
                     misses.append(Alternative(equal([f"{n}{k}" for n in _TRIPLE], t, angle=True),
-                                              "These angles are of another matrix: " + hint))
+                                              "The angles of another matrix. " + hint))
         misses += degree_misses(right, {b.key for b in boxes})
     else:
         rpy = result
@@ -231,14 +232,14 @@ def grading(d: dict, a: dict, result) -> tuple:
         free = lambda k: (value_box(f"chi{k}", chi, angle=True), word(f"phi{k}", "free"),   # noqa: E731
                           value_box(f"psi{k}", value, angle=True))
         right = tuple(Alternative(r1 + r2) for r1 in (family("1"), free("1")) for r2 in (family("2"), free("2")))
-        other = ("φ − ψ" if plus else "φ + ψ")
+        fixed, other = ("\\phi + \\psi", "\\phi - \\psi") if plus else ("\\phi - \\psi", "\\phi + \\psi")
         for k, _ in _ROWS:
             misses.append(Alternative((value_box(f"chi{k}", chi, angle=True),
                                        combination({f"phi{k}": 1, f"psi{k}": -sign}, value, angle=True)),
-                                      f"For χ = {number_text(chi)} only {'φ + ψ' if plus else 'φ − ψ'} is "
-                                      f"fixed, not {other}: write R_if with sin χ = 0 and read the sum of "
-                                      "the outer angles from it."))
-    angles = Group("angles", "(φ, χ, ψ)", boxes, right, tuple(misses))
+                                      f"For $\\chi = {number_text(chi)}$ only ${fixed}$ is "
+                                      f"fixed, not ${other}$: write $\\boldsymbol{{R}}_{{if}}$ with $\\sin\\chi = 0$ and "
+                                      "read the combination of the outer angles from it."))
+    angles = Group("angles", r"$(\phi, \chi, \psi)$", boxes, right, tuple(misses))
     return (mat, sigma, angles)
 
 

@@ -141,12 +141,12 @@ def grading(d: dict, a: dict, result) -> tuple:
     V = np.array(a["vertices"])
     link = "The last link reaches beyond the prismatic joints: "
     rows = [("area", "area [m²]", a["area"], 3, [((q1M - q1m) * (q2M - q2m),
-              "That is the rectangle of (q₂, q₁) alone: the workspace is that rectangle swept by the arc "
+              "That is the rectangle of $(q_2, q_1)$ alone: the workspace is that rectangle swept by the arc "
               "of the last link (a Minkowski sum).")]),
             ("xmax", "largest $x_w$ reached [m]", float(V[:, 0].max()), 3,
-             [(q2M, link + "x_w = q₂ − L sin q₃.")]),
+             [(q2M, link + r"$x_w = q_2 - L \sin q_3$.")]),
             ("ymin", "smallest $y_w$ reached [m]", float(V[:, 1].min()), 3,
-             [(q1m, link + "y_w = q₁ + L cos q₃.")])]
+             [(q1m, link + r"$y_w = q_1 + L \cos q_3$.")])]
     return tuple(Group(k, label, (Box(k, label, dec),), (Alternative((value_box(k, v),)),),
                        tuple(Alternative((value_box(k, m),), hint) for m, hint in misses))
                  for k, label, v, dec, misses in rows)

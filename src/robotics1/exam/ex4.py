@@ -108,27 +108,27 @@ def grading(d: dict, a: dict, result) -> tuple:
     n, n_me, n_el = a["n"], a["n_me"], a["n_el"]
     up = lambda x: float(math.ceil(x - 1e-9))   # noqa: E731  (N is a whole number: a count)
     rows = [("J_l", "$J_l$ [kg m²]", a["J_l"], decimals_for(a["J_l"]), [
-                (J_m * n, "J_l is J_m n, not J_m n²: the inertia seen through a reduction n grows with its square."),
-                (J_m / n ** 2, "The link side sees the motor's inertia multiplied by n², not divided: J_l = n² J_m."),
-                (J_m * n_me ** 2, "n_me² only: the reduction is the whole train's, n = n_me n_el = r_l/r_m.")]),
+                (J_m * n, r"$J_l$ is $J_m n^2$, not $J_m n$: the inertia seen through a reduction $n$ grows with its square."),
+                (J_m / n ** 2, r"The link side sees the motor's inertia multiplied by $n^2$, not divided: $J_l = n^2 J_m$."),
+                (J_m * n_me ** 2, r"$n_{me}^2$ only: the reduction is the whole train's, $n = n_{me} n_{el} = r_l/r_m$.")]),
             ("ddtheta_l", r"link acceleration $\ddot\theta_l$ [rad/s²]", a["ddtheta_l"],
              decimals_for(a["ddtheta_l"]), [
-                (tau / (n * J_m), "The motor drives J_m and the link's J_l/n² = J_m too: the inertia at the "
-                                  "motor is 2 J_m."),
-                (tau * n / (2 * J_m), "The link turns n times slower than the motor: divide by n, not multiply."),
-                (tau / (2 * J_m), "That is the motor's acceleration: the link's is n times smaller.")]),
+                (tau / (n * J_m), r"The motor drives $J_m$ and the link's $J_l/n^2 = J_m$ too: the inertia at the "
+                                  r"motor is $2 J_m$."),
+                (tau * n / (2 * J_m), r"The link turns $n$ times slower than the motor: divide by $n$, not multiply."),
+                (tau / (2 * J_m), r"That is the motor's acceleration: the link's is $n$ times smaller.")]),
             ("N", "$N$ [pulses/turn]", float(a["N"]), 0, [
-                (up(360 / res), "The encoder is on the middle gear, which turns 1/n_el times the link: "
-                                "N = ⌈360 / (n_el Δ_l)⌉."),
-                (up(360 * n_el / res), "n_el the other way round: the middle gear turns 1/n_el times the link."),
+                (up(360 / res), r"The encoder is on the middle gear, which turns $1/n_{el}$ times the link: "
+                                r"$N = \lceil 360 / (n_{el} \Delta_l) \rceil$."),
+                (up(360 * n_el / res), r"$n_{el}$ the other way round: the middle gear turns $1/n_{el}$ times the link."),
                 (float(a["N"]) - 1, "Round up: the resolution must be at least as fine as asked.")]),
             ("N_e", "$N_e$ [disc lines]", float(a["N_e"]), 0, [
-                (float(a["N"]), "Quadrature counts 4 edges per line: N_e = ⌈N/4⌉."),
-                (float(a["N_e"]) - 1, "Round up: a line less would not give N pulses.")]),
+                (float(a["N"]), r"Quadrature counts 4 edges per line: $N_e = \lceil N/4 \rceil$."),
+                (float(a["N_e"]) - 1, r"Round up: a line less would not give $N$ pulses.")]),
             ("dtheta_m_rad", r"motor speed $\dot\theta_m$ [rad/s]", a["dtheta_m_rad"],
              decimals_for(a["dtheta_m_rad"], 3), [
-                (-a["dtheta_m_rad"], "The encoder's gear turns against the motor's: θ̇_m = −n_me θ̇_e."),
-                (a["dtheta_m_turns"], "That is in turns per second: rad/s asked, one turn is 2π rad.")])]
+                (-a["dtheta_m_rad"], r"The encoder's gear turns against the motor's: $\dot\theta_m = -n_{me} \dot\theta_e$."),
+                (a["dtheta_m_turns"], r"That is in turns per second: rad/s asked, one turn is $2\pi$ rad.")])]
     return tuple(Group(k, label, (Box(k, label, dec),), (Alternative((value_box(k, v),)),),
                        tuple(Alternative((value_box(k, m),), hint) for m, hint in misses if m != v))
                  for k, label, v, dec, misses in rows)

@@ -140,11 +140,11 @@ KINDS = ("regular", "singular-single", "singular-infinite", "none")
 
 #: The hint for a case picked wrongly: (the right case, the case picked) -> the step to look at again
 KIND_HINTS = {
-    "regular": "q3 = ±√(p_x² + p_y² − L² cos² α) is not zero here: two solutions, one per sign.",
-    "singular-single": "p_x² + p_y² = L² cos² α here: q3 = 0, the two solutions coincide (singular).",
-    "singular-infinite": "The target is on z₀ and cos α = 0: q3 = 0 and q1 drops out of the task "
-                         "vector, any q1 solves.",
-    "none": "p_x² + p_y² < L² cos² α here: q3² would be negative, no solution (outside the workspace).",
+    "regular": r"$q_3 = \pm\sqrt{p_x^2 + p_y^2 - L^2 \cos^2\alpha}$ is not zero here: two solutions, one per sign.",
+    "singular-single": r"$p_x^2 + p_y^2 = L^2 \cos^2\alpha$ here: $q_3 = 0$, the two solutions coincide (singular).",
+    "singular-infinite": r"The target is on $z_0$ and $\cos\alpha = 0$: $q_3 = 0$ and $q_1$ drops out of the task "
+                         r"vector, any $q_1$ solves.",
+    "none": r"$p_x^2 + p_y^2 < L^2 \cos^2\alpha$ here: $q_3^2$ would be negative, no solution (outside the workspace).",
 }
 
 
@@ -156,14 +156,15 @@ def grading(d: dict, a: list, result) -> tuple:
     groups = []
     for k, (t, ak) in enumerate(zip(d["targets"], a), start=1):
         kind = ak["kind"]
-        groups.append(Group(f"kind{k}", f"r_d{k}: case", (Box(f"kind{k}", f"$\\boldsymbol{{r}}_{{d{k}}}$: case",
+        target = f"$\\boldsymbol{{r}}_{{d{k}}}$"
+        groups.append(Group(f"kind{k}", f"{target}: case", (Box(f"kind{k}", f"{target}: case",
                                                               None, KINDS),),
                             (Alternative((word(f"kind{k}", kind),)),),
                             tuple(Alternative((word(f"kind{k}", other),), KIND_HINTS[kind])
                                   for other in KINDS if other != kind)))
         keys = tuple(f"q{j}{k}" for j in range(1, 5))
         units = ("rad", "m", "m", "rad")
-        boxes = tuple(Box(q, f"$\\boldsymbol{{r}}_{{d{k}}}$: $q_{j}$ [{u}] (or free, none)", 4)
+        boxes = tuple(Box(q, f"$q_{j}$ [{u}] (or free, none)", 4)
                       for j, (q, u) in enumerate(zip(keys, units), start=1))
         ang = lambda vals: (equal(keys[:1], vals[:1], angle=True) + equal(keys[1:3], vals[1:3])   # noqa: E731
                             + equal(keys[3:], vals[3:], angle=True))
@@ -172,10 +173,10 @@ def grading(d: dict, a: list, result) -> tuple:
             right = tuple(Alternative(ang(q)) for q in ak["solutions"])
             alpha, p_z = as_float(t["alpha"]), as_float(t["p_z"])
             misses.append(Alternative(equal(keys[1:2], [p_z + L * math.sin(alpha)]),
-                                      "q2 = p_z − L sin α: the last link rises by L sin q4."))
+                                      r"$q_2 = p_z - L \sin\alpha$: the last link rises by $L \sin q_4$."))
             if kind == "regular":
                 (p1, _, p3, _), (m1, _, m3, _) = ak["solutions"]
-                mixed = "q1 depends on the sign of q3: take q1 and q3 of the same branch."
+                mixed = r"$q_1$ depends on the sign of $q_3$: take $q_1$ and $q_3$ of the same branch."
                 misses += [Alternative(equal(keys[:1], [p1], angle=True) + equal(keys[2:3], [m3]), mixed),
                            Alternative(equal(keys[:1], [m1], angle=True) + equal(keys[2:3], [p3]), mixed)]
             misses += degree_misses(right, {keys[0], keys[3]})
@@ -187,7 +188,7 @@ def grading(d: dict, a: list, result) -> tuple:
             right = (Alternative(tuple(word(q, "none") for q in keys)),)
         misses += [Alternative((word(keys[0], w),), KIND_HINTS[kind])
                    for w in ("free", "none") if not any(c.value == w for c in right[0].conditions)]
-        groups.append(Group(f"q{k}", f"r_d{k}: q", boxes, right, tuple(misses)))
+        groups.append(Group(f"q{k}", f"{target}: $\\boldsymbol{{q}}$", boxes, right, tuple(misses)))
     return tuple(groups)
 
 

@@ -29,7 +29,7 @@ Examples
 True
 >>> report = key.grade({"J_l": "0.0142"}, groups=("J_l",))
 >>> report.boxes["J_l"], report.hints
-('wrong', ['J_l is J_m n, not J_m n²: the inertia seen through a reduction n grows with its square.'])
+('wrong', ['$J_l$ is $J_m n^2$, not $J_m n$: the inertia seen through a reduction $n$ grows with its square.'])
 """
 
 from __future__ import annotations
@@ -41,11 +41,11 @@ import re
 
 __all__ = ["SLACK", "DEGREE_TOL", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
            "answer_key", "parse_typed", "value_box", "word", "equal", "combination", "matrix_boxes",
-           "matrix_conditions", "matrix_group", "degree_misses"]
+           "matrix_conditions", "matrix_group", "degree_misses", "grade_group"]
 
 #: Relative slack on every tolerance: binary rounding only, never a digit.
 SLACK = 1e-9
-#: Tolerance of a "degrees instead of radians" near miss [deg]: a value typed to one decimal of a degree.
+#: The tolerance, in degrees, of a "degrees instead of radians" near miss (a value typed to a tenth of a degree).
 DEGREE_TOL = 0.05
 
 _NUMBER = re.compile(r"^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$")
@@ -166,7 +166,7 @@ def matrix_group(name: str, title: str, symbol: str, M, rows: int, cols: int, wr
 
 def degree_misses(alternatives, keys, hint=None) -> tuple[Alternative, ...]:
     """The near misses "the same angles in degrees" of each alternative, for the boxes ``keys``."""
-    hint = hint or "Degrees? The angles are asked in radians (multiply degrees by π/180)."
+    hint = hint or r"Degrees? The angles are asked in radians (multiply degrees by $\pi/180$)."
     out = []
     for alt in alternatives:
         conds = tuple(Condition(c.terms, math.degrees(c.value), False, DEGREE_TOL) for c in alt.conditions
