@@ -93,16 +93,16 @@ def _f(text) -> float:
 
 
 # ------------------------------------------------------------------ figures
-def _save(fig, path):
+def _save(fig, path, dpi=FIG_DPI):
     import matplotlib.pyplot as plt
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=FIG_DPI, metadata={"Software": None})
+    fig.savefig(path, dpi=dpi, metadata={"Software": None})
     plt.close(fig)
 
 
-def figures(variant: dict, solutions: dict, folder: pathlib.Path) -> dict:
-    """Draw the variant's figures into ``folder``; their file names by role."""
+def figures(variant: dict, solutions: dict, folder: pathlib.Path, dpi: int = FIG_DPI) -> dict:
+    """Draw the variant's figures into ``folder`` (at ``dpi``); their file names by role."""
     from robotics1.plotting.frames import make_3d_axes, plot_cylinder, plot_frame, plot_ground
     from robotics1.plotting.gears import plot_gear_train
     from robotics1.plotting.robots import plot_boundary
@@ -121,7 +121,7 @@ def figures(variant: dict, solutions: dict, folder: pathlib.Path) -> dict:
     plot_frame(np.array(answers["ex1"]["R_i"]), ax=ax, label="i", linewidth=1.5)
     plot_frame(np.array(answers["ex1"]["R_f"]), ax=ax, label="f", linewidth=2.5)
     fig.tight_layout()
-    _save(fig, folder / "ex1-frames.png")
+    _save(fig, folder / "ex1-frames.png", dpi)
     names["ex1"] = "ex1-frames.png"
     # Exercise 2: the cylinder at rest (statement) and at the end (solution)
     h, r = _f(d["ex2"]["h"]), _f(d["ex2"]["r"])
@@ -141,7 +141,7 @@ def figures(variant: dict, solutions: dict, folder: pathlib.Path) -> dict:
         plot_cylinder(pose, r, h, ax=ax)
         plot_frame(pose, ax=ax, length=0.6 * max(h, 2 * r), label="c")
         fig.tight_layout()
-        _save(fig, folder / f"ex2-{role}.png")
+        _save(fig, folder / f"ex2-{role}.png", dpi)
         names[f"ex2-{role}"] = f"ex2-{role}.png"
     # Exercise 3 (solution): the workspace with its vertices
     fig, ax = plt.subplots(figsize=(5.2, 4.2))
@@ -150,14 +150,14 @@ def figures(variant: dict, solutions: dict, folder: pathlib.Path) -> dict:
     ax.add_patch(plt.Rectangle((q2m, q1m), q2M - q2m, q1M - q1m, fill=False, ls="--", color="0.4"))
     ax.set(xlabel="$x_w$ [m]", ylabel="$y_w$ [m]")
     fig.tight_layout()
-    _save(fig, folder / "ex3-workspace.png")
+    _save(fig, folder / "ex3-workspace.png", dpi)
     names["ex3"] = "ex3-workspace.png"
     # Exercise 4 (statement): the gear train with its radii
     fig, ax = plt.subplots(figsize=(5.6, 3.0))
     train = gear_train(*(_f(d["ex4"][k]) for k in ("r_m", "r_e", "r_l")))
     plot_gear_train(train, ax=ax)
     fig.tight_layout()
-    _save(fig, folder / "ex4-gears.png")
+    _save(fig, folder / "ex4-gears.png", dpi)
     names["ex4"] = "ex4-gears.png"
     # Exercise 5 (solution): the targets seen from above, with the singular cylinders
     fig, ax = plt.subplots(figsize=(4.6, 4.0))
@@ -175,7 +175,7 @@ def figures(variant: dict, solutions: dict, folder: pathlib.Path) -> dict:
     ax.set(xlim=(-1.2 * lim, 1.2 * lim), ylim=(-1.2 * lim, 1.2 * lim), aspect="equal", xlabel="$x_0$ [m]",
            ylabel="$y_0$ [m]")
     fig.tight_layout()
-    _save(fig, folder / "ex5-targets.png")
+    _save(fig, folder / "ex5-targets.png", dpi)
     names["ex5"] = "ex5-targets.png"
     return names
 
@@ -197,10 +197,12 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
 def markdown(variant, exercises, figure_dir="figures") -> tuple[str, str]:
     """statement.md and solution.md (plain Markdown with inline math)."""
     seed = variant["seed"]
-    st = [f"# Practice variant, seed {seed}", "",
-          f"New data for the five exercises of the Robotics 1 midterm of 22 November 2024 "
-          f"(`./run variant --seed {seed}`).", ""]
-    so = [f"# Practice variant, seed {seed}: solution", ""]
+    title = variant.get("title") or f"Practice variant, seed {seed}"
+    intro = (f"The five exercises of the Robotics 1 midterm of 22 November 2024 with {variant['source']}."
+             if variant.get("source") else f"New data for the five exercises of the Robotics 1 midterm of "
+             f"22 November 2024 (`./run variant --seed {seed}`).")
+    st = [f"# {title}", "", intro, ""]
+    so = [f"# {title}: solution", ""]
     for e in exercises:
         st += [f"## Exercise {e.number} — {e.title}", "", e.statement, ""]
         st += [f"![{c}]({figure_dir}/{f})" for role, f, c in e.figures if role == "statement"] + [""]
@@ -218,8 +220,10 @@ def page(variant, exercises, figure_dir: str, title: str | None = None) -> str:
     """The variant as a MyST page in the book's style."""
     seed = variant["seed"]
     p = f"p{seed}"
-    out = [f"# {title or f'Practice set {seed}'}", "",
-           f"New data for the five exercises of the exam, drawn by `./run variant --seed {seed}`: each answer "
+    intro = (f"The five exercises of the exam with {variant['source']}" if variant.get("source")
+             else f"New data for the five exercises of the exam, drawn by `./run variant --seed {seed}`")
+    out = [f"# {title or variant.get('title') or f'Practice set {seed}'}", "",
+           f"{intro}: each answer "
            "is computed by the same functions as the chapters and verified by an independent route. Try each "
            "exercise, type your numbers in the boxes (a tick appears when a number is right to the decimals "
            "asked; a case is picked from its list), then open the solution.", ""]
@@ -300,9 +304,15 @@ def make(seed: int):
     return variant, solutions, checks
 
 
-def write_variant(seed: int, out: pathlib.Path) -> dict:
+def write_variant(seed: int | None, out: pathlib.Path, variant: dict | None = None) -> dict:
+    """Write the variant of ``seed`` (or the ``variant`` given, e.g. the exam's,
+    :func:`robotics1.paper.exam_variant`), solved and checked, into ``out``."""
     t0 = time.perf_counter()
-    variant, solutions, checks = make(seed)
+    if variant is None:
+        variant, solutions, checks = make(seed)
+    else:
+        solutions = solve_all(variant)
+        checks = check_all(variant, solutions)
     t1 = time.perf_counter()
     if out.exists():
         shutil.rmtree(out)
@@ -344,10 +354,19 @@ def write_practice(folder: pathlib.Path, seeds=PRACTICE_SEEDS) -> None:
 
 
 def main(argv=None, prog: str | None = None) -> int:
-    """``robotics1 variant``: write one seeded variant, or the book's Practice part."""
+    """``robotics1 variant``: write one seeded variant (or the exam's own data, ``--exam``), with
+    ``--pdf`` also its exam paper and answer key (:mod:`robotics1.paper`); or the book's Practice part."""
     ap = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
     ap.add_argument("--seed", type=int, help="the variant's seed (>= 0)")
+    ap.add_argument("--exam", action="store_true",
+                    help="the exam's own data (the package's data file) instead of a seed's; "
+                         "default --out _build/variants/exam")
     ap.add_argument("--out", type=pathlib.Path, help="default _build/variants/seed-N")
+    ap.add_argument("--pdf", action="store_true",
+                    help="also print exam.pdf (the paper: header, statements, figures; no answers) and "
+                         "answers.pdf (the key: every answer, the classes, the key steps) into the same folder "
+                         "(Chromium, playwright and the local MathJax)")
+    ap.add_argument("--date", help="the date printed on a practice paper (default: a blank line to fill in)")
     ap.add_argument("--practice", type=pathlib.Path, metavar="DIR",
                     help=f"write the book's Practice part (seeds {PRACTICE_SEEDS}) into DIR")
     args = ap.parse_args(argv)
@@ -357,18 +376,47 @@ def main(argv=None, prog: str | None = None) -> int:
         print(f"practice pages for seeds {PRACTICE_SEEDS} in {args.practice} ({time.perf_counter() - t0:.1f} s)",
               file=sys.stderr)
         return 0
-    if args.seed is None or args.seed < 0:
-        ap.error("give --seed N (N >= 0) or --practice DIR")
-    out = args.out or pathlib.Path("_build") / "variants" / f"seed-{args.seed}"
+    if args.exam and args.seed is not None:
+        ap.error("give --seed N or --exam, not both")
+    if not args.exam and (args.seed is None or args.seed < 0):
+        ap.error("give --seed N (N >= 0), --exam or --practice DIR")
+    if args.date and (args.exam or not args.pdf):
+        ap.error("--date is for a practice paper: with --seed N --pdf (the exam's paper has its own date)")
+    name = "exam" if args.exam else f"seed-{args.seed}"
+    what = "./run variant --exam" if args.exam else f"./run variant --seed {args.seed}"
+    out = args.out or pathlib.Path("_build") / "variants" / name
+    if args.pdf:
+        from . import paper
+
+        try:
+            paper.require()        # before any work: what is missing, named
+        except paper.PaperError as err:
+            print(f"{what} --pdf: {err}", file=sys.stderr)
+            return 2
     try:
-        info = write_variant(args.seed, out)
+        if args.exam:
+            from .paper import exam_variant
+
+            info = write_variant(None, out, exam_variant())
+        else:
+            info = write_variant(args.seed, out)
     except AssertionError as err:
-        print(f"./run variant --seed {args.seed}: an independent check failed: {err}", file=sys.stderr)
+        print(f"{what}: an independent check failed: {err}", file=sys.stderr)
         return 1
     n = sum(len(c) for c in info["checks"].values())
-    print(f"seed {args.seed}: {n} independent checks passed; "
-          + "; ".join(f"{ex}: {note}" for ex, note in info["variant"]["notes"].items()))
+    notes = "; ".join(f"{ex}: {note}" for ex, note in info["variant"]["notes"].items())
+    print(f"{'the exam' if args.exam else f'seed {args.seed}'}: {n} independent checks passed"
+          + (f"; {notes}" if notes else ""))
     print(f"wrote {out}/statement.md, solution.md, page.md, figures/ "
           f"(solve + check {info['solve_check_s']:.2f} s, text + figures {info['write_s']:.2f} s)")
+    if args.pdf:
+        t0 = time.perf_counter()
+        try:
+            printed = paper.write_paper(info["variant"], info["solutions"], info["checks"], out, date=args.date)
+        except paper.PaperError as err:
+            print(f"{what} --pdf: {err}", file=sys.stderr)
+            return 1
+        print(f"wrote {out}/exam.pdf ({printed['exam.pdf']['pages']} pages) and {out}/answers.pdf "
+              f"({printed['answers.pdf']['pages']} pages), their pages in {out}/paper/ "
+              f"({time.perf_counter() - t0:.1f} s)")
     return 0
-
