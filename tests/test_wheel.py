@@ -38,7 +38,8 @@ DATA = "robotics1/exam/data/midterm-2024-11-22.toml"
 
 
 def run(*args, cwd, check=True) -> subprocess.CompletedProcess:
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV", "ROBOTICS1_MATHJAX")}
     r = subprocess.run([str(a) for a in args], cwd=cwd, env=env, capture_output=True, text=True, timeout=300)
     if check:
         assert r.returncode == 0, f"{args} exited {r.returncode}:\n{r.stdout}\n{r.stderr}"
@@ -143,3 +144,14 @@ def test_robotics1_variant_is_written(venv, elsewhere):
     figures = sorted(p.name for p in (out / "figures").glob("*.png"))
     assert "ex4-gears.png" in figures and len(figures) >= 5, figures
     assert sorted(p.name for p in elsewhere.iterdir()) == ["variant-7"]    # nothing else written
+
+
+def test_robotics1_variant_pdf_names_what_is_missing(venv, elsewhere):
+    """Installed from the wheel, away from the repository, there is no MathJax (the repository's
+    node_modules): ``--pdf`` says what is missing, in one line, before drawing anything."""
+    r = run(venv / "bin" / "robotics1", "variant", "--seed", "7", "--pdf", "--out", elsewhere / "paper-7",
+            cwd=elsewhere, check=False)
+    assert r.returncode == 2, (r.stdout, r.stderr)
+    assert r.stderr.startswith("./run variant --seed 7 --pdf: cannot print the PDFs without MathJax 3"), r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not r.stdout
+    assert not (elsewhere / "paper-7").exists()

@@ -51,6 +51,8 @@ FIRST_GROUPS = ("pdf", "book/api", "book/api|phone")
 def group_of(item) -> str | None:
     if item.path.name == "test_pdf.py":
         return "pdf"
+    if item.path.name == "test_paper_pdf.py":
+        return "paper"        # the exam paper and its key: printed once, on one worker
     name = page_of(item)
     if name is None:
         return None
