@@ -15,7 +15,7 @@ requests; every other request is aborted, and one is an error):
 * ``answers.pdf``, the key to grade with: for each exercise its statement
   (the data), the class of each inverse problem (Exercise 1's YXY angles:
   regular or singular; Exercise 5: the class of each target), every answer
-  exactly as ``robotics1 solve`` prints it (:func:`robotics1.exam.format_text`,
+  exactly as ``robotics1 solve`` prints it (:func:`robotics1.exam.text.format_text`,
   4 decimals), the key steps (the specification's solution text and
   figures) and the independent checks the answers passed.
 
