@@ -147,8 +147,9 @@ def _inline(text: str) -> str:
 
 
 def markdown_html(text: str) -> str:
-    """The Markdown of an exercise's texts as HTML: paragraphs, ``- `` lists and pipe tables,
-    the math left in its dollar signs for MathJax (what the specifications write)."""
+    """The Markdown of an exercise's texts as HTML: paragraphs, lists (each line starting with a
+    dash and a space) and pipe tables, the math left in its dollar signs for MathJax (what the
+    specifications write)."""
     out = []
     for block in re.split(r"\n\s*\n", text.strip()):
         lines = [line.rstrip() for line in block.strip().split("\n")]
