@@ -35,6 +35,7 @@ def printed(browser, tmp_path_factory):
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert "the exam: 14 independent checks passed" in r.stdout and "exam.pdf (2 pages)" in r.stdout, r.stdout
+    assert (out / "exam" / "statement.md").read_text().startswith("# The exam of 22 November 2024\n")
     v = paper.exam_variant()
     made["exam"] = (v, variant.solve_all(v), out / "exam")
     v, solutions, checks = variant.make(SEED)
