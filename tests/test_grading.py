@@ -18,15 +18,19 @@ from robotics1 import exam
 from robotics1.exam.grading import answer_key, grade_group, parse_typed
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parent.parent
-KEYS = keys_of()
+@pytest.fixture(scope="module")
+def keys():
+    """The answer keys of the exam and of six variants (made in a fixture, not at import, so that
+    mutation testing attributes the package's calls to these tests)."""
+    return keys_of()
 
 
 @pytest.fixture(scope="module")
-def cases():
+def cases(keys):
     """(key name, group, typed, expected) for every key, group and case, drawn from a fixed seed."""
     rng = random.Random(11)
     out = []
-    for name, key in KEYS.items():
+    for name, key in keys.items():
         for g in key.groups:
             out += [(name, g, t, "right") for t in right_cases(g, rng)]
             out += [(name, g, t, m) for t, m in miss_cases(g, rng)]
@@ -84,9 +88,9 @@ def _box_values(group, alt):
     return {c.keys[0]: c.value for c in alt.conditions if len(c.terms) == 1}
 
 
-def test_the_issue_s_near_misses():
+def test_the_issue_s_near_misses(keys):
     """The mistakes the exercises are known for, each with its own hint."""
-    k1 = KEYS["seed1-ex1"]                   # regular
+    k1 = keys["seed1-ex1"]                   # regular
     R = k1.group("R_if")
     right = _box_values(R, R.right[0])
     transposed = {f"R_if_{i}{j}": f"{right[f'R_if_{j}{i}']:.4f}" for i in (1, 2, 3) for j in (1, 2, 3)}
@@ -109,8 +113,8 @@ def test_the_issue_s_near_misses():
     assert "transpose" in k2.grade(typed, groups=("R",)).hints[0]
 
 
-def test_a_singular_case_takes_any_member_of_its_family():
-    singular = [k for k in KEYS.values() if k.exercise == "ex1" and len(k.group("angles").right) == 4]
+def test_a_singular_case_takes_any_member_of_its_family(keys):
+    singular = [k for k in keys.values() if k.exercise == "ex1" and len(k.group("angles").right) == 4]
     assert singular, "no singular YXY case among the seeds"
     g = singular[0].group("angles")
     comb = next(c for c in g.right[0].conditions if len(c.terms) == 2)
@@ -139,10 +143,10 @@ process.stdout.write(JSON.stringify(cases.map(c => api.gradeGroup(c.group, c.typ
 
 
 @pytest.mark.skipif(shutil.which("node") is None, reason="needs Node.js")
-def test_the_page_s_script_gives_the_package_s_verdicts(cases, tmp_path):
+def test_the_page_s_script_gives_the_package_s_verdicts(keys, cases, tmp_path):
     """Every case above, graded by check-answer.js in Node from the key's JSON, gets exactly the
     package's verdict (status, every box, the hint)."""
-    jsons = {name: {g["name"]: g for g in key.to_json()["groups"]} for name, key in KEYS.items()}
+    jsons = {name: {g["name"]: g for g in key.to_json()["groups"]} for name, key in keys.items()}
     payload = [{"group": jsons[name][g.name], "typed": {k: str(v) for k, v in typed.items()}}
                for name, g, typed, _ in cases]
     runner = tmp_path / "runner.js"
@@ -154,3 +158,45 @@ def test_the_page_s_script_gives_the_package_s_verdicts(cases, tmp_path):
     for (name, g, typed, _), got in zip(cases, js):
         want = grade_group(g, {k: str(v) for k, v in typed.items()})
         assert got == want, (name, g.name, typed, got, want)
+
+
+def test_typed_values_are_read_as_the_page_reads_them():
+    assert parse_typed(" \u22121,5 ") == -1.5 and parse_typed("2") == 2.0 and parse_typed(3) == 3.0
+    assert parse_typed("Free") == "free" and parse_typed("\u00a0none\t") == "none"
+    assert parse_typed("") is None and parse_typed("   ") is None and parse_typed(None) is None
+    assert parse_typed("1e3") == 1000.0 and parse_typed(".5") == 0.5 and parse_typed("1.") == 1.0
+    assert parse_typed("1.2.3") == "1.2.3" and parse_typed("0x10") == "0x10" and parse_typed("1_0") == "1_0"
+
+
+def test_the_report_in_words():
+    key = answer_key("ex4")
+    report = key.grade({"J_l": "0.0142", "N": "144000"}, groups=("J_l", "N", "N_e"))
+    assert report.groups == {"J_l": "wrong", "N": "right", "N_e": "empty"} and not report.right
+    assert report.boxes == {"J_l": "wrong", "N": "right", "N_e": "empty"}
+    text = report.text().split("\n")
+    assert text == ["$J_l$ [kg m²]: ✘ not this one", "  wrong: J_l", "$N$ [pulses/turn]: ✔ right",
+                    "$N_e$ [disc lines]: (empty)", "Hint: " + report.hints[0]]
+    assert report._repr_markdown_() == "\n\n".join(text)
+    assert key.grade({"J_l": "0.284"}, groups=("J_l",)).text() == "$J_l$ [kg m²]: ✔ right"
+
+
+def test_a_box_s_tolerance_is_half_a_unit_of_its_last_decimal():
+    from robotics1.exam.grading import Box
+
+    assert Box("x", "x", 4).tol == 0.5e-4 and Box("x", "x", 0).tol == 0.5 and Box("x", "x", None).tol == 0.0
+
+
+def test_the_key_as_the_page_reads_it():
+    key = answer_key("ex1", {"alpha": "0", "beta": "0", "gamma": "pi/3", "axis": "0, 1, 0", "theta": "pi/6"})
+    data = json.loads(key.dumps())
+    assert data == key.to_json() and data["exercise"] == "ex1"
+    assert [g["name"] for g in data["groups"]] == ["R_if", "sigma", "angles"]
+    angles = data["groups"][2]
+    assert angles["tols"] == {k: 5e-05 for k in ("phi1", "chi1", "psi1", "phi2", "chi2", "psi2")}
+    assert len(angles["right"]) == 4          # singular: the family or "free", in each row
+    conds = [c for alt in angles["right"] for c in alt]
+    assert {"terms": [["phi1", 1.0], ["psi1", 1.0]], "value": conds[1]["value"], "angle": True} in conds
+    assert {"terms": [["phi1", 1.0]], "value": "free"} in conds
+    assert all("tol" not in c for c in conds)
+    degrees = [m for g in answer_key("ex1").to_json()["groups"] for m in g["misses"] if "Degrees" in m["hint"]]
+    assert degrees and all(c["tol"] == 0.05 and "angle" not in c for m in degrees for c in m["conditions"])
