@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import pathlib
+import re
 import shutil
 import sys
 import time
@@ -216,7 +217,7 @@ def markdown(variant, exercises, figure_dir="figures") -> tuple[str, str]:
         st += [f"![{c}]({figure_dir}/{f})" for role, f, c in e.figures if role == "statement"] + [""]
         so += [f"## Exercise {e.number} — {e.title}", "", e.solution, ""]
         so += [f"![{c}]({figure_dir}/{f})" for role, f, c in e.figures if role == "solution"] + [""]
-        so += ["Checked independently:", ""] + [f"- {c}" for c in e.checks] + [""]
+        so += ["Checked independently:", ""] + [f"- {check_markdown(c)}" for c in e.checks] + [""]
     return "\n".join(st), "\n".join(so)
 
 
@@ -251,13 +252,13 @@ def page(variant, exercises, figure_dir: str, title: str | None = None) -> str:
                         f"Fig. E{e.number}.{k} — {caption}", "```", ""]
         out += ["```{raw} html", _boxes_html(label, e), "```", ""]
         out += [f"```{{solution-start}} {label}", ":class: dropdown", f":label: {label}-solution", "```", "",
-                e.solution, ""]
+                *_steps_markdown(e.solution), ""]
         for role, f, caption, name, k in e.fig_names:
             if role == "solution":
                 out += [f"{{ref}}`Fig. E{e.number}.{k} <{name}>` shows the result.", "",
                         f"```{{figure}} {figure_dir}/{f}", f":name: {name}", f":alt: {ALT[f]}", "",
                         f"Fig. E{e.number}.{k} — {caption}", "```", ""]
-        out += ["Checked by an independent route:", ""] + [f"- {_md_escape(c)}" for c in e.checks] + [""]
+        out += ["Checked by an independent route:", ""] + [f"- {check_markdown(c)}" for c in e.checks] + [""]
         out += ["```{raw} html", _keys_html(label, e), "```", "", "```{solution-end}", "```", ""]
     return "\n".join(out)
 
@@ -270,6 +271,45 @@ ALT = {"ex1-frames.png": "Three frames in 3D: the world frame in grey, RF_i thin
                             "over the dashed rectangle of the prismatic joints",
        "ex4-gears.png": "Three meshing gears, motor, middle (with the encoder) and link gear, with their radii",
        "ex5-targets.png": "Top view: each target point with its dashed singular circle of radius L |cos alpha|"}
+
+
+_GREEK = ("vartheta", "varphi", "sigma", "alpha", "theta", "phi", "psi", "chi")
+_SYMBOL = re.compile(r"\b(?:([A-Za-z])_([A-Za-z]+)(\^T)?|R([xyz])(?=\()|(" + "|".join(_GREEK) + r"))\b")
+
+
+def check_markdown(text: str) -> str:
+    """An independent check's words (as ``./run variant`` prints them) as Markdown whose symbols
+    are math: ``R_if`` and ``R_f^T`` subscripted, ``Rz(...)`` an elementary rotation, Greek names
+    as letters; the rest escaped.
+
+    >>> print(check_markdown("R = Rz(vartheta) R_in and R_i R_f^T = I, to 3e-16"))
+    R = $R_z$($\\vartheta$) $R_{in}$ and $R_{i}$ $R_{f}^T$ = I, to 3e-16
+    """
+    out, last = [], 0
+    for m in _SYMBOL.finditer(text):
+        out.append(_md_escape(text[last:m.start()]))
+        letter, sub, transposed, axis, greek = m.groups()
+        if greek:
+            out.append(f"$\\{greek}$")
+        elif axis:
+            out.append(f"$R_{axis}$")
+        else:
+            out.append(f"${letter}_{{{sub}}}{transposed or ''}$")
+        last = m.end()
+    out.append(_md_escape(text[last:]))
+    return "".join(out)
+
+
+def _steps_markdown(solution: str) -> list[str]:
+    """A solution of several paragraphs as one closed drop-down per step, so that a reader can
+    open it one step at a time (a single paragraph stays as it is)."""
+    steps = [p for p in solution.split("\n\n") if p.strip()]
+    if len(steps) < 2:
+        return [solution]
+    out = []
+    for k, step in enumerate(steps, start=1):
+        out += [f"::::{{dropdown}} Step {k} of {len(steps)}", ":class-container: practice-step", "", step, "::::", ""]
+    return out
 
 
 def _md_escape(text: str) -> str:
@@ -304,8 +344,6 @@ _MARK = '<span class="check-answer-verdict" aria-hidden="true"></span>'
 
 def _group_html(label: str, group) -> str:
     """One group of boxes: a matrix as a grid of entries, other boxes one per row; its verdict and hint."""
-    import re
-
     decimals = {b.decimals for b in group.boxes}
     if group.symbol:
         cells = [re.fullmatch(r"(.+)_(\d)(\d)", b.key) for b in group.boxes]
