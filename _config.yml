@@ -43,11 +43,12 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  # puts _ext/ on sys.path for the book's own extensions robotics1_live and
-  # robotics1_a11y (listed in config.extensions below, like every other extension)
+  # puts _ext/ on sys.path for the book's own extensions robotics1_live,
+  # robotics1_a11y and robotics1_student (listed in config.extensions below, like every other extension)
   local_extensions:
     robotics1_live: _ext/
     robotics1_a11y: _ext/
+    robotics1_student: _ext/
   config:
     # The full extension list (it replaces Jupyter Book's default list, so add
     # a new extension HERE, not under `extra_extensions`, which this overrides).
@@ -69,6 +70,7 @@ sphinx:
       - sphinx.ext.napoleon
       - robotics1_live          # _ext/robotics1_live.py: the live Play widgets (see its docstring)
       - robotics1_a11y          # _ext/robotics1_a11y.py: folded code cells named by their visible text
+      - robotics1_student       # _ext/robotics1_student.py: each chapter links its student notebook
     # MathJax 3 is served by the book itself (no CDN): _static/mathjax is a
     # symlink to node_modules/mathjax, which `./run build` installs with
     # `npm ci` from package-lock.json; Sphinx copies it to _build/html/_static.

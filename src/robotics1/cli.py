@@ -1,6 +1,6 @@
-"""The ``robotics1`` command: ``robotics1 solve ...`` and ``robotics1 variant ...``.
+"""The ``robotics1`` command: ``robotics1 solve ...``, ``robotics1 variant ...`` and ``robotics1 student ...``.
 
-``./run solve`` and ``./run variant`` call it (``python -m robotics1``); an
+``./run solve``, ``./run variant`` and ``./run student`` call it (``python -m robotics1``); an
 installed wheel has it as the console command ``robotics1``.
 
 """
@@ -33,9 +33,11 @@ Examples:
 
 USAGE = """usage: robotics1 solve EXERCISE key=value ... [--json] [--decimals N] [--exam [TARGET]]
        robotics1 variant --seed N [--out DIR] | --practice DIR
+       robotics1 student [--out DIR] [--book DIR]
 
   solve    every answer of one exercise for other data (robotics1 solve --help)
-  variant  a seeded practice variant, checked (robotics1 variant --help)"""
+  variant  a seeded practice variant, checked (robotics1 variant --help)
+  student  the student notebooks of the chapters and Practice sets (robotics1 student --help)"""
 
 
 import json
@@ -127,7 +129,12 @@ def main(argv: list[str]) -> int:
         from . import variants   # matplotlib and scipy: only for this command
 
         return variants.main(rest, prog="robotics1 variant")
-    print(_one_line(f"robotics1: unknown command {command!r} (expected solve or variant)."), file=sys.stderr)
+    if command == "student":
+        from . import student
+
+        return student.main(rest, prog="robotics1 student")
+    print(_one_line(f"robotics1: unknown command {command!r} (expected solve, variant or student)."),
+          file=sys.stderr)
     print(USAGE, file=sys.stderr)
     return 2
 

@@ -2,24 +2,24 @@ r"""Student notebooks: each chapter and each Practice set with answer cells that
 
 ``./run student`` (``robotics1 student --out DIR``) writes, for every chapter
 ``book/exerciseN.ipynb`` and every Practice set (the seeds of
-:data:`robotics1.variants.PRACTICE_SEEDS`), a notebook in which each step's
+``robotics1.variants.PRACTICE_SEEDS``), a notebook in which each step's
 solution is replaced by three cells: a Markdown cell saying what to find, an
 answer cell to fill in (``answer = {"J_l": ..., ...}``: replace each ``...``)
 and a check cell (``check.step(2, answer)``) whose output says, box by box,
-right or wrong, with the hints of :mod:`robotics1.exam.grading`: the same
+right or wrong, with the hints of ``robotics1.exam.grading``: the same
 rules as the Practice pages (a number is right within half a unit of the last
 decimal asked, every correct alternative accepted). The statement, the data,
 the figures and the set-up cells before the first step stay as they are; the
 solutions, the animations, the Play sections and the Summary go.
 
 What each step asks is a fact about its exercise, kept here once
-(:data:`STEPS`): the groups of the answer key it grades, the formulas it asks
+(``STEPS``): the groups of the answer key it grades, the formulas it asks
 for, or, for a step with nothing to hand in (a discussion, checks of the
 chapter's own results), why nothing is checked. A formula (a result with no
 number, such as a rotation matrix of symbolic angles) is checked by
 :func:`check_formula`: the student's sympy expression and the package's own
 function are evaluated at seeded sample points of the symbols and must agree
-there (to :data:`FORMULA_TOL`), which accepts every equivalent way of writing
+there (to ``FORMULA_TOL``), which accepts every equivalent way of writing
 it without running a slow ``simplify``.
 
 No answer is stored in a student notebook: its check cells call
@@ -422,7 +422,7 @@ def _typed(value):
 
 @dataclasses.dataclass(frozen=True)
 class StepReport:
-    """One step's verdict: the answer key's :class:`~robotics1.exam.grading.Report` for its
+    """One step's verdict: the answer key's ``Report`` (``robotics1.exam.grading``) for its
     groups (or None) and one :class:`FormulaVerdict` per formula."""
 
     title: str
@@ -455,7 +455,7 @@ class StepReport:
 class Checker:
     """The checks of one exercise for one set of data (what a student notebook's check cells call).
 
-    ``step(k, answer)`` grades step ``k`` of the chapter (:data:`STEPS`),
+    ``step(k, answer)`` grades step ``k`` of the chapter (``STEPS``),
     ``group(name, answer)`` one group of the answer key (the Practice
     notebooks); ``answer`` maps box keys and formula names to what the student
     typed (``...`` for nothing yet).
@@ -651,7 +651,7 @@ def student_practice(seed: int) -> dict:
 def write_all(out, book=None, seeds=None) -> list[pathlib.Path]:
     """Write every student notebook into ``out``: the chapters of ``book`` (default: the
     repository's ``book/``) and the Practice sets of ``seeds`` (default:
-    :data:`robotics1.variants.PRACTICE_SEEDS`). Returns the files written."""
+    ``robotics1.variants.PRACTICE_SEEDS``). Returns the files written."""
     import nbformat
 
     from .variants import PRACTICE_SEEDS
