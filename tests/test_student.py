@@ -123,21 +123,24 @@ def test_the_practice_notebook_asks_every_group_and_shows_no_answer(practice):
     nbformat.validate(nb)
     text = json.dumps(nb)
     assert "solution-start" not in text and "Checked by an independent route" not in text
-    variant, solutions, _ = variants.make(seed)
-    answers = variants.answers_of(solutions)
-    figs = {"ex1": "ex1-frames.png", "ex2-rest": "ex2-rest.png", "ex2-end": "ex2-end.png",
-            "ex3": "ex3-workspace.png", "ex4": "ex4-gears.png", "ex5": "ex5-targets.png"}
-    exercises = variants.build(variant, solutions, {ex: [] for ex in exam.EXERCISES}, figs)
-    leaked = [(e.number, key) for e in exercises for key, _, value, dec in e.boxes
-              if not isinstance(value, str) and dec
-              and len(t := f"{abs(value):.{dec}f}".replace(".", "").strip("0")) >= 3 and f"{abs(value):.{dec}f}" in text]
+    variant = variants.draw(seed)
+    leaked = []
+    for ex in exam.EXERCISES:
+        for g in answer_key(ex, variant["data"][ex]).groups:
+            decimals = {b.key: b.decimals for b in g.boxes}
+            for alt in g.right:
+                for c in alt.conditions:
+                    dec = decimals.get(c.terms[0][0])
+                    if isinstance(c.value, float) and dec:
+                        t = f"{abs(c.value):.{dec}f}"
+                        if len(t.replace(".", "").strip("0")) >= 3 and t in text:
+                            leaked.append((ex, g.name, t))
     assert not leaked, f"answers in the practice notebook: {leaked}"
     groups = [(ex, g.name) for ex in exam.EXERCISES for g in answer_key(
         ex, variant["data"][ex]).groups]
     calls = [c.source for c in _role(nb, "check")]
     assert calls == [f"{ex}.group({name!r}, answer)" for ex, name in groups]
     assert len(_role(nb, "figure")) == 2 and all(c.get("attachments") for c in _role(nb, "figure"))
-    assert answers["ex1"]["R_if"]   # (the variant solved)
 
 
 def test_the_answer_cells_run_and_the_checks_say_empty():
@@ -148,7 +151,7 @@ def test_the_answer_cells_run_and_the_checks_say_empty():
         scope = {"sp": sp}
         exec(cell.source, scope)
         assert set(scope["answer"].values()) == {...}
-    report = check.step(1, {"n_me": ..., "n_el": ..., "n": ...})
+    report = check.step(2, {"J_l": ...})
     assert not report.right and "empty" in report.text()
 
 
@@ -159,8 +162,12 @@ def test_numeric_steps_right_and_wrong():
     assert check.step(2, {"J_l": f"{a['J_l']:.3f}"}).right
     wrong = check.step(2, {"J_l": "0.0142"})
     assert not wrong.right and "not this one" in wrong.text()
+    assert wrong.report.hints, "the near miss J_m n gets its hint"
     assert check.step(4, {"N": a["N"], "N_e": a["N_e"]}).right       # numbers as numbers
     assert "✔" in check.step(4, {"N": str(a["N"]), "N_e": str(a["N_e"])})._repr_markdown_()
+    r_m, r_e, r_l = sp.symbols("r_m r_e r_l", positive=True)
+    assert check.step(1, {"n_me": r_e / r_m, "n_el": r_l / r_e, "n": r_l / r_m}).right
+    assert not check.step(1, {"n_me": r_m / r_e, "n_el": r_l / r_e, "n": r_l / r_m}).right
 
 
 def test_either_yxy_solution_order_is_right():

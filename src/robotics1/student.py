@@ -230,6 +230,19 @@ def _ws1_point(rng):
     return {"alpha": float(rng.uniform(-3, 3)), "L": float(rng.uniform(0.1, 2))}
 
 
+def _radii(rng):
+    return {n: float(rng.uniform(0.1, 50)) for n in ("r_m", "r_e", "r_l")}
+
+
+def _reduction(a, b):
+    def ref(p):
+        from .models.gear_train import GEAR_NAMES, gear_train
+        return gear_train(p["r_m"], p["r_e"], p["r_l"]).reduction(GEAR_NAMES[a], GEAR_NAMES[b])
+    return ref
+
+
+_n_me, _n_el, _n = _reduction(0, 1), _reduction(1, 2), _reduction(0, 2)
+
 _CHECKS_REMARK = ("nothing to hand in: this step checks the results above by independent routes; "
                   "do the same with yours (the check cells above already compared them with the package).")
 
@@ -271,7 +284,7 @@ STEPS: dict[str, dict[int, Step]] = {
         Step(5, "", remark="nothing to hand in: the hint's checks with simpler data; try them on your "
                            "matrix of Step 4 ($d = 2\\pi r$, $d = \\pi r / 2$, $\\vartheta = \\pi/2$)."),
         Step(6, "the final pose ${}^w\\boldsymbol{T}_c$ with the exam's data (its first three rows)",
-             groups=("wTc",)),
+             groups=("R", "p")),
     )},
     "ex3": {s.number: s for s in (
         Step(1, "", remark="nothing is checked here: the DH frames are a choice (signs, origins), so no one "
@@ -287,14 +300,20 @@ STEPS: dict[str, dict[int, Step]] = {
                 "prismatic limits and $L$",
              formulas=(Formula("area", r"the area $A(q_{1m}, q_{1M}, q_{2m}, q_{2M}, L)$, a sympy expression",
                                ("q_1m", "q_1M", "q_2m", "q_2M", "L"), _area, (), _area_point),)),
-        Step(6, "the area of the workspace with the book's numeric data", groups=("area",)),
+        Step(6, "the area of the workspace with the book's numeric data, and how far it reaches",
+             groups=("area", "xmax", "ymin")),
     )},
     "ex4": {s.number: s for s in (
-        Step(1, "the three transmission ratios", groups=("ratios",)),
+        Step(1, "the three transmission ratios as functions of the radii",
+             formulas=tuple(Formula(name, what, ("r_m", "r_e", "r_l"), ref, (), _radii, assumptions="positive=True")
+                            for name, what, ref in (
+                                ("n_me", r"$n_{me}$, motor to middle gear", _n_me),
+                                ("n_el", r"$n_{el}$, middle to link gear", _n_el),
+                                ("n", r"$n$, motor to link gear", _n)))),
         Step(2, "the link inertia that optimizes the torque transmission", groups=("J_l",)),
         Step(3, "the link acceleration with that inertia", groups=("ddtheta_l",)),
-        Step(4, "the encoder's pulses per turn and the lines on its disc", groups=("encoder",)),
-        Step(5, "the motor speed read by the encoder, in turns/s and rad/s", groups=("speed",)),
+        Step(4, "the encoder's pulses per turn and the lines on its disc", groups=("N", "N_e")),
+        Step(5, "the motor speed read by the encoder, in rad/s", groups=("dtheta_m_rad",)),
     )},
     "ex5": {s.number: s for s in (
         Step(1, "", remark="nothing is checked here: the frames are those of Fig. 7; the signs of "
@@ -311,7 +330,7 @@ STEPS: dict[str, dict[int, Step]] = {
                 "(the singularities are where it vanishes)",
              formulas=(Formula("det_J", r"$\det J(q_1, q_2, q_3, q_4, L)$, a sympy expression",
                                ("q_1", "q_2", "q_3", "q_4", "L"), _det_j, (), _rppr_q),)),
-        Step(5, "the case and the solutions of each of the four targets", groups=("r_d1", "r_d2", "r_d3", "r_d4")),
+        Step(5, "the case and the solutions of each of the four targets", groups=tuple(f"{g}{k}" for k in range(1, 5) for g in ("kind", "q"))),
         Step(6, "the radius of the cylinder about $z_0$ whose outside is $WS_1(\\alpha)$",
              formulas=(Formula("radius", r"the radius $\rho(\alpha, L)$, a sympy expression", ("alpha", "L"), _ws1,
                                (), _ws1_point),)),
@@ -446,7 +465,8 @@ class StepReport:
         return "\n".join(lines)
 
     def _repr_markdown_(self) -> str:
-        return "\n\n".join(self.text().split("\n"))
+        head, *rest = self.text().split("\n")
+        return "\n\n".join([f"**{head}**", *rest])
 
     def __repr__(self) -> str:
         return self.text()
@@ -521,7 +541,8 @@ def _answer_source(boxes=(), formulas=()) -> str:
         lines.append(f"{', '.join(f.symbols)} = sp.symbols({names!r}, {f.assumptions})")
     lines.append("answer = {")
     for b in boxes:
-        asked = "a word" if b.decimals is None else (f"{b.decimals} decimals" if b.decimals else "a whole number")
+        asked = "a word" if b.decimals is None else (
+            f"{b.decimals} decimal{'s' if b.decimals != 1 else ''}" if b.decimals else "a whole number")
         lines.append(f"    {b.key!r}: ...,  # {asked}")
     for f in formulas:
         lines.append(f"    {f.name!r}: ...,  # a sympy expression of {', '.join(f.symbols)}")

@@ -111,4 +111,5 @@ def test_a_student_notebook_says_right_and_wrong(server, page):
     _shot(page, "student-wrong.png")
     assert wrong["errors"] == [], wrong["errors"]
     assert "not yet" in wrong["text"] and "✘ not this one" in wrong["text"], f"a wrong answer got {wrong['text']!r}"
+    assert "Hint:" in wrong["text"], f"the near miss J_m n got no hint: {wrong['text']!r}"
     TIMES["student notebook: open, run, two checks [s]"] = time.perf_counter() - start
