@@ -216,7 +216,7 @@ def test_inverse_kinematics_either_branch_through_the_forward_kinematics():
         q = sp.Matrix([q1, pz - L * sp.sin(alpha), q3, alpha])
         assert ex5.step(3, {"q": q}).right, sign
         assert not ex5.step(3, {"q": sp.Matrix([q1 + 0.1, q[1], q3, alpha])}).right
-    q_sym = sp.symbols("q_1:5", real=True)
+    q_sym = sp.symbols("q1:5", real=True)
     assert ex5.step(4, {"det_J": q_sym[2]}).right and not ex5.step(4, {"det_J": -q_sym[2]}).right
     assert ex5.step(6, {"radius": sp.Abs(L * sp.cos(alpha))}).right
     assert ex5.step(6, {"radius": "L*Abs(cos(alpha))"}).right                 # a string sympy parses
@@ -229,7 +229,7 @@ def test_the_area_formula_of_the_chapter_is_right():
     ex3 = checker("ex3")
     assert ex3.step(5, {"area": area}).right
     assert not ex3.step(5, {"area": D1 * D2}).right
-    q1, q2, q3 = sp.symbols("q_1 q_2 q_3", real=True)
+    q1, q2, q3 = sp.symbols("q1 q2 q3", real=True)
     assert ex3.step(4, {"p_e": sp.Matrix([q2 - L * sp.sin(q3), q1 + L * sp.cos(q3), 0])}).right
     assert ex3.step(4, {"p_e": [q2 - L * sp.sin(q3), q1 + L * sp.cos(q3), 0]}).right     # a list
 

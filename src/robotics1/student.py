@@ -164,13 +164,13 @@ def _wtc(p):
 
 
 def _ppr_point(rng):
-    return {"q_1": float(rng.uniform(-2, 2)), "q_2": float(rng.uniform(-2, 2)), "q_3": float(rng.uniform(-3, 3)),
+    return {"q1": float(rng.uniform(-2, 2)), "q2": float(rng.uniform(-2, 2)), "q3": float(rng.uniform(-3, 3)),
             "L": float(rng.uniform(0.1, 2))}
 
 
 def _ppr_position(p):
     from .models.ppr_robot import dh_chain
-    return np.asarray(dh_chain(p["L"]).fk([p["q_1"], p["q_2"], p["q_3"]]), dtype=float)[:3, 3]
+    return np.asarray(dh_chain(p["L"]).fk([p["q1"], p["q2"], p["q3"]]), dtype=float)[:3, 3]
 
 
 def _area_point(rng):
@@ -189,18 +189,18 @@ def _area(p):
 
 
 def _rppr_q(rng):
-    return {"q_1": float(rng.uniform(-3, 3)), "q_2": float(rng.uniform(-2, 2)), "q_3": float(rng.uniform(-2, 2)),
-            "q_4": float(rng.uniform(-3, 3)), "L": float(rng.uniform(0.2, 2))}
+    return {"q1": float(rng.uniform(-3, 3)), "q2": float(rng.uniform(-2, 2)), "q3": float(rng.uniform(-2, 2)),
+            "q4": float(rng.uniform(-3, 3)), "L": float(rng.uniform(0.2, 2))}
 
 
 def _t04(p):
     from .models.rppr_robot import dh_chain
-    return np.asarray(dh_chain(p["L"]).fk([p["q_1"], p["q_2"], p["q_3"], p["q_4"]]), dtype=float)
+    return np.asarray(dh_chain(p["L"]).fk([p["q1"], p["q2"], p["q3"], p["q4"]]), dtype=float)
 
 
 def _det_j(p):
     from .models.rppr_robot import jacobian_determinant
-    return jacobian_determinant([p["q_1"], p["q_2"], p["q_3"], p["q_4"]], p["L"])
+    return jacobian_determinant([p["q1"], p["q2"], p["q3"], p["q4"]], p["L"])
 
 
 def _regular_target(rng):
@@ -295,7 +295,7 @@ STEPS: dict[str, dict[int, Step]] = {
                            "Step 4 checks the position they give."),
         Step(4, "the position ${}^w\\boldsymbol{p}_e$ of the gripper in the world frame of Fig. 2",
              formulas=(Formula("p_e", r"${}^w\boldsymbol{p}_e(q_1, q_2, q_3, L)$, a 3×1 sympy Matrix",
-                               ("q_1", "q_2", "q_3", "L"), _ppr_position, (3, 1), _ppr_point),)),
+                               ("q1", "q2", "q3", "L"), _ppr_position, (3, 1), _ppr_point),)),
         Step(5, "the area of the primary workspace for the exam's range of $q_3$, as a function of the "
                 "prismatic limits and $L$",
              formulas=(Formula("area", r"the area $A(q_{1m}, q_{1M}, q_{2m}, q_{2M}, L)$, a sympy expression",
@@ -320,7 +320,7 @@ STEPS: dict[str, dict[int, Step]] = {
                            "$\\boldsymbol{q}$ are read from the figure."),
         Step(2, "the direct kinematics ${}^0\\boldsymbol{T}_4(\\boldsymbol{q})$ from Table 1",
              formulas=(Formula("T04", r"${}^0\boldsymbol{T}_4(q_1, q_2, q_3, q_4, L)$, a 4×4 sympy Matrix",
-                               ("q_1", "q_2", "q_3", "q_4", "L"), _t04, (4, 4), _rppr_q),)),
+                               ("q1", "q2", "q3", "q4", "L"), _t04, (4, 4), _rppr_q),)),
         Step(3, "one solution $\\boldsymbol{q}$ of the inverse kinematics in closed form (either branch)",
              formulas=(Formula("q", r"$\boldsymbol{q}(p_x, p_y, p_z, \alpha, L)$ = $(q_1, q_2, q_3, q_4)$, "
                                "a 4×1 sympy Matrix (checked through the forward kinematics at regular targets)",
@@ -329,7 +329,7 @@ STEPS: dict[str, dict[int, Step]] = {
         Step(4, "the determinant of the Jacobian $J = \\partial\\boldsymbol{r}/\\partial\\boldsymbol{q}$ "
                 "(the singularities are where it vanishes)",
              formulas=(Formula("det_J", r"$\det J(q_1, q_2, q_3, q_4, L)$, a sympy expression",
-                               ("q_1", "q_2", "q_3", "q_4", "L"), _det_j, (), _rppr_q),)),
+                               ("q1", "q2", "q3", "q4", "L"), _det_j, (), _rppr_q),)),
         Step(5, "the case and the solutions of each of the four targets", groups=tuple(f"{g}{k}" for k in range(1, 5) for g in ("kind", "q"))),
         Step(6, "the radius of the cylinder about $z_0$ whose outside is $WS_1(\\alpha)$",
              formulas=(Formula("radius", r"the radius $\rho(\alpha, L)$, a sympy expression", ("alpha", "L"), _ws1,
