@@ -42,7 +42,7 @@ def link_notebook(app, doctree, docname):
         return
     href = relative_uri(app.builder.get_target_uri(docname), f"{FOLDER}/{name}")
     html = (f'<p class="r1-student-link"><a href="{href}" download="{name}">Download the student notebook '
-            f'(<code>{name}</code>)</a>: every step with an answer cell to fill in and a check that says '
+            f'(<code>{name}</code>)</a>: each answer with a cell to fill in and a check that says '
             'right or wrong, for JupyterLab with the book\'s package installed.</p>')
     title = next(iter(section.findall(nodes.title)), None)
     section.insert(section.index(title) + 1 if title is not None else 0, nodes.raw("", html, format="html"))

@@ -113,3 +113,52 @@ def test_a_student_notebook_says_right_and_wrong(server, page):
     assert "not yet" in wrong["text"] and "✘ not this one" in wrong["text"], f"a wrong answer got {wrong['text']!r}"
     assert "Hint:" in wrong["text"], f"the near miss J_m n got no hint: {wrong['text']!r}"
     TIMES["student notebook: open, run, two checks [s]"] = time.perf_counter() - start
+
+
+PRACTICE = "practice-seed-1-student.ipynb"
+
+# what a reader sees in a notebook's Markdown: images (cell attachments) loaded, math typeset, no raw MyST
+MARKDOWN_JS = """
+async ({path, timeoutMs}) => {
+  const panel = window.__r1.panels[path];
+  const cells = panel.content.widgets.filter(c => c.model.type === 'markdown');
+  const images = cells.flatMap(c => [...c.node.querySelectorAll('.jp-Cell-inputWrapper img')]);
+  const deadline = performance.now() + timeoutMs;
+  await Promise.all(images.map(img => Promise.race([img.decode().catch(() => null),
+      new Promise(r => setTimeout(r, Math.max(0, deadline - performance.now())))])));
+  const text = node => {
+    const copy = node.cloneNode(true);
+    copy.querySelectorAll('.katex-mathml, mjx-assistive-mml, annotation, script, style, '
+                          + '.jp-InputArea-editor, .jp-InputPrompt').forEach(n => n.remove());
+    return copy.textContent;
+  };
+  return {
+    images: images.map(img => ({loaded: img.complete && img.naturalWidth > 0,
+                                 shown: img.getBoundingClientRect().width, alt: img.alt})),
+    unrendered: cells.filter(c => !c.rendered).length,
+    raw: cells.map(c => text(c.node.querySelector('.jp-Cell-inputWrapper')))
+              .filter(t => /(```|:::)\\s*\\{[\\w-]+\\}|\\$/.test(t)).map(t => t.slice(0, 80)),
+    typeset: cells.reduce((n, c) => n + c.node.querySelectorAll('.katex, mjx-container').length, 0),
+  };
+}
+"""
+
+
+def test_a_practice_student_notebook_shows_its_statements_and_figures(server, page):
+    from robotics1 import student
+
+    start = time.perf_counter()
+    nbformat.write(student.student_practice(1), str(server.root / PRACTICE))
+    opened = page.evaluate(OPEN_RUN_JS, PRACTICE)
+    assert opened["ok"], "run-all of the practice student notebook did not run every cell"
+    last_check = max(i for i, r in enumerate(opened["roles"]) if r == "check")
+    out = page.evaluate(OUTPUT_JS, {"path": PRACTICE, "cell": last_check, "before": None,
+                                    "timeoutMs": lab.TIMEOUT_MS})
+    assert out["errors"] == [], f"errors after run-all: {out['errors']}"
+    assert "empty" in out["text"]
+    seen = page.evaluate(MARKDOWN_JS, {"path": PRACTICE, "timeoutMs": lab.TIMEOUT_MS})
+    _shot(page, "practice-student.png")
+    assert len(seen["images"]) == 2 and all(i["loaded"] and i["shown"] > 0 for i in seen["images"]), seen["images"]
+    assert seen["unrendered"] == 0 and seen["raw"] == [], seen["raw"][:3]
+    assert seen["typeset"] > 10, "the statements' math is not typeset"
+    TIMES["practice student notebook: open, run, read [s]"] = time.perf_counter() - start
