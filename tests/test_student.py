@@ -167,7 +167,8 @@ def test_numeric_steps_right_and_wrong():
     assert "✔" in check.step(4, {"N": str(a["N"]), "N_e": str(a["N_e"])})._repr_markdown_()
     r_m, r_e, r_l = sp.symbols("r_m r_e r_l", positive=True)
     assert check.step(1, {"n_me": r_e / r_m, "n_el": r_l / r_e, "n": r_l / r_m}).right
-    assert not check.step(1, {"n_me": r_m / r_e, "n_el": r_l / r_e, "n": r_l / r_m}).right
+    inverted = check.step(1, {"n_me": r_m / r_e, "n_el": r_l / r_e, "n": r_l / r_m})
+    assert not inverted.right and "inverse ratio" in inverted.text()
 
 
 def test_either_yxy_solution_order_is_right():
@@ -192,6 +193,8 @@ def test_formulas_any_equivalent_form_right_a_different_one_wrong():
     assert ex1.step(1, {"R_in": R}).right
     assert ex1.step(1, {"R_in": sp.expand_trig(sp.expand(R))}).right           # written otherwise
     assert not ex1.step(1, {"R_in": R.T}).right
+    fixed = ex1.step(1, {"R_in": rot_y(gamma) @ rot_x(beta) @ rot_z(alpha)})
+    assert not fixed.right and "fixed axes" in fixed.text()                    # the near miss's hint
     assert not ex1.step(1, {"R_in": R[:2, :]}).right                           # wrong shape
     other = sp.Symbol("x")
     verdict = check_formula(STEPS["ex1"][1].formulas[0], R.subs(alpha, other))
@@ -203,7 +206,7 @@ def test_formulas_any_equivalent_form_right_a_different_one_wrong():
     rod = sp.eye(3) + sp.sin(theta) * S + (1 - sp.cos(theta)) * S * S
     assert ex1.step(2, {"R_fin": rod}).right
     assert ex1.step(2, {"R_fin": r * r.T + (sp.eye(3) - r * r.T) * sp.cos(theta) + S * sp.sin(theta)}).right
-    assert not ex1.step(2, {"R_fin": rod.T}).right
+    assert "−θ" in ex1.step(2, {"R_fin": rod.T}).text()
 
 
 def test_inverse_kinematics_either_branch_through_the_forward_kinematics():

@@ -82,6 +82,8 @@ class Formula:
     ``through`` (optional) maps the student's value at a point before the
     comparison (e.g. joint values through the forward kinematics, so that
     either inverse-kinematics branch and any equivalent ATAN2 form are right).
+    ``misses`` are the near misses of the usual mistakes: ``(function of a sample point,
+    hint)`` pairs; a wrong answer that agrees with one of them gets its hint.
     """
 
     name: str
@@ -92,6 +94,7 @@ class Formula:
     sample: Callable | None = None
     through: Callable | None = None
     assumptions: str = "real=True"
+    misses: tuple = ()
 
     def point(self, rng) -> dict:
         """One sample point (symbol name -> float)."""
@@ -121,9 +124,18 @@ def _r_in(p):
     return rotation_from_euler("ZXY", (p["alpha"], p["beta"], p["gamma"]), axes="moving")
 
 
+def _r_in_fixed(p):
+    from .rotations import rotation_from_euler
+    return rotation_from_euler("ZXY", (p["alpha"], p["beta"], p["gamma"]), axes="fixed")
+
+
 def _r_fin(p):
     from .rotations import rotation_from_axis_angle
     return rotation_from_axis_angle((p["r_x"], p["r_y"], p["r_z"]), p["theta"])
+
+
+def _r_fin_back(p):
+    return _r_fin(p).T
 
 
 def _unit_axis(rng):
@@ -135,6 +147,11 @@ def _unit_axis(rng):
 def _r_rpy(p):
     from .rotations import rotation_from_euler
     return rotation_from_euler("YXY", (p["phi"], p["chi"], p["psi"]), axes="fixed")
+
+
+def _r_rpy_moving(p):
+    from .rotations import rotation_from_euler
+    return rotation_from_euler("YXY", (p["phi"], p["chi"], p["psi"]), axes="moving")
 
 
 def _cyl(rng):
@@ -241,6 +258,10 @@ def _reduction(a, b):
     return ref
 
 
+def _inverse(ref):
+    return lambda p: 1 / ref(p)
+
+
 _n_me, _n_el, _n = _reduction(0, 1), _reduction(1, 2), _reduction(0, 2)
 
 _CHECKS_REMARK = ("nothing to hand in: this step checks the results above by independent routes; "
@@ -252,16 +273,24 @@ STEPS: dict[str, dict[int, Step]] = {
     "ex1": {s.number: s for s in (
         Step(1, "the rotation matrix of the ZXY Euler angles about moving axes, as a function of the angles",
              formulas=(Formula("R_in", r"$\boldsymbol{R}_{in}(\alpha, \beta, \gamma)$, a 3×3 sympy Matrix",
-                               ("alpha", "beta", "gamma"), _r_in, (3, 3)),)),
+                               ("alpha", "beta", "gamma"), _r_in, (3, 3),
+                               misses=((_r_in_fixed, "This is the ZXY sequence about the fixed axes, "
+                                                     "R_y(γ) R_x(β) R_z(α): about moving axes each rotation "
+                                                     "post-multiplies, R_z(α) R_x(β) R_y(γ)."),)),)),
         Step(2, "Rodrigues' formula: the rotation about the unit axis $\\boldsymbol{r}$ by $\\theta$",
              formulas=(Formula("R_fin", r"$\boldsymbol{R}(\boldsymbol{r}, \theta)$ for a unit axis "
                                r"$\boldsymbol{r} = (r_x, r_y, r_z)$, a 3×3 sympy Matrix",
-                               ("r_x", "r_y", "r_z", "theta"), _r_fin, (3, 3), _unit_axis),)),
+                               ("r_x", "r_y", "r_z", "theta"), _r_fin, (3, 3), _unit_axis,
+                               misses=((_r_fin_back, "This is the rotation by −θ (the transpose): the sign "
+                                                     "of the S(r) sin θ term is +."),)),)),
         Step(3, "the relative rotation $\\boldsymbol{R}_{if} = \\boldsymbol{R}_i^T\\boldsymbol{R}_f$ with the "
                 "exam's data", groups=("R_if",)),
         Step(4, "the rotation matrix of the RPY angles about the fixed axes YXY, as a function of the angles",
              formulas=(Formula("R_rpy", r"$\boldsymbol{R}(\phi, \chi, \psi)$ of YXY about fixed axes, "
-                               "a 3×3 sympy Matrix", ("phi", "chi", "psi"), _r_rpy, (3, 3)),)),
+                               "a 3×3 sympy Matrix", ("phi", "chi", "psi"), _r_rpy, (3, 3),
+                               misses=((_r_rpy_moving, "This is YXY about the moving axes, R_y(φ) R_x(χ) "
+                                                       "R_y(ψ): about fixed axes each rotation pre-multiplies, "
+                                                       "R_y(ψ) R_x(χ) R_y(φ)."),)),)),
         Step(5, "$\\sigma$ and both solutions $(\\phi, \\chi, \\psi)$ of the inverse problem (in either order)",
              groups=("sigma", "angles")),
         Step(6, "", remark=_CHECKS_REMARK),
@@ -305,7 +334,10 @@ STEPS: dict[str, dict[int, Step]] = {
     )},
     "ex4": {s.number: s for s in (
         Step(1, "the three transmission ratios as functions of the radii",
-             formulas=tuple(Formula(name, what, ("r_m", "r_e", "r_l"), ref, (), _radii, assumptions="positive=True")
+             formulas=tuple(Formula(name, what, ("r_m", "r_e", "r_l"), ref, (), _radii, assumptions="positive=True",
+                                    misses=((_inverse(ref), "This is the inverse ratio: a reduction n is the "
+                                                            "driven gear's radius over the driving one's, "
+                                                            "n_me = r_e / r_m > 1 here."),))
                             for name, what, ref in (
                                 ("n_me", r"$n_{me}$, motor to middle gear", _n_me),
                                 ("n_el", r"$n_{el}$, middle to link gear", _n_el),
@@ -403,7 +435,8 @@ def check_formula(formula: Formula, value, samples: int = FORMULA_SAMPLES, tol: 
         return FormulaVerdict(formula.name, "wrong", f"uses {', '.join(unknown)}; the symbols are "
                                                      f"{', '.join(formula.symbols)}")
     rng = np.random.default_rng(SAMPLE_SEED)
-    worst = 0.0
+    refs = [formula.reference, *(f for f, _ in formula.misses)]
+    worst = [0.0] * len(refs)
     for _ in range(samples):
         point = formula.point(rng)
         subs = {free[n]: point[n] for n in free}
@@ -416,15 +449,22 @@ def check_formula(formula: Formula, value, samples: int = FORMULA_SAMPLES, tol: 
         got = got.real
         if formula.through is not None:
             got = formula.through(got, point)
-        ref = np.asarray(formula.reference(point), dtype=float)
-        got = np.reshape(got, ref.shape) if got.size == ref.size else got
-        if got.shape != ref.shape:
-            return FormulaVerdict(formula.name, "wrong", f"expected {ref.size} values, got {got.size}")
-        worst = max(worst, float(np.max(np.abs(got - ref), initial=0.0)) / max(1.0, float(np.max(np.abs(ref)))))
-    if worst <= tol:
+        for k, ref_of in enumerate(refs):
+            ref = np.asarray(ref_of(point), dtype=float)
+            if got.size != ref.size:
+                if k == 0:
+                    return FormulaVerdict(formula.name, "wrong", f"expected {ref.size} values, got {got.size}")
+                worst[k] = math.inf
+                continue
+            gap = np.abs(np.reshape(got, ref.shape) - ref)
+            worst[k] = max(worst[k], float(np.max(gap, initial=0.0)) / max(1.0, float(np.max(np.abs(ref)))))
+    if worst[0] <= tol:
         return FormulaVerdict(formula.name, "right", f"equal to the package's at {samples} sample points")
-    return FormulaVerdict(formula.name, "wrong", "differs from the right formula at sample points "
-                                                 "(the same for every equivalent form)")
+    for (_, hint), w in zip(formula.misses, worst[1:]):
+        if w <= tol:
+            return FormulaVerdict(formula.name, "wrong", hint)
+    return FormulaVerdict(formula.name, "wrong", "differs from the right result at sample values of the symbols "
+                                                 "(an equivalent form would agree at every one)")
 
 
 def _typed(value):
@@ -500,7 +540,7 @@ class Checker:
     def group(self, name: str, answer: dict) -> StepReport:
         """The verdict on the boxes of the answer key's group ``name``."""
         report = self.key.grade({k: _typed(v) for k, v in dict(answer).items()}, groups=(name,))
-        return StepReport(self.key.group(name).title if hasattr(self.key, "group") else name, report)
+        return StepReport(self.key.group(name).title, report)
 
 
 def checker(exercise: str, data: dict | None = None) -> Checker:
