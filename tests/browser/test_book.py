@@ -305,6 +305,23 @@ def test_notebook_downloadable(book, page_name):
     assert nb.get("cells"), f"{page_name}: the downloaded notebook has no cells"
 
 
+def test_student_notebook_linked(book, page_name):
+    """Each chapter and Practice page links its student notebook (robotics1.student), which the
+    build put beside the pages: answer and check cells, no solution."""
+    from robotics1.student import ROLE
+
+    if not (is_chapter(book, page_name) or re.fullmatch(r".*practice/seed-\d+", page_name)):
+        pytest.skip("not a chapter or a Practice set")
+    links = [a["href"] for a in soup_of(book, page_name).select(".bd-article .r1-student-link a[download][href]")]
+    assert len(links) == 1, f"{page_name}: expected one student notebook link, got {links}"
+    target = (book / f"{page_name}.html").parent / links[0]
+    assert target.is_file(), f"{page_name}: the student notebook link {links[0]} leads to no file"
+    text = target.read_text(encoding="utf-8")
+    roles = [c.get("metadata", {}).get(ROLE) for c in json.loads(text)["cells"]]
+    assert roles.count("check") >= 3 and roles.count("answer") == roles.count("check"), f"{page_name}: {roles}"
+    assert "solution-start" not in text, f"{page_name}: a solution is left in {links[0]}"
+
+
 # ---------------------------------------------------------------- opening the solutions
 
 def test_solutions_hidden_until_opened(pages, book, page_name):
