@@ -244,3 +244,36 @@ def test_write_all_writes_every_notebook(tmp_path):
         nbformat.validate(nbformat.read(str(p), as_version=4))
     assert student.notebook_name("seed-2") == "practice-seed-2-student.ipynb"
     assert np.isfinite(len(written))
+
+
+@pytest.mark.parametrize("ex", sorted(STEPS))
+def test_the_exams_own_answers_are_right_at_every_numeric_step(ex):
+    """Typed from the key's first right alternative (each box's value, at its decimals, as text)."""
+    check = checker(ex)
+    key = answer_key(ex)
+    for step in STEPS[ex].values():
+        if not step.groups:
+            continue
+        typed = {}
+        for g in key.groups:
+            if g.name in step.groups:
+                decimals = {b.key: b.decimals for b in g.boxes}
+                for c in g.right[0].conditions:
+                    (box, _), = c.terms
+                    typed[box] = c.value if isinstance(c.value, str) else f"{c.value:.{decimals[box]}f}"
+        report = check.step(step.number, typed)
+        assert report.right, f"{ex} step {step.number}: {report.text()}"
+
+
+def test_the_cylinders_formulas_from_the_model_are_right():
+    from robotics1.models.rolling_cylinder import cylinder_pose, initial_pose, rolling
+    from robotics1.transforms import rotation_transform
+
+    h, r = sp.symbols("h r", positive=True)
+    d, vartheta, varphi = sp.symbols("d vartheta varphi", real=True)
+    ex2 = checker("ex2")
+    assert ex2.step(1, {"wTc_in": initial_pose(h, r)}).right
+    assert ex2.step(2, {"T_d": rolling(d, r)}).right and not ex2.step(2, {"T_d": rolling(-d, r)}).right
+    assert ex2.step(3, {"T_2": rotation_transform("z", vartheta) @ initial_pose(h, r) @ rolling(d, r)}).right
+    assert ex2.step(4, {"wTc": cylinder_pose(h, r, d, vartheta, varphi)}).right
+    assert not ex2.step(4, {"wTc": cylinder_pose(h, r, d, varphi, vartheta)}).right
