@@ -277,3 +277,12 @@ def test_the_cylinders_formulas_from_the_model_are_right():
     assert ex2.step(3, {"T_2": rotation_transform("z", vartheta) @ initial_pose(h, r) @ rolling(d, r)}).right
     assert ex2.step(4, {"wTc": cylinder_pose(h, r, d, vartheta, varphi)}).right
     assert not ex2.step(4, {"wTc": cylinder_pose(h, r, d, varphi, vartheta)}).right
+
+
+def test_a_malformed_formula_is_wrong_not_an_error():
+    f = STEPS["ex5"][3].formulas[0]
+    px, py = sp.symbols("p_x p_y", real=True)
+    assert check_formula(f, sp.Matrix([px, py])).status == "wrong"                 # 2 values, not 4
+    assert check_formula(f, "p_x +* 2").status == "wrong"                          # not an expression
+    assert check_formula(f, [..., ...]).status == "wrong"
+    assert check_formula(f, ...).status == "empty"

@@ -362,7 +362,8 @@ STEPS: dict[str, dict[int, Step]] = {
                 "(the singularities are where it vanishes)",
              formulas=(Formula("det_J", r"$\det J(q_1, q_2, q_3, q_4, L)$, a sympy expression",
                                ("q1", "q2", "q3", "q4", "L"), _det_j, (), _rppr_q),)),
-        Step(5, "the case and the solutions of each of the four targets", groups=tuple(f"{g}{k}" for k in range(1, 5) for g in ("kind", "q"))),
+        Step(5, "the case and the solutions of each of the four targets",
+             groups=tuple(f"{g}{k}" for k in range(1, 5) for g in ("kind", "q"))),
         Step(6, "the radius of the cylinder about $z_0$ whose outside is $WS_1(\\alpha)$",
              formulas=(Formula("radius", r"the radius $\rho(\alpha, L)$, a sympy expression", ("alpha", "L"), _ws1,
                                (), _ws1_point),)),
@@ -448,6 +449,9 @@ def check_formula(formula: Formula, value, samples: int = FORMULA_SAMPLES, tol: 
             return FormulaVerdict(formula.name, "wrong", "complex values at some points")
         got = got.real
         if formula.through is not None:
+            if got.size != math.prod(formula.shape):
+                return FormulaVerdict(formula.name, "wrong", f"expected {math.prod(formula.shape)} values, "
+                                                             f"got {got.size}")
             got = formula.through(got, point)
         for k, ref_of in enumerate(refs):
             ref = np.asarray(ref_of(point), dtype=float)
@@ -643,8 +647,9 @@ def student_chapter(path) -> dict:
         out.append(cell)
         if k == 0:
             out.append(_md(_intro(f"Exercise {exercise[-1]}"), "intro"))
-    out.append(_code(f'import sympy as sp\n\nfrom robotics1.student import checker\n\ncheck = checker("{exercise}")   # the exam\'s data',
-                     "setup"))
+    setup = ["import sympy as sp", "", "from robotics1.student import checker", "",
+             f'check = checker("{exercise}")   # the exam\'s data']
+    out.append(_code("\n".join(setup), "setup"))
     seen = []
     for cell in cells[first:]:
         m = STEP_HEADING.match(cell.source) if cell.cell_type == "markdown" else None
