@@ -212,13 +212,15 @@ def recheck_scroll(page) -> None:
 
 
 def open_all_solutions(page) -> None:
-    """Open every solution dropdown and toggle of the page, as a reader who has tried, and wait
+    """Open every solution dropdown, toggle and step of the page, as a reader who has tried, and wait
     until their content is fully shown."""
     page.evaluate("""() => {
         document.querySelectorAll('.bd-article .solution.toggle-hidden > .admonition-title .toggle-button, '
                                   + '.bd-article .toggle-hidden > .admonition-title .toggle-button')
             .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
-        document.querySelectorAll('.bd-article details.toggle-details').forEach(d => { d.open = true; });
+        // toggles, and the Practice solutions' steps (sphinx-design drop-downs)
+        document.querySelectorAll('.bd-article details.toggle-details, .bd-article details.sd-dropdown')
+            .forEach(d => { d.open = true; });
     }""")
     # the content fades in: until every fade has ended, and all of it is fully shown
     # (while a fade is at opacity 0, its text is not seen)

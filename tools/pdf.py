@@ -38,6 +38,7 @@ import yaml
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 from tools.book_pages import settle  # noqa: E402  (the browser tests' wait: MathJax, fonts, images)
+from robotics1.paper import offline_context  # noqa: E402  (the one offline print context)
 
 OUT = ROOT / "_build" / "pdf" / "robotics1-midterm-2024-11-22.pdf"
 CHROMIUM = os.environ.get("ROBOTICS1_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
@@ -45,7 +46,6 @@ ARGS = ["--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background
         "--disable-component-update", "--disable-sync", "--host-resolver-rules=MAP * ~NOTFOUND"]
 MARGIN = {"top": "14mm", "bottom": "17mm", "left": "13mm", "right": "13mm"}   # as print.css's @page
 A4_CSS_PX = 794          # 210 mm at 96 px per inch: the layout width the print uses
-TIMEOUT_MS = 60_000
 TITLE = "Robotics 1 — Midterm of 22 November 2024, solved"
 
 
@@ -129,19 +129,7 @@ def print_pages(html: pathlib.Path, pages: list[str], browser=None):
 
 def _print_with(browser, html, pages):
     out = []
-    context = browser.new_context(offline=True, service_workers="block",
-                                  viewport={"width": A4_CSS_PX, "height": 1123})
-    context.set_default_timeout(TIMEOUT_MS)
-    blocked = []
-
-    def route(r):
-        if r.request.url.startswith(("file:", "data:", "blob:", "about:")):
-            r.continue_()
-        else:
-            blocked.append(r.request.url)
-            r.abort("internetdisconnected")
-
-    context.route("**/*", route)
+    context, blocked = offline_context(browser, A4_CSS_PX)
     try:
         for name in pages:
             page = context.new_page()

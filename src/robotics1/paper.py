@@ -51,7 +51,7 @@ import shutil
 
 __all__ = ["EXAM", "PAPER_DPI", "PaperError", "exam_variant", "markdown_html", "paper_html", "key_html",
            "printed_answers", "answer_numbers", "data_numbers", "numbers_in", "find_mathjax", "find_chromium",
-           "require", "print_pdf", "write_paper"]
+           "require", "offline_context", "print_pdf", "write_paper"]
 
 #: The exam's own header (the first page and the last line of its text,
 #: ``/work/shared/exam/midterm-2024-11-22.md``): course, test, date, duration, rules.
@@ -370,6 +370,26 @@ def _footer(label: str) -> str:
             f'{html.escape(label)} — <span class="pageNumber"></span> / <span class="totalPages"></span></div>')
 
 
+def offline_context(browser, width: int = 794):
+    """A browser context for printing on A4 (``width``: the layout width, 794 CSS px = 210 mm),
+    offline: only ``file:``, ``data:``, ``blob:`` and ``about:`` requests go through, every other
+    one is aborted and listed in the returned list (the book's PDF and the paper both use it).
+    Returns ``(context, blocked)``."""
+    context = browser.new_context(offline=True, service_workers="block", viewport={"width": width, "height": 1123})
+    context.set_default_timeout(TIMEOUT_MS)
+    blocked: list = []
+
+    def route(r):
+        if r.request.url.startswith(("file:", "data:", "blob:", "about:")):
+            r.continue_()
+        else:
+            blocked.append(r.request.url)
+            r.abort("internetdisconnected")
+
+    context.route("**/*", route)
+    return context, blocked
+
+
 def print_pdf(page_html: pathlib.Path, pdf: pathlib.Path, footer: str, browser=None, chromium: str | None = None) -> dict:
     """Print the HTML page ``page_html`` (its files beside it) to ``pdf`` with Chromium, A4,
     offline, numbered "``footer`` — k / N" at each page's foot; what was checked before printing
@@ -386,18 +406,7 @@ def print_pdf(page_html: pathlib.Path, pdf: pathlib.Path, footer: str, browser=N
                 return print_pdf(page_html, pdf, footer, browser=browser)
             finally:
                 browser.close()
-    context = browser.new_context(offline=True, service_workers="block", viewport={"width": 794, "height": 1123})
-    context.set_default_timeout(TIMEOUT_MS)
-    blocked = []
-
-    def route(r):
-        if r.request.url.startswith(("file:", "data:", "about:")):
-            r.continue_()
-        else:
-            blocked.append(r.request.url)
-            r.abort("internetdisconnected")
-
-    context.route("**/*", route)
+    context, blocked = offline_context(browser)
     try:
         page = context.new_page()
         page.emulate_media(media="print")

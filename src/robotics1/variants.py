@@ -350,7 +350,7 @@ def _group_html(label: str, group) -> str:
         cols = max(int(c.group(3)) for c in cells)
         entries = []
         for b, c in zip(group.boxes, cells):
-            aria = f' aria-label="{_html_escape(group.title)}, row {c.group(2)}, column {c.group(3)}"'
+            aria = f' aria-label="{_html_escape(group.name)}, row {c.group(2)}, column {c.group(3)}"'
             entries.append(f'<span class="check-answer-box">{_field_html(f"{label}-{b.key}", b, aria)}{_MARK}</span>')
         asked = _asked(decimals.pop() if len(decimals) == 1 else None)
         legend = f"{_math_html(f'${group.symbol}$')}, every entry{asked}"
