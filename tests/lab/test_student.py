@@ -122,8 +122,13 @@ MARKDOWN_JS = """
 async ({path, timeoutMs}) => {
   const panel = window.__r1.panels[path];
   const cells = panel.content.widgets.filter(c => c.model.type === 'markdown');
-  const images = cells.flatMap(c => [...c.node.querySelectorAll('.jp-Cell-inputWrapper img')]);
   const deadline = performance.now() + timeoutMs;
+  // the image of every Markdown cell with an attachment drawn (on a busy machine the
+  // rendering may come after run-all has returned)
+  const withImages = cells.filter(c => Object.keys(c.model.toJSON().attachments || {}).length);
+  const ready = () => withImages.every(c => c.node.querySelector('.jp-Cell-inputWrapper img'));
+  while (!ready() && performance.now() < deadline) { await new Promise(r => setTimeout(r, 100)); }
+  const images = cells.flatMap(c => [...c.node.querySelectorAll('.jp-Cell-inputWrapper img')]);
   await Promise.all(images.map(img => Promise.race([img.decode().catch(() => null),
       new Promise(r => setTimeout(r, Math.max(0, deadline - performance.now())))])));
   const text = node => {
