@@ -70,3 +70,24 @@ def test_result_box_is_a_marked_admonition():
     for bad in ("", "two\nlines", None):
         with pytest.raises(ValueError, match="title"):
             result_markdown(bad, "x")
+
+
+def test_defaults_and_the_names_in_the_messages():
+    """Four decimals by default, the matrix named M and the decimals named in the messages,
+    the frame c by default (what robotics1 solve and the chapters rely on)."""
+    import sympy as sp
+
+    from robotics1.printing import matrix_latex, matrix_rows_text, number_text, pose_columns_latex, tuple_latex
+
+    assert matrix_rows_text([[0.123456, -2.0]]) == "  [ 0.1235  -2.0000]"
+    assert matrix_rows_text([[1.0], [-10.5]], indent="") == "[  1.0000]\n[-10.5000]"
+    assert tuple_latex((0.123456, 2)) == r"(0.1235,\ 2.0000)"
+    assert number_text(-0.0) == "0.0000" and number_text(-0.00004, 4) == "0.0000" and number_text(-0.5, 0) == "0" and number_text(-1.5, 0) == "-2"
+    assert "x_c" in pose_columns_latex(sp.eye(4)) and r"{}^w\boldsymbol{p}_c" in pose_columns_latex(sp.eye(4))
+    for bad in (lambda: matrix_latex([["a"]]), lambda: matrix_rows_text([["a"]])):
+        with pytest.raises(ValueError, match=r"Expected M\[0\]\[0\] to be a finite real number"):
+            bad()
+    with pytest.raises(ValueError, match="Expected decimals to be a whole number >= 0, got -1."):
+        number_text(1.0, -1)
+    with pytest.raises(ValueError, match="Expected decimals to be a whole number >= 0, got -1."):
+        matrix_latex([[1.0]], decimals=-1)

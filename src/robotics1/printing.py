@@ -33,7 +33,7 @@ __all__ = ["number_text", "tuple_text", "tuple_latex", "exact_tuple_latex", "mat
 
 def _numbers(values, name: str) -> np.ndarray:
     _, (rows,) = inputs({name: values}, symbolic=False)
-    return np.array(rows, dtype=float)
+    return np.array(rows)   # floats already (the numeric backend)
 
 
 def number_text(x, decimals: int = 4) -> str:
@@ -43,8 +43,8 @@ def number_text(x, decimals: int = 4) -> str:
     ('0.0000', '2.622', '-2')
     """
     decimals = integer(decimals, "decimals", minimum=0)
-    text = f"{float(x) + 0.0:.{decimals}f}"
-    return text[1:] if text.startswith("-") and float(text) == 0 else text
+    text = f"{float(x):.{decimals}f}"
+    return text[1:] if text.startswith("-") and float(text) == 0 else text   # -0.0000 -> 0.0000
 
 
 def tuple_text(values, decimals: int = 4, sep: str = ", ") -> str:
