@@ -200,3 +200,57 @@ def test_the_key_as_the_page_reads_it():
     assert all("tol" not in c for c in conds)
     degrees = [m for g in answer_key("ex1").to_json()["groups"] for m in g["misses"] if "Degrees" in m["hint"]]
     assert degrees and all(c["tol"] == 0.05 and "angle" not in c for m in degrees for c in m["conditions"])
+
+
+def _g(right, boxes=("a", "b"), misses=()):
+    from robotics1.exam.grading import Alternative, Box, Group
+
+    return Group("g", "g", tuple(Box(k, k, 4) for k in boxes), tuple(Alternative(tuple(a)) for a in right),
+                 tuple(misses))
+
+
+def test_the_verdicts_of_a_group_step_by_step():
+    """Empty, incomplete, pending, right and wrong, box by box, on groups made by hand."""
+    from robotics1.exam.grading import Alternative, combination, equal, value_box
+
+    g = _g([equal("ab", (1, 2)), equal("ab", (-1, -2))],
+           misses=[Alternative(equal("ab", (2, 1)), "swapped")])
+    assert grade_group(g, {}) == {"status": "empty", "boxes": {"a": "empty", "b": "empty"}, "hint": ""}
+    assert grade_group(g, {"a": "1"}) == {"status": "incomplete", "boxes": {"a": "right", "b": "empty"}, "hint": ""}
+    assert grade_group(g, {"b": "-2"}) == {"status": "incomplete", "boxes": {"a": "empty", "b": "right"}, "hint": ""}
+    assert grade_group(g, {"a": "7"}) == {"status": "wrong", "boxes": {"a": "wrong", "b": "empty"}, "hint": ""}
+    assert grade_group(g, {"a": "1", "b": "3"}) == {"status": "wrong", "boxes": {"a": "right", "b": "wrong"},
+                                                   "hint": ""}
+    assert grade_group(g, {"a": "-1", "b": "-2"})["status"] == "right"
+    assert grade_group(g, {"a": "2", "b": "1"}) == {"status": "wrong", "boxes": {"a": "wrong", "b": "wrong"},
+                                                   "hint": "swapped"}
+    # a combination waits for both its boxes; its tolerance is the sum of theirs
+    c = _g([(combination({"a": 1, "b": 1}, 1.0, angle=True),)])
+    assert grade_group(c, {"a": "0.5"}) == {"status": "incomplete", "boxes": {"a": "pending", "b": "empty"},
+                                            "hint": ""}
+    assert grade_group(c, {"a": "0.5", "b": "0.50008"})["status"] == "right"      # 8e-5 < 5e-5 + 5e-5
+    assert grade_group(c, {"a": "0.5", "b": "0.50011"})["status"] == "wrong"
+    # angles modulo 2 pi: two turns off too
+    t = _g([(value_box("a", 3.0, angle=True),)], boxes=("a",))
+    for typed in (3.0 - 4 * math.pi, 3.0 + 2 * math.pi, 3.0 - 2 * math.pi):
+        assert grade_group(t, {"a": f"{typed:.4f}"})["status"] == "right", typed
+    assert grade_group(_g([(value_box("a", 3.0),)], boxes=("a",)), {"a": f"{3 - 2 * math.pi:.4f}"})["status"] == "wrong"
+    # the best alternative, box by box: the one that holds most, the first of a tie
+    first_b = _g([equal("b", (9,)), equal("ab", (1, 2))])
+    assert grade_group(first_b, {"a": "1"})["boxes"] == {"a": "right", "b": "empty"}
+    tie = _g([equal("a", (1,)), equal("b", (2,))])
+    assert grade_group(tie, {"a": "1", "b": "2"}) == {"status": "right", "boxes": {"a": "right", "b": "pending"},
+                                                     "hint": ""}
+
+
+def test_degree_misses_of_the_angles_only():
+    from robotics1.exam.grading import DEGREE_TOL, Alternative, Condition, combination, degree_misses, equal, value_box
+
+    alt = Alternative((value_box("a", 0.01, angle=True), value_box("b", 2.0, angle=True), value_box("c", 3.0),
+                       combination({"a": 1, "b": 1}, 1.0, angle=True), value_box("d", 1.0, angle=True)))
+    (miss,) = degree_misses([alt], {"a", "b", "c"})
+    assert miss.conditions == (Condition((("b", 1.0),), math.degrees(2.0), False, DEGREE_TOL),)
+    assert miss.hint == r"Degrees? The angles are asked in radians (multiply degrees by $\pi/180$)."
+    assert degree_misses([alt], {"d"}, hint="h")[0].hint == "h"
+    assert degree_misses([Alternative((value_box("a", 0.005, angle=True),))], {"a"}) == ()
+    assert equal("a", (1,))[0].angle is False and equal("a", (1,), tol=0.1)[0].tol == 0.1

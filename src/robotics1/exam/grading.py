@@ -127,12 +127,12 @@ class Group:
 # ------------------------------------------------------------------ building keys
 def value_box(key, value, angle=False) -> Condition:
     """The box ``key`` holds ``value`` (a number)."""
-    return Condition(((key, 1.0),), float(value) + 0.0, angle)
+    return Condition(((key, 1.0),), float(value), angle)
 
 
 def equal(keys, values, angle=False, tol=None) -> tuple[Condition, ...]:
     """Each box of ``keys`` holds the value of ``values`` at the same place."""
-    return tuple(Condition(((k, 1.0),), float(v) + 0.0, angle, tol) for k, v in zip(keys, values))
+    return tuple(Condition(((k, 1.0),), float(v), angle, tol) for k, v in zip(keys, values))
 
 
 def word(key, text) -> Condition:
@@ -142,7 +142,7 @@ def word(key, text) -> Condition:
 
 def combination(coefs: dict, value, angle=False) -> Condition:
     """``sum(coef * box)`` is ``value`` (e.g. ``{"phi": 1, "psi": 1}`` for ``phi + psi``)."""
-    return Condition(tuple((k, float(c)) for k, c in coefs.items()), float(value) + 0.0, angle)
+    return Condition(tuple((k, float(c)) for k, c in coefs.items()), float(value), angle)
 
 
 def matrix_boxes(prefix: str, symbol: str, rows: int, cols: int, decimals: int = 4) -> tuple[Box, ...]:
