@@ -2,6 +2,7 @@
 
 import dataclasses
 import math
+import re
 
 import mpmath
 import numpy as np
@@ -210,3 +211,12 @@ def test_ppr_from_workspace_rows_are_floats_and_checked():
         ppr_robot.from_workspace(np.array([[0.0, float("nan"), 0.0]]))
     with pytest.raises(ValueError, match=r"^Expected w\[1\]\[0\] to be a number \(not a free symbol\), got x\.$"):
         ppr_robot.from_workspace(np.array([[0, 0, 0], [sp.Symbol("x"), 0, 0]], dtype=object))
+
+
+def test_cylinder_pose_refuses_a_centre_beyond_the_floats():
+    """A pose whose centre overflows names d, and says what overflowed with the data."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        with pytest.raises(ValueError, match=re.escape(
+                "Expected d such that the centre's position (h/2, d, r) turned by vartheta "
+                "(h = 1.79e+308, r = 1e+300) is finite, got 1.79e+308.")):
+            rolling_cylinder.cylinder_pose(1.79e308, 1e300, 1.79e308, math.pi / 4, 0.0)
