@@ -129,7 +129,9 @@ def test_key_holds_every_answer_and_class(made):
     assert set(paper.numbers_in(text)) >= paper.answer_numbers(solutions)
     for e in exercises:
         assert "Key steps" in text and _read(paper.markdown_html(e.solution))[0] in text
-        assert all(c in text for c in e.checks)
+        # each check, its symbols as math (as on the Practice pages)
+        assert all(_read(paper.markdown_html(variant.check_markdown(c)))[0].replace("\\*", "*") in text
+                   for c in e.checks)
     assert images == [f"figures/{f}" for e in exercises for role, f, _ in e.figures if role == "solution"]
 
 

@@ -258,7 +258,7 @@ def key_html(variant: dict, exercises: list, solutions: dict, figure_dir: str = 
     """The answer key as an HTML page: per exercise its statement (the data), the class of each
     inverse problem, every answer as ``robotics1 solve`` prints it (:func:`printed_answers`), the
     key steps with the solution figures, and the independent checks passed."""
-    from .variants import answers_of
+    from .variants import answers_of, check_markdown
 
     printed, answers = printed_answers(solutions), answers_of(solutions)
     title = f"{EXAM['course']} — answer key: {_title(variant)}"
@@ -281,8 +281,10 @@ def key_html(variant: dict, exercises: list, solutions: dict, figure_dir: str = 
             part.append(f"<pre>{html.escape(label + text, quote=False)}</pre>")
         part.append(f"<h3>Key steps</h3>\n{markdown_html(e.solution)}\n{_figures(e, 'solution', figure_dir)}")
         if getattr(e, "checks", None):
-            part.append("<h3>Checked independently</h3><ul>"
-                        + "".join(f"<li>{html.escape(c, quote=False)}</li>" for c in e.checks) + "</ul>")
+            # the checks' symbols as math, as on the Practice pages (MathJax shows an escaped \$ as $)
+            items = "\n".join(f"- {check_markdown(c)}" for c in e.checks)
+            part.append("<h3>Checked independently</h3>"
+                        + markdown_html(items).replace("\\*", "*").replace("\\_", "_"))
         body.append("\n".join(part) + "</section>")
     return _document(title, "\n".join(body), mathjax)
 
