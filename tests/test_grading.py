@@ -178,6 +178,9 @@ def test_the_report_in_words():
                     "$N_e$ [disc lines]: (empty)", "Hint: " + report.hints[0]]
     assert report._repr_markdown_() == "\n\n".join(text)
     assert key.grade({"J_l": "0.284"}, groups=("J_l",)).text() == "$J_l$ [kg m²]: ✔ right"
+    T = exam.solve("ex2", exam.exam_data("ex2"))["wTc"]
+    half = answer_key("ex2").grade({"p_x": f"{T[0][3]:.4f}"}, groups=("p",))
+    assert half.text() == "$O_c$: … incomplete" and half.boxes == {"p_x": "right", "p_y": "empty", "p_z": "empty"}
 
 
 def test_a_box_s_tolerance_is_half_a_unit_of_its_last_decimal():
@@ -190,6 +193,8 @@ def test_the_key_as_the_page_reads_it():
     key = answer_key("ex1", {"alpha": "0", "beta": "0", "gamma": "pi/3", "axis": "0, 1, 0", "theta": "pi/6"})
     data = json.loads(key.dumps())
     assert data == key.to_json() and data["exercise"] == "ex1"
+    # compact (the page carries five of them)
+    assert key.dumps().startswith('{"exercise":"ex1","groups":[{"name":"R_if","tols":{"R_if_11":5e-05,"R_if_12":')
     assert [g["name"] for g in data["groups"]] == ["R_if", "sigma", "angles"]
     angles = data["groups"][2]
     assert angles["tols"] == {k: 5e-05 for k in ("phi1", "chi1", "psi1", "phi2", "chi2", "psi2")}

@@ -315,7 +315,7 @@ class AnswerKey:
 
     def dumps(self) -> str:
         """:meth:`to_json` as compact JSON text (floats as their shortest repr: the same in JavaScript)."""
-        return json.dumps(self.to_json(), separators=(",", ":"), ensure_ascii=False)
+        return json.dumps(self.to_json(), separators=(",", ":"))
 
 
 def answer_key(exercise: str, data: dict | None = None) -> AnswerKey:
