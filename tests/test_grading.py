@@ -259,3 +259,21 @@ def test_degree_misses_of_the_angles_only():
     assert degree_misses([alt], {"d"}, hint="h")[0].hint == "h"
     assert degree_misses([Alternative((value_box("a", 0.005, angle=True),))], {"a"}) == ()
     assert equal("a", (1,))[0].angle is False and equal("a", (1,), tol=0.1)[0].tol == 0.1
+
+
+def test_the_building_blocks():
+    from robotics1.exam.grading import combination, matrix_boxes, matrix_group
+
+    boxes = matrix_boxes("T", r"\boldsymbol{T}", 2, 3, decimals=2)
+    assert [b.key for b in boxes] == ["T_11", "T_12", "T_13", "T_21", "T_22", "T_23"]
+    assert boxes[5].label == r"$(\boldsymbol{T})_{23}$" and {b.decimals for b in boxes} == {2}
+    g = matrix_group("T", "T", r"\boldsymbol{T}", [[1, 2, 3], [4, 5, 6]], 2, 3, [([[0] * 3] * 2, "zero")])
+    assert g.symbol == r"\boldsymbol{T}" and g.boxes[0].label == r"$(\boldsymbol{T})_{11}$"
+    assert [c.value for c in g.right[0].conditions] == [1, 2, 3, 4, 5, 6] and g.misses[0].hint == "zero"
+    assert combination({"a": 1, "b": -1}, 2).angle is False
+    assert parse_typed(True) == "true"          # a bool is not a number
+    with pytest.raises(ValueError, match="got J, K.$"):
+        answer_key("ex4").grade({}, groups=("J", "K"))
+    T = exam.solve("ex2", exam.exam_data("ex2"))["wTc"]
+    two = answer_key("ex2").grade({"p_x": "9", "p_y": "9", "p_z": f"{T[2][3]:.4f}"}, groups=("p",))
+    assert two.text().split("\n")[:2] == ["$O_c$: ✘ not this one", "  wrong: p_x, p_y"]

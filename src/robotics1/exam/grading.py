@@ -258,9 +258,9 @@ class Report:
         marks = {"right": "✔ right", "wrong": "✘ not this one", "incomplete": "… incomplete", "empty": "(empty)"}
         lines = []
         for name, status in self.groups.items():
-            lines.append(f"{self.titles.get(name, name)}: {marks[status]}")
-            wrong = [k for k in self.members.get(name, ()) if self.boxes[k] == "wrong"]
-            if wrong and status != "right":
+            lines.append(f"{self.titles[name]}: {marks[status]}")
+            wrong = [k for k in self.members[name] if self.boxes[k] == "wrong"]
+            if wrong:
                 lines.append("  wrong: " + ", ".join(wrong))
         lines += [f"Hint: {h}" for h in self.hints]
         return "\n".join(lines)
@@ -293,7 +293,7 @@ class AnswerKey:
         boxes = {k: v for r in results.values() for k, v in r["boxes"].items()}
         return Report(right=all(r["status"] == "right" for r in results.values()),
                       groups={n: r["status"] for n, r in results.items()}, boxes=boxes,
-                      hints=[r["hint"] for r in results.values() if r["hint"] and r["status"] != "right"],
+                      hints=[r["hint"] for r in results.values() if r["hint"]],   # a right group has none
                       titles={g.name: g.title for g in chosen},
                       members={g.name: tuple(b.key for b in g.boxes) for g in chosen})
 
