@@ -87,7 +87,8 @@ def reports(page, runs):
 
     def get(chapter: str) -> dict:
         if chapter not in cache:
-            cache[chapter] = page.evaluate(lab.REPORT_JS, {"path": chapter, "timeoutMs": lab.TIMEOUT_MS})
+            cache[chapter] = page.evaluate(lab.REPORT_JS, {"path": chapter, "timeoutMs": lab.TIMEOUT_MS,
+                                                           "runTimeoutMs": lab.RUN_TIMEOUT_MS})
         return cache[chapter]
 
     return get

@@ -231,14 +231,18 @@ async (paths) => {
 # Markdown and math, widgets. The panel is brought to the front first, so
 # that what is measured is what shows.
 REPORT_JS = """
-async ({path, timeoutMs}) => {
+async ({path, timeoutMs, runTimeoutMs}) => {
   const app = window.jupyterapp;
   const panel = window.__r1.panels[path];
   app.shell.activateById(panel.id);
   const kernel = panel.sessionContext.session.kernel;
-  const deadline = performance.now() + timeoutMs;
   const frame = () => new Promise(r => requestAnimationFrame(() => r()));
-  while (kernel.status !== 'idle' && performance.now() < deadline) { await frame(); }
+  // the kernel may still be answering the last cells' messages (the widgets' comms) when
+  // run-all has returned: on a loaded machine that can take longer than the page's usual
+  // wait, so it gets the run's own budget (a wait for the event, not a sleep)
+  const idleBy = performance.now() + (runTimeoutMs || timeoutMs);
+  while (kernel.status !== 'idle' && performance.now() < idleBy) { await frame(); }
+  const deadline = performance.now() + timeoutMs;
   const cells = panel.content.widgets;
   const widgetMime = 'application/vnd.jupyter.widget-view+json';
   // widget views are made asynchronously: wait until each has its DOM
