@@ -281,10 +281,9 @@ def key_html(variant: dict, exercises: list, solutions: dict, figure_dir: str = 
             part.append(f"<pre>{html.escape(label + text, quote=False)}</pre>")
         part.append(f"<h3>Key steps</h3>\n{markdown_html(e.solution)}\n{_figures(e, 'solution', figure_dir)}")
         if getattr(e, "checks", None):
-            # the checks' symbols as math, as on the Practice pages (MathJax shows an escaped \$ as $)
-            items = "\n".join(f"- {check_markdown(c)}" for c in e.checks)
-            part.append("<h3>Checked independently</h3>"
-                        + markdown_html(items).replace("\\*", "*").replace("\\_", "_"))
+            # the checks' symbols as math, as on the Practice pages
+            items = "\n".join(f"- {check_markdown(c, escape=False)}" for c in e.checks)
+            part.append("<h3>Checked independently</h3>" + markdown_html(items))
         body.append("\n".join(part) + "</section>")
     return _document(title, "\n".join(body), mathjax)
 

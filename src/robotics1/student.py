@@ -47,6 +47,8 @@ from typing import Callable
 
 import numpy as np
 
+from .exam.grading import MARKS
+
 __all__ = ["FORMULA_TOL", "FORMULA_SAMPLES", "Formula", "Step", "STEPS", "FormulaVerdict", "StepReport",
            "Checker", "checker", "check_formula", "student_chapter", "student_practice", "notebook_name",
            "write_all", "main"]
@@ -499,7 +501,7 @@ class StepReport:
 
     def text(self) -> str:
         """The verdict in words."""
-        marks = {"right": "✔ right", "wrong": "✘ not this one", "empty": "(empty: replace the ... and run again)"}
+        marks = {**MARKS, "empty": "(empty: replace the ... and run again)"}
         lines = [f"{self.title}: {'✔ all right' if self.right else 'not yet'}"]
         if self.report is not None:
             lines += self.report.text().split("\n")
@@ -570,10 +572,7 @@ def _code(text: str, role: str) -> dict:
 def _box_lines(boxes) -> list[str]:
     out = []
     for b in boxes:
-        if b.decimals is None:
-            asked = "one of " + ", ".join(f"`{c}`" for c in b.choices) if b.choices else "a word"
-        else:
-            asked = f"{b.decimals} decimal{'s' if b.decimals != 1 else ''}" if b.decimals else "a whole number"
+        asked = b.asked or ("one of " + ", ".join(f"`{c}`" for c in b.choices) if b.choices else "a word")
         out.append(f"- `{b.key}`: {b.label} ({asked})")
     return out
 
@@ -585,9 +584,7 @@ def _answer_source(boxes=(), formulas=()) -> str:
         lines.append(f"{', '.join(f.symbols)} = sp.symbols({names!r}, {f.assumptions})")
     lines.append("answer = {")
     for b in boxes:
-        asked = "a word" if b.decimals is None else (
-            f"{b.decimals} decimal{'s' if b.decimals != 1 else ''}" if b.decimals else "a whole number")
-        lines.append(f"    {b.key!r}: ...,  # {asked}")
+        lines.append(f"    {b.key!r}: ...,  # {b.asked or 'a word'}")
     for f in formulas:
         lines.append(f"    {f.name!r}: ...,  # a sympy expression of {', '.join(f.symbols)}")
     lines.append("}")
@@ -677,7 +674,6 @@ def student_practice(seed: int) -> dict:
     import nbformat
 
     from . import exam, variants
-    from .exam.grading import answer_key
 
     variant, solutions, checks = variants.make(seed)
     with tempfile.TemporaryDirectory() as tmp:
@@ -702,7 +698,7 @@ def student_practice(seed: int) -> dict:
                 cell["attachments"] = {f: {"image/png": images[f]}}
                 cells.append(cell)
         cells.append(_code(f"{name} = checker({ex!r}, {json.dumps(data, ensure_ascii=False)})", "data"))
-        for g in answer_key(ex, data).groups:
+        for g in e.key.groups:      # the key variants.build made for these data
             cells.append(_md("\n".join([f"**{g.title}.** Replace each `...` below, run the cell, then the check "
                                         "under it (a number is right within half a unit of the last decimal "
                                         "asked; every correct alternative counts):", "", *_box_lines(g.boxes)]),

@@ -277,17 +277,18 @@ _GREEK = ("vartheta", "varphi", "sigma", "alpha", "theta", "phi", "psi", "chi")
 _SYMBOL = re.compile(r"\b(?:([A-Za-z])_([A-Za-z]+)(\^T)?|R([xyz])(?=\()|(" + "|".join(_GREEK) + r"))\b")
 
 
-def check_markdown(text: str) -> str:
+def check_markdown(text: str, escape: bool = True) -> str:
     """An independent check's words (as ``./run variant`` prints them) as Markdown whose symbols
     are math: ``R_if`` and ``R_f^T`` subscripted, ``Rz(...)`` an elementary rotation, Greek names
-    as letters; the rest escaped.
+    as letters; the rest escaped for MyST (``escape``; the answer key's own HTML takes it as is).
 
     >>> print(check_markdown("R = Rz(vartheta) R_in and R_i R_f^T = I, to 3e-16"))
     R = $R_z$($\\vartheta$) $R_{in}$ and $R_{i}$ $R_{f}^T$ = I, to 3e-16
     """
+    plain = _md_escape if escape else (lambda t: t)   # noqa: E731
     out, last = [], 0
     for m in _SYMBOL.finditer(text):
-        out.append(_md_escape(text[last:m.start()]))
+        out.append(plain(text[last:m.start()]))
         letter, sub, transposed, axis, greek = m.groups()
         if greek:
             out.append(f"$\\{greek}$")
@@ -296,7 +297,7 @@ def check_markdown(text: str) -> str:
         else:
             out.append(f"${letter}_{{{sub}}}{transposed or ''}$")
         last = m.end()
-    out.append(_md_escape(text[last:]))
+    out.append(plain(text[last:]))
     return "".join(out)
 
 
@@ -323,11 +324,9 @@ def _math_html(text: str) -> str:
                    for k, p in enumerate(parts))
 
 
-def _asked(decimals) -> str:
-    if decimals is None:
-        return ""
-    what = "a whole number" if decimals == 0 else f"{decimals} decimal{'s' if decimals != 1 else ''}"
-    return f' <span class="check-answer-asked">({what})</span>'
+def _asked(what: str) -> str:
+    """A box's :attr:`~robotics1.exam.grading.Box.asked`, as the label's note."""
+    return f' <span class="check-answer-asked">({what})</span>' if what else ""
 
 
 def _field_html(ident: str, box, aria: str = "") -> str:
@@ -344,15 +343,14 @@ _MARK = '<span class="check-answer-verdict" aria-hidden="true"></span>'
 
 def _group_html(label: str, group) -> str:
     """One group of boxes: a matrix as a grid of entries, other boxes one per row; its verdict and hint."""
-    decimals = {b.decimals for b in group.boxes}
     if group.symbol:
-        cells = [re.fullmatch(r"(.+)_(\d)(\d)", b.key) for b in group.boxes]
-        cols = max(int(c.group(3)) for c in cells)
+        cols = max(b.cell[1] for b in group.boxes)
         entries = []
-        for b, c in zip(group.boxes, cells):
-            aria = f' aria-label="{_html_escape(group.name)}, row {c.group(2)}, column {c.group(3)}"'
+        for b in group.boxes:
+            aria = f' aria-label="{_html_escape(group.name)}, row {b.cell[0]}, column {b.cell[1]}"'
             entries.append(f'<span class="check-answer-box">{_field_html(f"{label}-{b.key}", b, aria)}{_MARK}</span>')
-        asked = _asked(decimals.pop() if len(decimals) == 1 else None)
+        asks = {b.asked for b in group.boxes}
+        asked = _asked(asks.pop() if len(asks) == 1 else "")
         legend = f"{_math_html(f'${group.symbol}$')}, every entry{asked}"
         body = f'<div class="check-answer-matrix" style="--cols: {cols}">{"".join(entries)}</div>'
     else:
@@ -360,7 +358,7 @@ def _group_html(label: str, group) -> str:
         for b in group.boxes:
             ident = f"{label}-{b.key}"
             rows.append(f'<div class="check-answer-box check-answer-row"><label for="in-{ident}">'
-                        f'{_math_html(b.label)}{_asked(b.decimals)}</label> {_field_html(ident, b)}{_MARK}</div>')
+                        f'{_math_html(b.label)}{_asked(b.asked)}</label> {_field_html(ident, b)}{_MARK}</div>')
         legend = _math_html(group.title)
         body = "".join(rows)
     return (f'<fieldset class="check-answer-group" data-group="{group.name}"><legend>{legend}</legend>{body}'

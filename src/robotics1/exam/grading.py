@@ -39,12 +39,14 @@ import json
 import math
 import re
 
-__all__ = ["SLACK", "DEGREE_TOL", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
+__all__ = ["SLACK", "DEGREE_TOL", "MARKS", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
            "answer_key", "parse_typed", "value_box", "word", "equal", "combination", "matrix_boxes",
            "matrix_conditions", "matrix_group", "degree_misses", "grade_group"]
 
 #: Relative slack on every tolerance: binary rounding only, never a digit.
 SLACK = 1e-9
+#: A verdict in words (as the Practice pages' script writes it, and the student notebooks).
+MARKS = {"right": "✔ right", "wrong": "✘ not this one", "incomplete": "… incomplete", "empty": "(empty)"}
 #: The tolerance, in degrees, of a "degrees instead of radians" near miss (a value typed to a tenth of a degree).
 DEGREE_TOL = 0.05
 
@@ -74,19 +76,30 @@ def parse_typed(text):
 @dataclasses.dataclass(frozen=True)
 class Box:
     """One box a reader fills in: its key, its label (Markdown with inline math), how many
-    decimals it asks (``None``: a word or a case), the cases to pick from (a drop-down) and
-    whether it is an angle (a note for the label only: conditions say ``angle``)."""
+    decimals it asks (``None``: a word or a case), the cases to pick from (a drop-down) and,
+    for an entry of a matrix, its ``(row, column)``."""
 
     key: str
     label: str
     decimals: int | None = 4
     choices: tuple[str, ...] = ()
-    unit: str = ""
+    cell: tuple[int, int] | None = None
 
     @property
     def tol(self) -> float:
         """Half a unit of the last decimal asked (0 for a word)."""
         return 0.0 if self.decimals is None else 0.5 * 10.0 ** -self.decimals
+
+    @property
+    def asked(self) -> str:
+        """What the box asks for, in words: ``4 decimals``, ``a whole number`` ("" for a word or a case)."""
+        return _asked(self.decimals)
+
+
+def _asked(decimals) -> str:
+    if decimals is None:
+        return ""
+    return "a whole number" if decimals == 0 else f"{decimals} decimal{'s' if decimals != 1 else ''}"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -147,7 +160,7 @@ def combination(coefs: dict, value, angle=False) -> Condition:
 
 def matrix_boxes(prefix: str, symbol: str, rows: int, cols: int, decimals: int = 4) -> tuple[Box, ...]:
     """Boxes ``PREFIX_ij`` for every entry of a matrix (``symbol``: its LaTeX)."""
-    return tuple(Box(f"{prefix}_{i}{j}", f"$({symbol})_{{{i}{j}}}$", decimals)
+    return tuple(Box(f"{prefix}_{i}{j}", f"$({symbol})_{{{i}{j}}}$", decimals, cell=(i, j))
                  for i in range(1, rows + 1) for j in range(1, cols + 1))
 
 
@@ -255,10 +268,9 @@ class Report:
 
     def text(self) -> str:
         """The verdict in words, group by group."""
-        marks = {"right": "✔ right", "wrong": "✘ not this one", "incomplete": "… incomplete", "empty": "(empty)"}
         lines = []
         for name, status in self.groups.items():
-            lines.append(f"{self.titles[name]}: {marks[status]}")
+            lines.append(f"{self.titles[name]}: {MARKS[status]}")
             wrong = [k for k in self.members[name] if self.boxes[k] == "wrong"]
             if wrong:
                 lines.append("  wrong: " + ", ".join(wrong))
