@@ -473,16 +473,24 @@ def test_toggle_names_contain_their_hint(at, name):
     assert not bad, f"{name}: " + "; ".join(bad[:3])
 
 
-# The page scrolled up from its foot to its top, with STOPS stops spread over its height (axe
-# flattens the whole page for each run: a few seconds on the API page): at each, while the
-# theme's "Back to top" button shows, axe-core's colour-contrast rule on that button alone,
-# and the button's own background (opaque: then what it floats over cannot change its
-# contrast). The page at the top, as the tests leave it, hides the button: the axe test above
+# The page scrolled up from its foot to its top, with STOPS stops spread over its height: at
+# each, while the theme's "Back to top" button shows, the button is checked where it floats:
+# its own background is opaque (then what it floats over cannot change its contrast), nothing
+# covers it (the element at its centre is the button), and the WCAG contrast of its text on its
+# background (computed from the computed colours, with axe-core's formula) is at least 4.5:1.
+# axe-core's colour-contrast rule, the independent check, runs on the button at the first stop
+# where it shows: axe builds a grid of the whole page's boxes for every run (5 s a run on the
+# API page at 390 px, 45 s for 8 stops), and with an opaque button its verdict is the same at
+# every stop. The page at the top, as the tests leave it, hides the button: the axe test above
 # never sees it.
 SCROLLED_UP_CONTRAST = """async (stops) => {
     const button = document.getElementById('pst-back-to-top');
     const frame = () => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
-    const out = {stops: 0, shown: 0, failures: []};
+    const rgba = c => { const v = c.match(/[\\d.]+/g).map(Number); return v.length > 3 ? v : [...v, 1]; };
+    const luminance = ([r, g, b]) => [r, g, b].map(v => v / 255)
+        .map(v => v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4)
+        .reduce((s, v, k) => s + [0.2126, 0.7152, 0.0722][k] * v, 0);
+    const out = {stops: 0, shown: 0, axe: 0, failures: []};
     const foot = document.documentElement.scrollHeight - innerHeight;
     if (foot < 2) return out;
     window.scrollTo(0, foot);
@@ -495,14 +503,30 @@ SCROLLED_UP_CONTRAST = """async (stops) => {
         if (style.display === 'none') continue;
         out.shown += 1;
         const at = `at ${Math.round(scrollY)} px`;
-        const bg = style.backgroundColor.match(/[\\d.]+/g).map(Number);
-        if (bg.length > 3 && bg[3] < 1 || style.opacity !== '1') {
+        const bg = rgba(style.backgroundColor);
+        if (bg[3] < 1 || style.opacity !== '1') {
             out.failures.push(`${at}: see-through (background ${style.backgroundColor}, opacity ${style.opacity})`);
+            continue;
         }
-        const r = await axe.run({include: [['#pst-back-to-top']]},
-                                {runOnly: ['color-contrast'], resultTypes: ['violations', 'incomplete'], preload: false});
-        for (const v of r.violations) for (const n of v.nodes) out.failures.push(`${at} fails: ${n.failureSummary}`);
-        for (const v of r.incomplete) for (const n of v.nodes) out.failures.push(`${at}, cannot be checked: ${n.failureSummary}`);
+        const box = button.getBoundingClientRect();
+        const top = document.elementFromPoint(box.left + box.width / 2, box.top + box.height / 2);
+        if (!top || !button.contains(top)) {
+            out.failures.push(`${at}: covered by ${top ? top.tagName + '.' + top.className : 'nothing'}`);
+        }
+        const fg = rgba(style.color);
+        const text = fg.map((v, i) => i < 3 ? v * fg[3] + bg[i] * (1 - fg[3]) : 1);   // the text on its background
+        const [hi, lo] = [luminance(text), luminance(bg)].sort((a, b) => b - a);
+        const ratio = (hi + 0.05) / (lo + 0.05);
+        if (ratio < 4.5) {
+            out.failures.push(`${at}: text contrast ${ratio.toFixed(2)}:1 (${style.color} on ${style.backgroundColor})`);
+        }
+        if (out.axe === 0) {
+            out.axe += 1;
+            const r = await axe.run({include: [['#pst-back-to-top']]},
+                                    {runOnly: ['color-contrast'], resultTypes: ['violations', 'incomplete'], preload: false});
+            for (const v of r.violations) for (const n of v.nodes) out.failures.push(`${at} axe: ${n.failureSummary}`);
+            for (const v of r.incomplete) for (const n of v.nodes) out.failures.push(`${at}, axe cannot check: ${n.failureSummary}`);
+        }
     }
     window.scrollTo(0, 0);
     return out;
@@ -514,7 +538,8 @@ STOPS = 8
 @pytest.mark.parametrize("name", PAGES)
 def test_back_to_top_contrast_when_scrolled(at, label, name):
     """The floating "Back to top" button (below 1200 px, shown while the reader scrolls up)
-    is opaque and passes axe-core's colour contrast wherever it floats, checked at STOPS places
+    is opaque, uncovered and legible wherever it floats (WCAG contrast at STOPS places, axe-core's
+    colour-contrast at the first: see SCROLLED_UP_CONTRAST), checked
     while scrolling the shared page (open, where there is something to open) up from its foot;
     the page is left at the top, as it was."""
     if not AXE.is_file():
@@ -532,6 +557,7 @@ def test_back_to_top_contrast_when_scrolled(at, label, name):
                                " && getComputedStyle(document.getElementById('pst-back-to-top')).display === 'none'")
     assert seen["shown"] == seen["stops"], (
         f"{name} at {label}: the button showed at {seen['shown']} of {seen['stops']} stops scrolling up")
+    assert seen["axe"] == 1, f"{name} at {label}: axe-core never ran on the button"
     assert not seen["failures"], f"{name} at {label} ({state}): " + "; ".join(seen["failures"][:3])
 
 
