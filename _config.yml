@@ -44,11 +44,13 @@ launch_buttons:
 
 sphinx:
   # puts _ext/ on sys.path for the book's own extensions robotics1_live,
-  # robotics1_a11y and robotics1_student (listed in config.extensions below, like every other extension)
+  # robotics1_a11y, robotics1_student and robotics1_highlight (listed in config.extensions below, like
+  # every other extension)
   local_extensions:
     robotics1_live: _ext/
     robotics1_a11y: _ext/
     robotics1_student: _ext/
+    robotics1_highlight: _ext/
   config:
     # The full extension list (it replaces Jupyter Book's default list, so add
     # a new extension HERE, not under `extra_extensions`, which this overrides).
@@ -71,6 +73,7 @@ sphinx:
       - robotics1_live          # _ext/robotics1_live.py: the live Play widgets (see its docstring)
       - robotics1_a11y          # _ext/robotics1_a11y.py: folded code cells named by their visible text
       - robotics1_student       # _ext/robotics1_student.py: each chapter links its student notebook
+      - robotics1_highlight     # _ext/robotics1_highlight.py: code without the spans that change nothing
     # MathJax 3 is served by the book itself (no CDN): _static/mathjax is a
     # symlink to node_modules/mathjax, which `./run build` installs with
     # `npm ci` from package-lock.json; Sphinx copies it to _build/html/_static.
