@@ -6,6 +6,7 @@ bytes, but what nbval compares (text/plain, and text/html after the
 project's sanitizers) is the same.
 """
 
+import functools
 import pathlib
 import re
 
@@ -14,19 +15,26 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from matplotlib.animation import FuncAnimation
-from nbval.plugin import get_sanitize_patterns
 
 from robotics1.plotting.animation import EmbeddedAnimation, set_player_id, to_html
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PERTURBED_RC = ROOT / "tools" / "perturbed" / "matplotlibrc"
-SANITIZERS = get_sanitize_patterns((ROOT / "tools" / "nbval_sanitize.cfg").read_text())
 FRAME = re.compile(r'frames\[\d+\] = "data:image/png;base64,([^"]*)"')
+
+
+@functools.cache
+def sanitizers():
+    """The rules of tools/nbval_sanitize.cfg, as nbval reads them (nbval imported here: it imports
+    nbformat, 2-4 s of CPU, which every xdist worker would pay when it collects this file)."""
+    from nbval.plugin import get_sanitize_patterns
+
+    return get_sanitize_patterns((ROOT / "tools" / "nbval_sanitize.cfg").read_text())
 
 
 def sanitized(text):
     """What nbval compares: the text after every rule of tools/nbval_sanitize.cfg."""
-    for regex, replace in SANITIZERS:
+    for regex, replace in sanitizers():
         text = re.sub(regex, replace, text)
     return text
 

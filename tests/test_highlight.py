@@ -9,9 +9,7 @@ import inspect
 import pathlib
 from html.parser import HTMLParser
 
-import pydata_sphinx_theme
 import pytest
-from pydata_sphinx_theme.pygments import get_pygments_stylesheet
 from pygments import highlight
 from pygments.formatters import HtmlFormatter
 from pygments.lexers import PythonConsoleLexer, PythonLexer
@@ -20,15 +18,18 @@ from _ext import robotics1_highlight as hl
 from robotics1 import rotations
 
 
+@functools.cache
 def theme_stylesheet() -> str:
-    """pygments.css as the theme writes it, from the style names of its theme.conf."""
+    """pygments.css as the theme writes it, from the style names of its theme.conf (imported
+    here: Sphinx's theme takes 2 s to import, which every xdist worker would pay at collection)."""
+    import pydata_sphinx_theme
+    from pydata_sphinx_theme.pygments import get_pygments_stylesheet
+
     conf = configparser.ConfigParser()
     conf.read(pathlib.Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / "theme.conf")
     return get_pygments_stylesheet(conf["options"]["pygments_light_style"], conf["options"]["pygments_dark_style"])
 
 
-STYLESHEET = theme_stylesheet()
-RULES = hl.rules(STYLESHEET)
 # as if sphinx-copybutton were told to leave the prompts out of what it copies
 KEEP = hl.named_classes(".linenos, .gp")
 # code as the chapters show it: the first part of a module of the package (names, numbers,
@@ -67,12 +68,13 @@ def drawn(html: str) -> Drawn:
 
 def looks(chars, theme: str) -> list[tuple[str, frozenset[str]]]:
     """Each character with the declarations it is drawn with: the block's, then its classes' over them."""
-    base = RULES[theme].get(None, frozenset())
+    found = hl.rules(theme_stylesheet())
+    base = found[theme].get(None, frozenset())
     out = []
     for ch, classes in chars:
         decl = {d.split(":", 1)[0]: d for d in base}
         for cls in classes:
-            decl.update({d.split(":", 1)[0]: d for d in RULES[theme].get(cls, frozenset())})
+            decl.update({d.split(":", 1)[0]: d for d in found[theme].get(cls, frozenset())})
         out.append((ch, frozenset(decl.values())))
     return out
 
@@ -83,18 +85,18 @@ def render(formatter_class) -> Drawn:
 
 
 def test_the_plain_classes_are_read_from_the_themes_stylesheet():
-    plain = hl.plain_classes(STYLESHEET, KEEP)
+    plain = hl.plain_classes(theme_stylesheet(), KEEP)
     assert {"n", "p", "w"} <= plain, plain
     # drawn otherwise than the block in one theme at least: never plain
     assert not {"k", "o", "mi", "s2", "c1"} & plain, plain
     # drawn as the block, but named in copybutton_exclude: kept
-    assert "gp" in hl.plain_classes(STYLESHEET) and "gp" not in plain
+    assert "gp" in hl.plain_classes(theme_stylesheet()) and "gp" not in plain
     doctest = highlight(">>> x = 1\n>>> x\n1\n", PythonConsoleLexer(), hl.formatter_without(plain)())
     assert doctest.count('<span class="gp">&gt;&gt;&gt; </span>') == 2, doctest
 
 
 def test_code_is_drawn_as_before_with_fewer_spans():
-    before, after = render(HtmlFormatter), render(hl.formatter_without(hl.plain_classes(STYLESHEET, KEEP)))
+    before, after = render(HtmlFormatter), render(hl.formatter_without(hl.plain_classes(theme_stylesheet(), KEEP)))
     assert "".join(c for c, _ in after.chars) == "".join(c for c, _ in before.chars)
     assert "".join(c for c, _ in before.chars).strip() == SAMPLE.strip()
     for theme in hl.THEMES:
@@ -105,7 +107,7 @@ def test_code_is_drawn_as_before_with_fewer_spans():
 @pytest.mark.parametrize("extra", ["o", "k", "mi"])
 def test_a_class_that_is_not_plain_would_change_the_drawing(extra):
     """The comparison above can fail: unwrapping one styled class more changes some characters."""
-    plain = hl.plain_classes(STYLESHEET, KEEP) | {extra}
+    plain = hl.plain_classes(theme_stylesheet(), KEEP) | {extra}
     before, after = render(HtmlFormatter), render(hl.formatter_without(plain))
     assert any(looks(after.chars, theme) != looks(before.chars, theme) for theme in hl.THEMES)
 

@@ -9,8 +9,8 @@ magnitudes, exact sympy numbers, and values one ulp either side of each
 classification boundary (Exercise 5's singular cylinder, sigma = 0 in
 Exercise 1, a workspace rectangle exactly 2L wide).
 
-``./run test`` runs the fixed profile ``ci`` of ``tests/conftest.py``;
-``./run fuzz`` the long one. Every failure found is kept below as an
+``./run test`` runs the fixed profile ``ci`` (below, "Profiles");
+``./run fuzz`` the long one, ``fuzz``. Every failure found is kept below as an
 ordinary regression test (section "Regressions").
 """
 
@@ -30,7 +30,7 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import assume, event, given, strategies as st
+from hypothesis import HealthCheck, assume, event, given, settings, strategies as st
 from scipy.spatial.transform import Rotation
 
 from robotics1 import exam, rotations, transforms, transmission
@@ -41,6 +41,27 @@ from robotics1.models import rppr_robot as rppr
 from robotics1.workspace import rectangle_arc_workspace
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+# ------------------------------------------------------------------ profiles
+# ``ci`` (the default, what ``./run test`` runs): derandomized, so every run tries the same
+# examples, and bounded, so the property tests stay within the test-speed targets. ``fuzz``
+# (``./run fuzz``, or ``HYPOTHESIS_PROFILE=fuzz``): random and long, to look for new failures; a
+# failure it finds becomes an ordinary regression test (section "Regressions"). Set here, the one
+# file that uses hypothesis (not in conftest.py, which every pytest process reads).
+
+#: Examples per property in the fixed profile: enough for every strategy's
+#: edge values (zero, tiny, huge, one ulp either side of a boundary) to come
+#: up, few enough for the fixed profile to add a few seconds to ./run test.
+CI_EXAMPLES = 25
+
+#: Examples per property in the long profile (HYPOTHESIS_EXAMPLES=N sets another number).
+FUZZ_EXAMPLES = int(os.environ.get("HYPOTHESIS_EXAMPLES", "2000"))
+
+settings.register_profile("ci", derandomize=True, max_examples=CI_EXAMPLES, deadline=None, print_blob=True,
+                          database=None, suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("fuzz", max_examples=FUZZ_EXAMPLES, deadline=None, print_blob=True, database=None,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 pytestmark = pytest.mark.property
 

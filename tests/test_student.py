@@ -10,7 +10,6 @@ import json
 import pathlib
 import re
 
-import nbformat
 import numpy as np
 import pytest
 import sympy as sp
@@ -44,6 +43,8 @@ def _role(nb, role):
 # ------------------------------------------------------------------ the mapping, once
 @pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.stem)
 def test_every_step_heading_has_its_entry_and_back(path):
+    import nbformat   # here, not at the top: every xdist worker would import it (2-4 s of CPU)
+
     nb = nbformat.read(str(path), as_version=4)
     headings = [int(m.group(1)) for c in nb.cells if c.cell_type == "markdown"
                 for m in [student.STEP_HEADING.match(c.source)] if m]
@@ -104,6 +105,8 @@ def test_no_solution_is_left(chapters, ex):
 
 @pytest.mark.parametrize("ex", [f"ex{k}" for k in range(1, 6)])
 def test_statement_and_figures_stay_and_each_step_gets_its_cells(chapters, ex):
+    import nbformat   # here, not at the top: every xdist worker would import it (2-4 s of CPU)
+
     nb = chapters[ex]
     nbformat.validate(nb)
     sources = [c.source for c in nb.cells]
@@ -119,6 +122,8 @@ def test_statement_and_figures_stay_and_each_step_gets_its_cells(chapters, ex):
 
 
 def test_the_practice_notebook_asks_every_group_and_shows_no_answer(practice):
+    import nbformat   # here, not at the top: every xdist worker would import it (2-4 s of CPU)
+
     seed, nb = next(iter(practice.items()))
     nbformat.validate(nb)
     text = json.dumps(nb)
@@ -238,6 +243,8 @@ def test_the_area_formula_of_the_chapter_is_right():
 
 
 def test_write_all_writes_every_notebook(tmp_path):
+    import nbformat   # here, not at the top: every xdist worker would import it (2-4 s of CPU)
+
     written = student.write_all(tmp_path, BOOK, seeds=())
     assert [p.name for p in written] == [f"exercise{k}-student.ipynb" for k in range(1, 6)]
     for p in written:
