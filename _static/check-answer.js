@@ -143,7 +143,9 @@
     }
   }
 
-  function show(form, fieldset, group, final) {
+  // The verdict words come with the key (robotics1.exam.grading.MARKS): "✔ right", "✘ not this
+  // one"; a box shows the mark alone.
+  function show(form, fieldset, group, final, marks) {
     var fields = fieldset.querySelectorAll("[data-answer]"), typed = {}, i;
     for (i = 0; i < fields.length; i++) { typed[fields[i].getAttribute("data-answer")] = fields[i].value; }
     var verdict = gradeGroup(group, typed);
@@ -154,8 +156,8 @@
       var isFinal = final || f.tagName === "SELECT";
       cell.classList.remove("right", "wrong");
       mark.textContent = "";
-      if (state === "right") { cell.classList.add("right"); mark.textContent = "\u2714"; }
-      else if (state === "wrong" && isFinal) { cell.classList.add("wrong"); mark.textContent = "\u2718"; }
+      if (state === "right") { cell.classList.add("right"); mark.textContent = marks.right.split(" ")[0]; }
+      else if (state === "wrong" && isFinal) { cell.classList.add("wrong"); mark.textContent = marks.wrong.split(" ")[0]; }
     }
     var status = fieldset.querySelector(".check-answer-status");
     var hint = fieldset.querySelector(".check-answer-hint");
@@ -163,9 +165,9 @@
     status.textContent = "";
     setHint(hint, "");
     if (verdict.status === "right") {
-      fieldset.classList.add("right"); status.textContent = "\u2714 right";
+      fieldset.classList.add("right"); status.textContent = marks.right;
     } else if (verdict.status === "wrong" && final) {
-      fieldset.classList.add("wrong"); status.textContent = "\u2718 not this one";
+      fieldset.classList.add("wrong"); status.textContent = marks.wrong;
       if (verdict.hint) { setHint(hint, verdict.hint); }
     }
   }
@@ -191,10 +193,10 @@
               return;
             }
             for (var k = 0; k < fields.length; k++) {
-              fields[k].addEventListener("input", function (ev) { show(form, fieldset, group, ev.target.tagName === "SELECT"); });
-              fields[k].addEventListener("change", function () { show(form, fieldset, group, true); });
+              fields[k].addEventListener("input", function (ev) { show(form, fieldset, group, ev.target.tagName === "SELECT", key.marks); });
+              fields[k].addEventListener("change", function () { show(form, fieldset, group, true, key.marks); });
               fields[k].addEventListener("keydown", function (ev) {
-                if (ev.key === "Enter") { ev.preventDefault(); show(form, fieldset, group, true); }
+                if (ev.key === "Enter") { ev.preventDefault(); show(form, fieldset, group, true, key.marks); }
               });
             }
           })(sets[j]);

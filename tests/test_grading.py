@@ -15,7 +15,7 @@ import pytest
 
 from grading_cases import garbage, keys_of, miss_cases, right_cases
 from robotics1 import exam
-from robotics1.exam.grading import answer_key, grade_group, parse_typed
+from robotics1.exam.grading import MARKS, answer_key, grade_group, parse_typed
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parent.parent
 @pytest.fixture(scope="module")
@@ -194,7 +194,10 @@ def test_the_key_as_the_page_reads_it():
     data = json.loads(key.dumps())
     assert data == key.to_json() and data["exercise"] == "ex1"
     # compact (the page carries five of them)
-    assert key.dumps().startswith('{"exercise":"ex1","groups":[{"name":"R_if","tols":{"R_if_11":5e-05,"R_if_12":')
+    marks = json.dumps(MARKS, separators=(",", ":"))
+    assert key.dumps().startswith('{"exercise":"ex1","marks":' + marks + ',"groups":[{"name":"R_if","tols":{"R_if_11":5e-05,')
+    # the verdict words the page writes are the package's (check-answer.js types none)
+    assert data["marks"] == MARKS
     assert [g["name"] for g in data["groups"]] == ["R_if", "sigma", "angles"]
     angles = data["groups"][2]
     assert angles["tols"] == {k: 5e-05 for k in ("phi1", "chi1", "psi1", "phi2", "chi2", "psi2")}

@@ -319,7 +319,7 @@ class AnswerKey:
                 out["tol"] = c.tol
             return out
 
-        return {"exercise": self.exercise, "groups": [
+        return {"exercise": self.exercise, "marks": MARKS, "groups": [
             {"name": g.name, "tols": {b.key: b.tol for b in g.boxes},
              "right": [[cond(c) for c in a.conditions] for a in g.right],
              "misses": [{"hint": m.hint, "conditions": [cond(c) for c in m.conditions]} for m in g.misses]}
