@@ -6,7 +6,6 @@ bytes, but what nbval compares (text/plain, and text/html after the
 project's sanitizers) is the same.
 """
 
-import functools
 import pathlib
 import re
 
@@ -17,26 +16,11 @@ import pytest
 from matplotlib.animation import FuncAnimation
 
 from robotics1.plotting.animation import EmbeddedAnimation, set_player_id, to_html
+from notebook_files import sanitized
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PERTURBED_RC = ROOT / "tools" / "perturbed" / "matplotlibrc"
 FRAME = re.compile(r'frames\[\d+\] = "data:image/png;base64,([^"]*)"')
-
-
-@functools.cache
-def sanitizers():
-    """The rules of tools/nbval_sanitize.cfg, as nbval reads them (nbval imported here: it imports
-    nbformat, 2-4 s of CPU, which every xdist worker would pay when it collects this file)."""
-    from nbval.plugin import get_sanitize_patterns
-
-    return get_sanitize_patterns((ROOT / "tools" / "nbval_sanitize.cfg").read_text())
-
-
-def sanitized(text):
-    """What nbval compares: the text after every rule of tools/nbval_sanitize.cfg."""
-    for regex, replace in sanitizers():
-        text = re.sub(regex, replace, text)
-    return text
 
 
 def animation(n=4, caption=lambda k: f"$\\theta = {10 * k}°$ about $z$", dpi=30, interval=100):

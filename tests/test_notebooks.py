@@ -9,11 +9,12 @@ conventions (exam-numbered captions, a static stand-in after every widget,
 the exam's numbers asserted with assert_printed).
 """
 
-import functools
 import pathlib
 import re
 
 import pytest
+
+from notebook_files import nbformat, sanitized
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BOOK = ROOT / "book"
@@ -22,24 +23,8 @@ CAPTION = re.compile(r"^Fig\. (\d|E\d\.\d+) — \S")
 NOT_COMPARED = {"image/png", "image/jpeg", "application/vnd.jupyter.widget-view+json"}  # nbval skips these
 
 
-def read(path):
-    """The notebook (nbformat imported here, as nbval below: 2-4 s of CPU that every xdist worker
-    would otherwise pay when it collects this file)."""
-    import nbformat
-
-    return nbformat.read(path, as_version=4)
-
-
-@functools.cache
-def sanitizers():
-    """The rules of tools/nbval_sanitize.cfg, as nbval reads them."""
-    from nbval.plugin import get_sanitize_patterns
-
-    return get_sanitize_patterns((ROOT / "tools" / "nbval_sanitize.cfg").read_text())
-
-
 def code_cells(path):
-    return [c for c in read(path).cells if c.cell_type == "code"]
+    return [c for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code"]
 
 
 def data_keys(cell):
@@ -87,9 +72,7 @@ def test_nothing_nbval_compares_holds_image_bytes(path):
                 if mime in NOT_COMPARED:
                     continue
                 assert not mime.startswith("image/"), f"{path.name}: code cell {i} stores {mime}, which nbval compares"
-                for regex, replace in sanitizers():
-                    value = re.sub(regex, replace, value)
-                images = re.findall(r"base64,(?!FRAME\b)|<svg\b", value)
+                images = re.findall(r"base64,(?!FRAME\b)|<svg\b", sanitized(value))
                 assert not images, f"{path.name}: code cell {i} {mime} compares image bytes ({images[0]!r}...)"
 
 
@@ -133,7 +116,7 @@ def test_formatting_comes_from_the_package(path):
 @pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
 def test_no_result_typed_in_markdown(path):
     """A result box or summary with a decimal number is printed by code, never typed in Markdown."""
-    cells = read(path).cells
+    cells = nbformat.read(path, as_version=4).cells
     for i, cell in enumerate(cells):
         if cell.cell_type != "markdown" or not re.search(r"\{admonition\}|^## Summary", cell.source, flags=re.M):
             continue

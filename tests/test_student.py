@@ -17,6 +17,7 @@ import sympy as sp
 from robotics1 import exam, student, variants
 from robotics1.exam.grading import answer_key
 from robotics1.student import ROLE, STEPS, checker, check_formula
+from notebook_files import nbformat
 
 BOOK = pathlib.Path(__file__).resolve().parents[1] / "book"
 CHAPTERS = sorted(BOOK.glob("exercise*.ipynb"))
@@ -43,8 +44,6 @@ def _role(nb, role):
 # ------------------------------------------------------------------ the mapping, once
 @pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.stem)
 def test_every_step_heading_has_its_entry_and_back(path):
-    import nbformat   # here, not at the top: every xdist worker would import it (2-4 s of CPU)
-
     nb = nbformat.read(str(path), as_version=4)
     headings = [int(m.group(1)) for c in nb.cells if c.cell_type == "markdown"
                 for m in [student.STEP_HEADING.match(c.source)] if m]
@@ -105,8 +104,6 @@ def test_no_solution_is_left(chapters, ex):
 
 @pytest.mark.parametrize("ex", [f"ex{k}" for k in range(1, 6)])
 def test_statement_and_figures_stay_and_each_step_gets_its_cells(chapters, ex):
-    import nbformat   # here, not at the top: every xdist worker would import it (2-4 s of CPU)
-
     nb = chapters[ex]
     nbformat.validate(nb)
     sources = [c.source for c in nb.cells]
@@ -122,8 +119,6 @@ def test_statement_and_figures_stay_and_each_step_gets_its_cells(chapters, ex):
 
 
 def test_the_practice_notebook_asks_every_group_and_shows_no_answer(practice):
-    import nbformat   # here, not at the top: every xdist worker would import it (2-4 s of CPU)
-
     seed, nb = next(iter(practice.items()))
     nbformat.validate(nb)
     text = json.dumps(nb)
@@ -243,8 +238,6 @@ def test_the_area_formula_of_the_chapter_is_right():
 
 
 def test_write_all_writes_every_notebook(tmp_path):
-    import nbformat   # here, not at the top: every xdist worker would import it (2-4 s of CPU)
-
     written = student.write_all(tmp_path, BOOK, seeds=())
     assert [p.name for p in written] == [f"exercise{k}-student.ipynb" for k in range(1, 6)]
     for p in written:

@@ -476,8 +476,9 @@ def test_toggle_names_contain_their_hint(at, name):
 # The page scrolled up from its foot to its top, with STOPS stops spread over its height: at
 # each, while the theme's "Back to top" button shows, the button is checked where it floats:
 # its own background is opaque (then what it floats over cannot change its contrast), nothing
-# covers it (the element at its centre is the button), and the WCAG contrast of its text on its
-# background (computed from the computed colours, with axe-core's formula) is at least 4.5:1.
+# covers it (the element at its centre is the button), and the contrast of its text on its
+# background is at least 4.5:1, worked out by axe-core's own colour functions
+# (axe.commons.color: Color, flattenColors, getContrast) from the computed colours.
 # axe-core's colour-contrast rule, the independent check, runs on the button at the first stop
 # where it shows: axe builds a grid of the whole page's boxes for every run (5 s a run on the
 # API page at 390 px, 45 s for 8 stops), and with an opaque button its verdict is the same at
@@ -486,10 +487,8 @@ def test_toggle_names_contain_their_hint(at, name):
 SCROLLED_UP_CONTRAST = """async (stops) => {
     const button = document.getElementById('pst-back-to-top');
     const frame = () => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
-    const rgba = c => { const v = c.match(/[\\d.]+/g).map(Number); return v.length > 3 ? v : [...v, 1]; };
-    const luminance = ([r, g, b]) => [r, g, b].map(v => v / 255)
-        .map(v => v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4)
-        .reduce((s, v, k) => s + [0.2126, 0.7152, 0.0722][k] * v, 0);
+    const {Color, flattenColors, getContrast} = axe.commons.color;
+    const color = css => { const c = new Color(); c.parseString(css); return c; };
     const out = {stops: 0, shown: 0, axe: 0, failures: []};
     const foot = document.documentElement.scrollHeight - innerHeight;
     if (foot < 2) return out;
@@ -503,8 +502,8 @@ SCROLLED_UP_CONTRAST = """async (stops) => {
         if (style.display === 'none') continue;
         out.shown += 1;
         const at = `at ${Math.round(scrollY)} px`;
-        const bg = rgba(style.backgroundColor);
-        if (bg[3] < 1 || style.opacity !== '1') {
+        const bg = color(style.backgroundColor);
+        if (bg.alpha < 1 || style.opacity !== '1') {
             out.failures.push(`${at}: see-through (background ${style.backgroundColor}, opacity ${style.opacity})`);
             continue;
         }
@@ -513,10 +512,7 @@ SCROLLED_UP_CONTRAST = """async (stops) => {
         if (!top || !button.contains(top)) {
             out.failures.push(`${at}: covered by ${top ? top.tagName + '.' + top.className : 'nothing'}`);
         }
-        const fg = rgba(style.color);
-        const text = fg.map((v, i) => i < 3 ? v * fg[3] + bg[i] * (1 - fg[3]) : 1);   // the text on its background
-        const [hi, lo] = [luminance(text), luminance(bg)].sort((a, b) => b - a);
-        const ratio = (hi + 0.05) / (lo + 0.05);
+        const ratio = getContrast(bg, flattenColors(color(style.color), bg));   // the text on its background
         if (ratio < 4.5) {
             out.failures.push(`${at}: text contrast ${ratio.toFixed(2)}:1 (${style.color} on ${style.backgroundColor})`);
         }
@@ -538,8 +534,8 @@ STOPS = 8
 @pytest.mark.parametrize("name", PAGES)
 def test_back_to_top_contrast_when_scrolled(at, label, name):
     """The floating "Back to top" button (below 1200 px, shown while the reader scrolls up)
-    is opaque, uncovered and legible wherever it floats (WCAG contrast at STOPS places, axe-core's
-    colour-contrast at the first: see SCROLLED_UP_CONTRAST), checked
+    is opaque, uncovered and legible wherever it floats (its contrast at STOPS places, axe-core's
+    colour-contrast rule at the first: see SCROLLED_UP_CONTRAST), checked
     while scrolling the shared page (open, where there is something to open) up from its foot;
     the page is left at the top, as it was."""
     if not AXE.is_file():
