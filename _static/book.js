@@ -28,7 +28,10 @@
   function mark() {
     document.querySelectorAll(SELECTOR).forEach(function (el) {
       var overflows = el.scrollWidth > el.clientWidth;   // as axe-core counts it
-      if (overflows && !el.hasAttribute("tabindex")) {
+      // not "no tabindex yet": the theme (pydata-sphinx-theme) sets tabIndex -1 on a box that
+      // does not overflow, and again 300 ms after a resize or a change of the page: a box that
+      // came to overflow when its solution opened kept the theme's -1 until then
+      if (overflows && !el.hasAttribute("data-book-scroll")) {
         el.setAttribute("tabindex", "0");
         el.setAttribute("data-book-scroll", "");
         if (!el.matches("mjx-container")) {
