@@ -97,7 +97,9 @@ def test_paper_holds_no_answer(made):
     text, _ = _read(page)
     answers, data = paper.answer_numbers(solutions), paper.data_numbers(v)
     assert len(answers) > 40
-    leaked = (set(paper.numbers_in(text)) & answers) - data
+    # a one-digit integer (an exercise's or a figure's number, an exponent, the 2 of h/2) is in
+    # every paper and cannot tell an answer: seed 7's n_el = r_l / r_e = 2 is not leaked by "Fig. 2"
+    leaked = {n for n in (set(paper.numbers_in(text)) & answers) - data if not re.fullmatch(r"-?\d", n)}
     assert not leaked, leaked
     words = set(re.findall(r"[a-z-]+", text))
     assert not words & {"regular", "singular-single", "singular-infinite"}

@@ -1,6 +1,7 @@
 """Seeded practice variants of the exam: ``./run variant --seed N``.
 
-Draws new data for the five exercises from ``numpy.random.default_rng(N)``,
+Draws new data for the five exercises from :class:`robotics1.exam.prng.Rng` seeded
+with ``N`` (the same draws as the Practice page's "New data" in the browser),
 in ranges that keep each exercise meaningful (angles on a pi/12 grid, lengths
 on a 5 cm grid, workspace rectangles wider than 2L, ...) and, about one time
 in three per exercise, an edge case: a singular YXY case (chi = 0 or pi) or
@@ -37,11 +38,15 @@ import numpy as np
 
 from robotics1 import exam
 from robotics1.exam import grading
+from robotics1.exam.prng import SEED_LIMIT, Rng
 from robotics1.exam.parse import as_float
 
 #: The seeds of the book's Practice part (each page: ``./run variant --seed N``).
 PRACTICE_SEEDS = (1, 2, 3)
-EDGE_RATE = 1 / 3        # how often an exercise gets an edge case
+#: how often an exercise gets an edge case
+EDGE_RATE = 1 / 3
+#: the exercises that may get one (whether each does is drawn first, in this order)
+EDGE_EXERCISES = ("ex1", "ex2", "ex3")
 #: dpi of the variants' figures: their smallest text (9 pt) is 12.5 px at natural size, over the
 #: chapters' 11 CSS px; palette PNGs keep a page's six figures near 0.2 MB
 FIG_DPI = 100
@@ -51,12 +56,12 @@ FIG_DPI = 100
 def draw(seed: int) -> dict:
     """The data of every exercise for ``seed`` (values as exact strings) and the edge cases drawn.
 
-    One ``numpy.random.default_rng(seed)`` draws, in this order: whether Exercises 1, 2 and 3
+    One :class:`robotics1.exam.prng.Rng` seeded with ``seed`` draws, in this order: whether Exercises 1, 2 and 3
     get an edge case (each with probability ``EDGE_RATE``), then each exercise's data by
     its specification's ``draw`` (:mod:`robotics1.exam.ex1` ... ``ex5``), from the grids its
     data name."""
-    rng = np.random.default_rng(seed)
-    edge = {ex: bool(rng.random() < EDGE_RATE) for ex in ("ex1", "ex2", "ex3")}
+    rng = Rng(seed)
+    edge = {ex: bool(rng.random() < EDGE_RATE) for ex in EDGE_EXERCISES}
     data, notes = {}, {}
     for ex, spec in exam.EXERCISES.items():
         data[ex], note = spec.draw(rng, edge.get(ex, False))
@@ -442,7 +447,7 @@ def main(argv=None, prog: str | None = None) -> int:
     """``robotics1 variant``: write one seeded variant (or the exam's own data, ``--exam``), with
     ``--pdf`` also its exam paper and answer key (:mod:`robotics1.paper`); or the book's Practice part."""
     ap = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
-    ap.add_argument("--seed", type=int, help="the variant's seed (>= 0)")
+    ap.add_argument("--seed", type=int, help="the variant's seed (0 <= N < 2**53)")
     ap.add_argument("--exam", action="store_true",
                     help="the exam's own data (the package's data file) instead of a seed's; "
                          "default --out _build/variants/exam")
@@ -463,8 +468,8 @@ def main(argv=None, prog: str | None = None) -> int:
         return 0
     if args.exam and args.seed is not None:
         ap.error("give --seed N or --exam, not both")
-    if not args.exam and (args.seed is None or args.seed < 0):
-        ap.error("give --seed N (N >= 0), --exam or --practice DIR")
+    if not args.exam and (args.seed is None or not 0 <= args.seed < SEED_LIMIT):
+        ap.error(f"give --seed N (0 <= N < 2**53 = {SEED_LIMIT}), --exam or --practice DIR")
     if args.date and (args.exam or not args.pdf):
         ap.error("--date is for a practice paper: with --seed N --pdf (the exam's paper has its own date)")
     name = "exam" if args.exam else f"seed-{args.seed}"

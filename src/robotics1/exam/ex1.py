@@ -25,12 +25,22 @@ from .spec import Answer, Control, Datum, Exercise
 #: the edge cases a practice variant may get
 EDGE_CASES = ("chi = 0", "chi = pi", "theta = pi")
 
+#: what :func:`draw` draws from (the browser's ``draw.js`` reads this table, through
+#: :mod:`robotics1.jsgen`): the Euler angles ``k pi / 12`` for ``k`` in ``[-11, 12)``, the
+#: rotation angle ``k pi / 12`` for ``k`` in ``[1, 12)``, the axis's components in ``[-2, 3)``
+DRAW = {"angle": {"lo": -11, "hi": 12, "step": 12}, "theta": {"lo": 1, "hi": 12, "step": 12},
+        "axis": {"lo": -2, "hi": 3}, "edge_cases": list(EDGE_CASES)}
+
 #: the JSON field of the fixed combination of a singular case, by the package's name of it
 COMBINATION_FIELD = {"sum": "phi + psi", "difference": "phi - psi"}
 
 
-def angle_on_grid(rng, lo=-11, hi=12, step=12, nonzero=False) -> str:
-    """``k pi / step`` as an exact string, ``k`` drawn in ``[lo, hi)`` (not 0 if ``nonzero``)."""
+_THETA = (DRAW["theta"]["lo"], DRAW["theta"]["hi"], DRAW["theta"]["step"])
+
+
+def angle_on_grid(rng, lo=DRAW["angle"]["lo"], hi=DRAW["angle"]["hi"], step=DRAW["angle"]["step"],
+                  nonzero=False) -> str:
+    """``k pi / step`` as an exact string, ``k`` drawn in ``[lo, hi)`` (drawn again while 0 if ``nonzero``)."""
     while True:
         k = int(rng.integers(lo, hi))
         if k or not nonzero:
@@ -39,8 +49,8 @@ def angle_on_grid(rng, lo=-11, hi=12, step=12, nonzero=False) -> str:
 
 def _axis(rng) -> str:
     while True:
-        v = rng.integers(-2, 3, size=3)
-        if v.any():
+        v = rng.integers(DRAW["axis"]["lo"], DRAW["axis"]["hi"], size=3)
+        if any(v):
             return ", ".join(str(int(c)) for c in v)
 
 
@@ -48,7 +58,7 @@ def draw(rng, edge: bool):
     """New data: angles on a pi/12 grid, an axis of small integers; an edge case if ``edge``."""
     if edge:
         which = EDGE_CASES[int(rng.integers(3))]
-        gamma, theta = angle_on_grid(rng, nonzero=True), angle_on_grid(rng, 1, 12, nonzero=True)
+        gamma, theta = angle_on_grid(rng, nonzero=True), angle_on_grid(rng, *_THETA, nonzero=True)
         sign = int(rng.choice([-1, 1]))
         if which == "chi = 0":      # R_i = Ry(gamma), R_f about +-y_w: R_if = Ry(.)
             return dict(alpha="0", beta="0", gamma=gamma, axis=f"0, {sign}, 0", theta=theta), f"edge case: {which}"
@@ -57,7 +67,7 @@ def draw(rng, edge: bool):
         return (dict(alpha=angle_on_grid(rng), beta=angle_on_grid(rng), gamma=angle_on_grid(rng), axis=_axis(rng),
                      theta="pi"), f"edge case: {which}")
     return dict(alpha=angle_on_grid(rng), beta=angle_on_grid(rng), gamma=angle_on_grid(rng), axis=_axis(rng),
-                theta=angle_on_grid(rng, 1, 12, nonzero=True)), None
+                theta=angle_on_grid(rng, *_THETA, nonzero=True)), None
 
 
 def _matrix(M) -> list:

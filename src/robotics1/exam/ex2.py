@@ -20,6 +20,10 @@ from .grading import Alternative, Box, Group, equal, matrix_group
 from .text import PageText, datum_latex
 from .spec import Answer, Control, Datum, Exercise, Grid
 
+#: what :func:`draw` draws the two turns from (``k pi / 6``, ``k`` in ``[-5, 7)``, not 0), besides
+#: the data's grids; the browser's ``draw.js`` reads it through :mod:`robotics1.jsgen`
+DRAW = {"turn": {"lo": -5, "hi": 7, "step": 6}}
+
 EDGE_CASE = "edge case: d = pi r / 2, a quarter turn (x_c ends along -z_w before the turns)"
 
 
@@ -27,8 +31,9 @@ def draw(rng, edge: bool):
     """New data: a cylinder on a 5 cm grid, a distance, two turns on a pi/6 grid; the quarter turn if ``edge``."""
     h, r = SPEC.datum("h").grid.draw(rng), SPEC.datum("r").grid.draw(rng)
     d = str(sp.pi * sp.Rational(r) / 2) if edge else SPEC.datum("d").grid.draw(rng)
-    data = dict(h=h, r=r, d=d, vartheta=angle_on_grid(rng, -5, 7, 6, nonzero=True),
-                varphi=angle_on_grid(rng, -5, 7, 6, nonzero=True))
+    turn = (DRAW["turn"]["lo"], DRAW["turn"]["hi"], DRAW["turn"]["step"])
+    data = dict(h=h, r=r, d=d, vartheta=angle_on_grid(rng, *turn, nonzero=True),
+                varphi=angle_on_grid(rng, *turn, nonzero=True))
     return data, (EDGE_CASE if edge else None)
 
 

@@ -23,6 +23,14 @@ from .text import PageText, datum_latex
 from .spec import Answer, Control, DataError, Datum, Exercise, Grid, decimal_text, show_value
 
 #: The exam's range of q3 [rad], exact (its own numbers; the data file's ``q3_min``, ``q3_max``).
+#: what :func:`draw` draws besides the data's grids (the browser's ``draw.js`` reads it through
+#: :mod:`robotics1.jsgen`): how much each prismatic range exceeds 2L, and the q3 range
+#: ``[lo, lo + span] pi / 4`` with ``lo`` in ``[-6, 3)`` and ``span`` in ``[1, 6)``
+DRAW = {"extra": Grid(0.2, 2.0, 0.1), "q3_lo": (-6, 3), "q3_span": (1, 6), "q3_step": 4}
+
+#: the note of a variant that gets the edge case
+EDGE_CASE = "the exam's range of q3"
+
 EXAM_Q3 = tuple(parse_value(load_data()["ex3"][k], k) for k in ("q3_min", "q3_max"))
 
 
@@ -48,17 +56,18 @@ def draw(rng, edge: bool):
     L = SPEC.datum("L").grid.draw(rng)
     Lr = sp.Rational(L)
     q1m, q2m = SPEC.datum("q1_min").grid.draw(rng), SPEC.datum("q2_min").grid.draw(rng)
-    extra = Grid(0.2, 2.0, 0.1)                       # how much longer than 2L
+    extra = DRAW["extra"]                             # how much longer than 2L
     q1M = decimal_text(sp.Rational(q1m) + 2 * Lr + sp.Rational(extra.draw(rng)))
     q2M = decimal_text(sp.Rational(q2m) + 2 * Lr + sp.Rational(extra.draw(rng)))
     if edge:
         q3 = tuple(str(v) for v in EXAM_Q3)
     else:
-        lo = int(rng.integers(-6, 3))                 # q3_min = lo pi/4
-        span = int(rng.integers(1, 6))                # q3_max - q3_min = span pi/4
-        q3 = (str(sp.pi * lo / 4), str(sp.pi * (lo + span) / 4))
+        lo = int(rng.integers(*DRAW["q3_lo"]))        # q3_min = lo pi/4
+        span = int(rng.integers(*DRAW["q3_span"]))    # q3_max - q3_min = span pi/4
+        step = DRAW["q3_step"]
+        q3 = (str(sp.pi * lo / step), str(sp.pi * (lo + span) / step))
     data = dict(L=L, q1_min=q1m, q1_max=q1M, q2_min=q2m, q2_max=q2M, q3_min=q3[0], q3_max=q3[1])
-    return data, ("the exam's range of q3" if edge else None)
+    return data, (EDGE_CASE if edge else None)
 
 
 def compute(L, q1_min, q1_max, q2_min, q2_max, q3_min, q3_max):

@@ -24,6 +24,15 @@ from .spec import Answer, Control, Datum, Exercise, Grid
 #: the classes, in the order of the exam's cases (the package's own tuple)
 KINDS = rppr.KINDS
 
+#: what :func:`draw` draws besides the data's grids (the browser's ``draw.js`` reads it through
+#: :mod:`robotics1.jsgen`): the classes of the two targets after the regular one (two of
+#: ``others``, distinct), the orientation ``k pi / 6`` (``k`` in ``alpha``; in ``alpha_near``,
+#: ``|alpha| <= pi/3``, for a target on or inside the cylinder), the direction ``k pi / 4``
+#: (``k`` in ``turn``) and the fraction ``k / 5`` (``k`` in ``fifths``) of the radius of a target
+#: inside it, and how far (in ``rho^2``, m^2) a regular target clears it
+DRAW = {"others": ["singular-single", "singular-infinite", "none", "regular"], "alpha": (-5, 7), "alpha_near": (-2, 3),
+        "alpha_step": 6, "turn": (-3, 5), "turn_step": 4, "fifths": (0, 5), "clearance": "1/2"}
+
 
 def fk_rppr(q, L):
     """The task vector from Table 1: the product of the four DH matrices, written out
@@ -41,36 +50,35 @@ def draw_target(rng, kind: str, L) -> dict:
     """A target of the class ``kind`` for the exact link length ``L``: on a 1/2 m grid, the
     orientation on a pi/6 grid, its position placed against the singular cylinder
     (:func:`robotics1.models.rppr_robot.ws1_radius`) as the class asks."""
-    alpha = sp.pi * int(rng.integers(-5, 7)) / 6
+    alpha = sp.pi * int(rng.integers(*DRAW["alpha"])) / DRAW["alpha_step"]
     c = rppr.ws1_radius(alpha, L)
     pz = SPEC.datum("p_z").grid.draw(rng)
     if kind == "singular-infinite":
         return dict(p_x="0", p_y="0", p_z=pz, alpha=str(sp.pi / 2 * int(rng.choice([-1, 1]))))
     if kind == "singular-single":
         while c == 0:
-            alpha = sp.pi * int(rng.integers(-2, 3)) / 6
+            alpha = sp.pi * int(rng.integers(*DRAW["alpha_near"])) / DRAW["alpha_step"]
             c = rppr.ws1_radius(alpha, L)
-        t = sp.pi * int(rng.integers(-3, 5)) / 4
+        t = sp.pi * int(rng.integers(*DRAW["turn"])) / DRAW["turn_step"]
         return dict(p_x=str(sp.nsimplify(c * sp.cos(t))), p_y=str(sp.nsimplify(c * sp.sin(t))), p_z=pz,
                     alpha=str(alpha))
     if kind == "none":          # strictly inside the cylinder of radius c >= L/2
-        alpha = sp.pi * int(rng.integers(-2, 3)) / 6
+        alpha = sp.pi * int(rng.integers(*DRAW["alpha_near"])) / DRAW["alpha_step"]
         c = rppr.ws1_radius(alpha, L)
-        rho = c * sp.Rational(int(rng.integers(0, 5)), 5)
-        t = sp.pi * int(rng.integers(-3, 5)) / 4
+        rho = c * sp.Rational(int(rng.integers(*DRAW["fifths"])), DRAW["fifths"][1])
+        t = sp.pi * int(rng.integers(*DRAW["turn"])) / DRAW["turn_step"]
         return dict(p_x=str(sp.nsimplify(rho * sp.cos(t))), p_y=str(sp.nsimplify(rho * sp.sin(t))), p_z=pz,
                     alpha=str(alpha))
     while True:                 # regular: clear of the cylinder by more than 1/2 m in rho^2
         px, py = SPEC.datum("p_x").grid.draw(rng), SPEC.datum("p_y").grid.draw(rng)
-        if sp.Rational(px) ** 2 + sp.Rational(py) ** 2 - c ** 2 > sp.Rational(1, 2):
+        if sp.Rational(px) ** 2 + sp.Rational(py) ** 2 - c ** 2 > sp.Rational(DRAW["clearance"]):
             return dict(p_x=px, p_y=py, p_z=pz, alpha=str(alpha))
 
 
 def draw(rng, edge: bool):
     """A link length and three targets: a regular one and two of the other classes (or regular)."""
     L = SPEC.datum("L").grid.draw(rng)
-    kinds = ["regular"] + list(rng.choice(["singular-single", "singular-infinite", "none", "regular"], size=2,
-                                          replace=False))
+    kinds = ["regular"] + list(rng.choice(DRAW["others"], size=2, replace=False))
     targets = [draw_target(rng, kind, sp.Rational(L)) for kind in kinds]
     return dict(L=L, targets=targets), "targets drawn as: " + ", ".join(kinds)
 

@@ -1,0 +1,138 @@
+"""The browser draws the same practice data as ``./run variant --seed N``.
+
+``_ext/static/play/draw.js`` (``R1DRAW``, with the package's tables from the generated
+module) is run in Node and compared with :class:`robotics1.exam.prng.Rng` and
+:func:`robotics1.variants.draw`: the generator's raw outputs and each method's draws,
+the data and notes of 400 seeds (every exercise's edge cases among them), the exact
+values of the RPPR targets on every grid point they can take, and the errors for bad
+seeds. One Node process answers every call of the module.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import pathlib
+import shutil
+import subprocess
+
+import pytest
+import sympy as sp
+
+from robotics1 import variants
+from robotics1.exam import ex2, ex3, ex5
+from robotics1.exam.prng import SEED_LIMIT, Rng
+from robotics1.models import rppr_robot as rppr
+
+import live_reference as ref
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+DRAW_JS = ROOT / "_ext" / "static" / "play" / "draw.js"
+SEEDS = range(400)
+RUNNER = r"""
+const fs = require("fs");
+globalThis.window = globalThis;
+require(process.argv[2]);
+require(process.argv[3]);
+const D = window.R1DRAW;
+const calls = JSON.parse(fs.readFileSync(0, "utf8"));
+const out = calls.map(([fn, args]) => {
+  try {
+    if (fn === "u32") { const r = new D.Rng(args[0]); return {value: Array.from({length: args[1]}, () => r.nextU32())}; }
+    if (fn === "methods") {
+      const r = new D.Rng(args[0]);
+      return {value: [r.random(), r.integers(-11, 12), r.integers(3), r.integers(0, 5, 3), r.choice(["a", "b", "c"]),
+                      r.choice(["p", "q", "r", "s"], 2, false), r.choice([1, 2], 3), r.integers(0, 4294967296)]};
+    }
+    if (fn === "draw") { return {value: D.draw(args[0])}; }
+    if (fn === "surdText") { return {value: D.surdText(args[0])}; }
+    throw new Error("unknown call " + fn);
+  } catch (err) {
+    return {error: String(err)};
+  }
+});
+process.stdout.write(JSON.stringify(out));
+"""
+
+
+@pytest.fixture(scope="module")
+def node(tmp_path_factory):
+    """Answer a batch of calls ``[(name, args), ...]`` in one Node process: ``{"value": ...}``
+    or ``{"error": message}`` per call."""
+    exe = shutil.which("node")
+    if exe is None:
+        pytest.fail("Expected node (./run installs Debian's npm, which brings it), got none on PATH.")
+    tmp = tmp_path_factory.mktemp("draw")
+    gen = tmp / "robotics1.js"
+    gen.write_text(ref.generated(), encoding="utf-8")
+    runner = tmp / "runner.js"
+    runner.write_text(RUNNER, encoding="utf-8")
+
+    def run(calls):
+        done = subprocess.run([exe, str(runner), str(gen), str(DRAW_JS)], input=json.dumps(calls),
+                              capture_output=True, text=True, check=True, timeout=120)   # a draw that never ends fails
+        return json.loads(done.stdout)
+
+    return run
+
+
+SEEDS_RAW = (0, 1, 2, 7, 2 ** 32 - 1, 2 ** 32, 2 ** 32 + 1, 123456789012345, SEED_LIMIT - 1)
+
+
+def _methods(seed):
+    r = Rng(seed)
+    return [r.random(), r.integers(-11, 12), r.integers(3), r.integers(0, 5, size=3), r.choice(["a", "b", "c"]),
+            r.choice(["p", "q", "r", "s"], size=2, replace=False), r.choice([1, 2], size=3),
+            r.integers(0, 2 ** 32)]
+
+
+def test_generator_outputs_and_methods_agree(node):
+    """The 32-bit outputs (100 per seed, across the 2**32 boundary and up to the last seed) and
+    every method the exercises' draws call."""
+    out = node([("u32", [s, 100]) for s in SEEDS_RAW] + [("methods", [s]) for s in SEEDS_RAW])
+    n = len(SEEDS_RAW)
+    for seed, got in zip(SEEDS_RAW, out[:n]):
+        r = Rng(seed)
+        assert got == {"value": [r.next_u32() for _ in range(100)]}, seed
+    for seed, got in zip(SEEDS_RAW, out[n:]):
+        assert got == {"value": _methods(seed)}, seed
+    # no two seeds start alike (the high and low words do not commute: see prng's docstring)
+    assert len({tuple(v["value"][:4]) for v in out[:n]}) == n
+
+
+def test_same_data_and_notes_as_the_package(node):
+    """400 seeds: every exercise's data (exact strings) and notes, equal; the edge cases all occur."""
+    out = node([("draw", [s]) for s in SEEDS])
+    notes = set()
+    for seed, got in zip(SEEDS, out):
+        want = variants.draw(seed)
+        assert got == {"value": want}, seed
+        notes |= {n for ex, n in want["notes"].items() if ex != "ex5"}
+        notes |= set(want["notes"]["ex5"].split(": ")[1].split(", "))
+    assert notes >= {"edge case: chi = 0", "edge case: chi = pi", "edge case: theta = pi",
+                     ex2.EDGE_CASE, ex3.EDGE_CASE, *ex5.KINDS}
+
+
+def test_rppr_targets_written_as_sympy_writes_them(node):
+    """Every value a target on or inside the singular cylinder can take (each L of the grid, each
+    orientation, direction and fraction drawn), printed as ``str(sympy.nsimplify(...))``."""
+    D, grid = ex5.DRAW, ex5.SPEC.datum("L").grid
+    Ls = [sp.Rational(str(grid.lo)) + k * sp.Rational(str(grid.step)) for k in range(grid.count())]
+    radii = {rppr.ws1_radius(sp.pi * a / D["alpha_step"], L) * sp.Rational(f, D["fifths"][1])
+             for L, a, f in itertools.product(Ls, range(*D["alpha"]), range(D["fifths"][1] + 1))}
+    trigs = {trig(sp.pi * t / D["turn_step"]) for t in range(*D["turn"]) for trig in (sp.cos, sp.sin)}
+    values = sorted({sp.nsimplify(c * t) for c in radii for t in trigs}, key=str)
+    assert len(values) > 150
+    calls = []
+    for v in values:
+        coeff, rest = v.as_coeff_Mul()
+        calls.append(("surdText", [[int(sp.Rational(coeff).p), int(sp.Rational(coeff).q), int(rest ** 2)]]))
+    assert [r["value"] for r in node(calls)] == [str(v) for v in values]
+
+
+@pytest.mark.parametrize("seed", [-1, SEED_LIMIT, 0.5])
+def test_bad_seeds_refused_alike(node, seed):
+    (got,) = node([("draw", [seed])])
+    with pytest.raises(ValueError) as err:
+        Rng(seed)
+    assert got["error"] == f"RangeError: {err.value}"
