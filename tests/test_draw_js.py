@@ -11,10 +11,7 @@ seeds. One Node process answers every call of the module.
 from __future__ import annotations
 
 import itertools
-import json
 import pathlib
-import shutil
-import subprocess
 
 import pytest
 import sympy as sp
@@ -25,6 +22,7 @@ from robotics1.exam.prng import SEED_LIMIT, Rng
 from robotics1.models import rppr_robot as rppr
 
 import live_reference as ref
+from js_fuzz import run_node
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DRAW_JS = ROOT / "_ext" / "static" / "play" / "draw.js"
@@ -59,21 +57,10 @@ process.stdout.write(JSON.stringify(out));
 def node(tmp_path_factory):
     """Answer a batch of calls ``[(name, args), ...]`` in one Node process: ``{"value": ...}``
     or ``{"error": message}`` per call."""
-    exe = shutil.which("node")
-    if exe is None:
-        pytest.fail("Expected node (./run installs Debian's npm, which brings it), got none on PATH.")
     tmp = tmp_path_factory.mktemp("draw")
     gen = tmp / "robotics1.js"
     gen.write_text(ref.generated(), encoding="utf-8")
-    runner = tmp / "runner.js"
-    runner.write_text(RUNNER, encoding="utf-8")
-
-    def run(calls):
-        done = subprocess.run([exe, str(runner), str(gen), str(DRAW_JS)], input=json.dumps(calls),
-                              capture_output=True, text=True, check=True, timeout=120)   # a draw that never ends fails
-        return json.loads(done.stdout)
-
-    return run
+    return lambda calls: run_node(tmp, RUNNER, [gen, DRAW_JS], calls)
 
 
 SEEDS_RAW = (0, 1, 2, 7, 2 ** 32 - 1, 2 ** 32, 2 ** 32 + 1, 123456789012345, SEED_LIMIT - 1)
