@@ -1,16 +1,19 @@
-"""The browser draws the same practice data as ``./run variant --seed N``.
+"""The browser draws the same practice data as ``./run variant --seed N``, and solves them alike.
 
 ``_ext/static/play/draw.js`` (``R1DRAW``, with the package's tables from the generated
 module) is run in Node and compared with :class:`robotics1.exam.prng.Rng` and
 :func:`robotics1.variants.draw`: the generator's raw outputs and each method's draws,
 the data and notes of 400 seeds (every exercise's edge cases among them), the exact
 values of the RPPR targets on every grid point they can take, and the errors for bad
-seeds. One Node process answers every call of the module.
+seeds. ``_ext/static/play/practice.js`` (``R1PRACTICE.solve``, on ``live.js``) gives the
+answers of those 400 variants (Exercise 3's excepted) as :func:`robotics1.exam.solve`
+does. One Node process answers each test's calls.
 """
 
 from __future__ import annotations
 
 import itertools
+import math
 import pathlib
 
 import pytest
@@ -25,13 +28,14 @@ import live_reference as ref
 from js_fuzz import run_node
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-DRAW_JS = ROOT / "_ext" / "static" / "play" / "draw.js"
+PLAY = ROOT / "_ext" / "static" / "play"
+SCRIPTS = [PLAY / "live.js", PLAY / "draw.js", PLAY / "practice.js"]
 SEEDS = range(400)
 RUNNER = r"""
 const fs = require("fs");
 globalThis.window = globalThis;
-require(process.argv[2]);
-require(process.argv[3]);
+globalThis.document = {readyState: "complete", querySelectorAll: () => []};   // live.js finds no widget
+for (const script of process.argv.slice(2)) { require(script); }
 const D = window.R1DRAW;
 const calls = JSON.parse(fs.readFileSync(0, "utf8"));
 const out = calls.map(([fn, args]) => {
@@ -44,6 +48,8 @@ const out = calls.map(([fn, args]) => {
     }
     if (fn === "draw") { return {value: D.draw(args[0])}; }
     if (fn === "surdText") { return {value: D.surdText(args[0])}; }
+    if (fn === "solve") { return {value: window.R1PRACTICE.solve(D.draw(args[0]))}; }
+    if (fn === "value") { return {value: window.R1PRACTICE.value(args[0])}; }
     throw new Error("unknown call " + fn);
   } catch (err) {
     return {error: String(err)};
@@ -60,7 +66,7 @@ def node(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("draw")
     gen = tmp / "robotics1.js"
     gen.write_text(ref.generated(), encoding="utf-8")
-    return lambda calls: run_node(tmp, RUNNER, [gen, DRAW_JS], calls)
+    return lambda calls: run_node(tmp, RUNNER, [gen, *SCRIPTS], calls)
 
 
 SEEDS_RAW = (0, 1, 2, 7, 2 ** 32 - 1, 2 ** 32, 2 ** 32 + 1, 123456789012345, SEED_LIMIT - 1)
@@ -123,3 +129,64 @@ def test_bad_seeds_refused_alike(node, seed):
     with pytest.raises(ValueError) as err:
         Rng(seed)
     assert got["error"] == f"RangeError: {err.value}"
+
+
+def _close(got, want, where, tol=1e-9, angles=False):
+    """Equal structures, numbers to ``tol`` (absolute, relative above 1); with ``angles``, modulo
+    2 pi (atan2 may give pi on one side and -pi on the other, at a rounding's distance)."""
+    if want is None or isinstance(want, str):
+        assert got == want, (where, got, want)
+    elif isinstance(want, dict):
+        assert isinstance(got, dict) and set(got) == set(want), (where, got, want)
+        for k in want:
+            _close(got[k], want[k], f"{where}.{k}", tol, angles)
+    elif isinstance(want, (list, tuple)):
+        assert isinstance(got, list) and len(got) == len(want), (where, got, want)
+        for k, (g, w) in enumerate(zip(got, want)):
+            _close(g, w, f"{where}[{k}]", tol, angles)
+    else:
+        diff = math.remainder(got - want, 2 * math.pi) if angles else got - want
+        assert abs(diff) <= tol * max(1.0, abs(want)), (where, got, want)
+
+
+def test_same_answers_as_the_package(node):
+    """400 variants solved in the browser: every answer of Exercises 1, 2, 4 and 5 as
+    robotics1.exam.solve gives it (the cases, the encoder's counts exactly; numbers to 1e-9),
+    every case of Exercises 1 and 5 among them."""
+    out = node([("solve", [s]) for s in SEEDS])
+    kinds = set()
+    for seed, got in zip(SEEDS, out):
+        assert "error" not in got, (seed, got)
+        got = got["value"]
+        data = variants.draw(seed)["data"]
+        ex1 = variants.exam.solve("ex1", data["ex1"])
+        for angles in ("solutions", "fixed"):       # YXY angles: modulo 2 pi
+            _close(got["ex1"].pop(angles, None), ex1.pop(angles, None), f"seed {seed} ex1.{angles}", angles=True)
+        _close(got["ex1"], ex1, f"seed {seed} ex1")
+        for ex in ("ex2", "ex4"):
+            _close(got[ex], variants.exam.solve(ex, data[ex]), f"seed {seed} {ex}")
+        assert (got["ex4"]["N"], got["ex4"]["N_e"]) == tuple(variants.exam.solve("ex4", data["ex4"])[k]
+                                                              for k in ("N", "N_e"))
+        for k, t in enumerate(data["ex5"]["targets"]):
+            want = variants.exam.solve("ex5", {"L": data["ex5"]["L"], **t})
+            where = f"seed {seed} ex5[{k}]"
+            _close(got["ex5"][k]["kind"], want["kind"], where)
+            _close(got["ex5"][k]["margin"], want["margin"], where)
+            for q, w in zip(got["ex5"][k]["solutions"], want["solutions"]):   # q1 and q4 are angles
+                _close([q[0], q[3]], [w[0], w[3]], where, angles=True)
+                _close([q[1], q[2]], [w[1], w[2]], where)
+            assert len(got["ex5"][k]["solutions"]) == len(want["solutions"]), where
+            _close(got["ex5"][k]["fixed"], want["fixed"], where)
+        kinds |= {("ex1", ex1["kind"])} | {("ex5", a["kind"]) for a in got["ex5"]}
+    assert kinds == {("ex1", "regular"), ("ex1", "singular")} | {("ex5", k) for k in ex5.KINDS}
+
+
+@pytest.mark.parametrize("text, value", [("7*pi/12", 7 * math.pi / 12), ("-sqrt(3)/4", -math.sqrt(3) / 4),
+                                         ("3/2", 1.5), ("0.35", 0.35), ("-pi", -math.pi), ("0", 0.0)])
+def test_data_read_as_their_values(node, text, value):
+    assert node([("value", [text])]) == [{"value": pytest.approx(value, rel=1e-15)}]
+
+
+def test_a_form_the_variants_never_draw_is_refused(node):
+    (got,) = node([("value", ["pi**2"])])
+    assert got["error"] == 'Error: value: expected a number, k*pi/n or k*sqrt(m)/n, got "pi**2".'

@@ -39,7 +39,7 @@ import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
 
 from robotics1 import exam, rotations
-from robotics1.exam import ex3
+from robotics1.exam import ex1, ex3
 from robotics1 import transmission as tr
 from robotics1.models import gear_train, ppr_robot, rolling_cylinder
 from robotics1.models import rppr_robot as rppr
@@ -152,6 +152,8 @@ def ex1_functions() -> tuple[list[str], dict]:
     out += euler_branches()
     out.append(axis_angle_quantities())
     consts = {"SINGULAR_TOL": _default(rotations.euler_from_rotation, "tol"),
+              # the answers' field of a singular case's fixed combination (robotics1.exam.ex1)
+              "EX1_COMBINATION_FIELD": dict(ex1.COMBINATION_FIELD),
               "CHECK_TOL": _default(rotations.euler_from_rotation, "check_tol"),
               "SEQUENCES": list(rotations.SEQUENCES),
               # the texts of EulerSolution.describe and AxisAngleSolution.describe (templates)
