@@ -4,7 +4,7 @@ author: "The Robotics 1 book authors"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, node_modules, "**.ipynb_checkpoints", README.md, CONTRIBUTING.md,
+exclude_patterns: [_build, .venv, node_modules, .pytest_cache, "**.ipynb_checkpoints", README.md, CONTRIBUTING.md,
   # Sphinx also applies these to _static: of MathJax the pages load only
   # es5/startup.js and the components it loads (see mathjax3_config below:
   # TeX input, CommonHTML output and its fonts, TeX extensions on demand,
