@@ -5,7 +5,7 @@ module) is run in Node and compared with :class:`robotics1.exam.prng.Rng` and
 :func:`robotics1.variants.draw`: the generator's raw outputs and each method's draws,
 the data and notes of 400 seeds (every exercise's edge cases among them), the exact
 values of the RPPR targets on every grid point they can take, and the errors for bad
-seeds. ``_ext/static/play/practice.js`` (``R1PRACTICE.solve``, on ``live.js``) gives the
+seeds, and the statements written from the package's templates. ``_ext/static/play/practice.js`` (``R1PRACTICE.solve``, on ``live.js``) gives the
 answers of those 400 variants (Exercise 3's excepted) as :func:`robotics1.exam.solve`
 does. One Node process answers each test's calls.
 """
@@ -20,7 +20,7 @@ import pytest
 import sympy as sp
 
 from robotics1 import variants
-from robotics1.exam import ex2, ex3, ex5
+from robotics1.exam import ex1, ex2, ex3, ex4, ex5
 from robotics1.exam.prng import SEED_LIMIT, Rng
 from robotics1.models import rppr_robot as rppr
 
@@ -49,6 +49,7 @@ const out = calls.map(([fn, args]) => {
     if (fn === "draw") { return {value: D.draw(args[0])}; }
     if (fn === "surdText") { return {value: D.surdText(args[0])}; }
     if (fn === "solve") { return {value: window.R1PRACTICE.solve(D.draw(args[0]))}; }
+    if (fn === "statements") { return {value: D.statements(D.draw(args[0]))}; }
     if (fn === "value") { return {value: window.R1PRACTICE.value(args[0])}; }
     throw new Error("unknown call " + fn);
   } catch (err) {
@@ -190,3 +191,13 @@ def test_data_read_as_their_values(node, text, value):
 def test_a_form_the_variants_never_draw_is_refused(node):
     (got,) = node([("value", ["pi**2"])])
     assert got["error"] == 'Error: value: expected a number, k*pi/n or k*sqrt(m)/n, got "pi**2".'
+
+
+def test_same_statements_as_the_package(node):
+    """400 seeds: each exercise's statement (its template filled with the data in LaTeX) as
+    ``robotics1.exam.exN.statement`` writes it, character for character."""
+    out = node([("statements", [s]) for s in SEEDS])
+    modules = {"ex1": ex1, "ex2": ex2, "ex3": ex3, "ex4": ex4, "ex5": ex5}
+    for seed, got in zip(SEEDS, out):
+        data = variants.draw(seed)["data"]
+        assert got == {"value": {ex: m.statement(data[ex]) for ex, m in modules.items()}}, seed

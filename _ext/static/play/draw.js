@@ -249,7 +249,48 @@ function draw(seed, tables) {
   return {seed, data, notes};
 }
 
-const R1DRAW = {Rng, draw, SEED_LIMIT, surdText, piText};
+// ---------------------------------------------------------------- the statements
+// robotics1.exam.text.datum_latex on the forms the variants draw: decimals as typed, k pi / n,
+// k sqrt(m) / n and p / q as sympy's latex() writes them, a vector's components by commas
+const LATEX_FORM = /^(-?)(?:(\d+)\*)?(pi|sqrt\((\d+)\)|\d+)(?:\/(\d+))?$/;
+function datumLatex(text) {
+  text = String(text).trim();
+  if (text.includes(",")) { return text.split(",").map(datumLatex).join(", "); }
+  if (/^-?\d+(\.\d+)?$/.test(text)) { return text; }
+  const m = LATEX_FORM.exec(text);
+  if (!m) { throw new Error(`datumLatex: expected a decimal, k*pi/n, k*sqrt(m)/n or p/q, got "${text}".`); }
+  const [, sign, coeff, unit, radicand, den] = m;
+  const symbol = unit === "pi" ? "\\pi" : radicand !== undefined ? `\\sqrt{${radicand}}` : null;
+  const top = symbol === null ? unit : coeff === undefined ? symbol : `${coeff} ${symbol}`;
+  const body = den === undefined ? top : `\\frac{${top}}{${den}}`;
+  return sign ? `- ${body}` : body;
+}
+// robotics1.exam.text.fill: <<name>> replaced by fields[name]
+function fill(template, fields) {
+  return template.replace(/<<(\w+)>>/g, (_, k) => {
+    if (!(k in fields)) { throw new Error(`fill: expected a value for <<${k}>>`); }
+    return String(fields[k]);
+  });
+}
+function latexFields(d) {             // robotics1.exam.text.statement_fields
+  const out = {};
+  for (const [k, v] of Object.entries(d)) { if (typeof v !== "object") { out[k] = datumLatex(v); } }
+  return out;
+}
+// each exercise's statement of the variant (robotics1.exam.exN.statement), Markdown with $math$
+function statements(variant, tables) {
+  const T = tables || root.R1GEN.consts.DRAW, out = {};
+  for (const ex of T.exercises) {
+    const d = variant.data[ex], fields = latexFields(d);
+    if (d.targets) {
+      fields.targets = d.targets.map((t, k) => fill(T.target_statement, {k: k + 1, ...latexFields(t)})).join(", ");
+    }
+    out[ex] = fill(T.statements[ex], fields);
+  }
+  return out;
+}
+
+const R1DRAW = {Rng, draw, SEED_LIMIT, surdText, piText, datumLatex, statements};
 root.R1DRAW = R1DRAW;
 if (typeof module !== "undefined") { module.exports = R1DRAW; }
 })(typeof window !== "undefined" ? window : globalThis);

@@ -17,9 +17,9 @@ import sympy as sp
 from ..printing import matrix_latex, number_text
 from ..rotations import SEQUENCES, euler_from_rotation, rotation_from_axis_angle, rotation_from_euler
 from ..rotations import scipy_sequence
-from .parse import as_float, parse_value
+from .parse import as_float
 from .grading import Alternative, Box, Group, combination, degree_misses, equal, matrix_group, value_box, word
-from .text import PageText, datum_latex
+from .text import PageText, fill, statement_fields
 from .spec import Answer, Control, Datum, Exercise
 
 #: the edge cases a practice variant may get
@@ -131,19 +131,27 @@ def check(d: dict, a: dict, solution) -> list:
                     f"({field} = {value:.4f}) rebuild R_if to {max(errs):.0e}")
     return done
 
+#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`)
+STATEMENT = (
+    "The end-effector of a robot has an initial orientation given by the ZXY Euler angles "
+    "$(\\alpha, \\beta, \\gamma) = (<<alpha>>, <<beta>>, <<gamma>>)$ [rad] "
+    "and must reach the final orientation given by the axis-angle pair $(\\boldsymbol{r}, \\theta)$, with "
+    "$\\boldsymbol{r}$ along $(<<axis>>)$ (normalise it) and "
+    "$\\theta = <<theta>>$ rad. Find the rotation matrix $\\boldsymbol{R}_{if}$ between the two "
+    "orientations and represent it by the RPY-type angles $(\\phi, \\chi, \\psi)$ about the fixed axes YXY "
+    "(all the solutions, or what is left when they are infinitely many).")
+
+
+def statement(d: dict) -> str:
+    """The statement of the data ``d``: :data:`STATEMENT` filled with them in LaTeX."""
+    return fill(STATEMENT, statement_fields(d))
+
+
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(1, "Orientation")
     d1, a1 = d, a
-    axis = [parse_value(c) for c in d1["axis"].split(",")]
-    e.statement = (
-        "The end-effector of a robot has an initial orientation given by the ZXY Euler angles "
-        f"$(\\alpha, \\beta, \\gamma) = ({datum_latex(d1['alpha'])}, {datum_latex(d1['beta'])}, {datum_latex(d1['gamma'])})$ [rad] "
-        "and must reach the final orientation given by the axis-angle pair $(\\boldsymbol{r}, \\theta)$, with "
-        f"$\\boldsymbol{{r}}$ along $({', '.join(sp.latex(c) for c in axis)})$ (normalise it) and "
-        f"$\\theta = {datum_latex(d1['theta'])}$ rad. Find the rotation matrix $\\boldsymbol{{R}}_{{if}}$ between the two "
-        "orientations and represent it by the RPY-type angles $(\\phi, \\chi, \\psi)$ about the fixed axes YXY "
-        "(all the solutions, or what is left when they are infinitely many).")
+    e.statement = statement(d1)
     sol = [f"$\\boldsymbol{{R}}_i = \\boldsymbol{{R}}_z(\\alpha)\\boldsymbol{{R}}_x(\\beta)\\boldsymbol{{R}}_y(\\gamma) = "
            f"{matrix_latex(a1['R_i'])}$, and with the unit axis "
            f"$\\boldsymbol{{r}} = ({', '.join(number_text(c) for c in a1['axis_unit'])})$, Rodrigues' formula gives "

@@ -19,7 +19,7 @@ from ..models import ppr_robot
 from .datafile import load_data
 from .parse import as_float, parse_value
 from .grading import Alternative, Box, Group, value_box
-from .text import PageText, datum_latex
+from .text import PageText, fill, statement_fields
 from .spec import Answer, Control, DataError, Datum, Exercise, Grid, decimal_text, show_value
 
 #: The exam's range of q3 [rad], exact (its own numbers; the data file's ``q3_min``, ``q3_max``).
@@ -119,18 +119,27 @@ def check(d: dict, a: dict, W) -> list:
             f"area by a grid of {gx.size} cells {h:.3g} m wide: {estimate:.4f}, relative difference {rel:.1e} (< 1 %)"]
 
 
+#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`)
+STATEMENT = (
+    "The PPR planar robot of Fig. 2 of the exam (joint 1 slides along $y_w$, joint 2 along $x_w$, the last "
+    "link of length $L = <<L>>$ m points along $y_w$ at $q_3 = 0$) has the direct kinematics "
+    "$\\boldsymbol{p} = (q_2 - L\\sin q_3,\\ q_1 + L\\cos q_3)$ and the joint ranges "
+    "$q_1 \\in [<<q1_min>>, <<q1_max>>]$ m, "
+    "$q_2 \\in [<<q2_min>>, <<q2_max>>]$ m, "
+    "$q_3 \\in [<<q3_min>>, <<q3_max>>]$ rad. Sketch its primary workspace, locate the "
+    "corner points of its boundary and compute its area.")
+
+
+def statement(d: dict) -> str:
+    """The statement of the data ``d``: :data:`STATEMENT` filled with them in LaTeX."""
+    return fill(STATEMENT, statement_fields(d))
+
+
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(3, "A PPR planar robot")
     d3, a3 = d, a
-    e.statement = (
-        "The PPR planar robot of Fig. 2 of the exam (joint 1 slides along $y_w$, joint 2 along $x_w$, the last "
-        f"link of length $L = {datum_latex(d3['L'])}$ m points along $y_w$ at $q_3 = 0$) has the direct kinematics "
-        "$\\boldsymbol{p} = (q_2 - L\\sin q_3,\\ q_1 + L\\cos q_3)$ and the joint ranges "
-        f"$q_1 \\in [{datum_latex(d3['q1_min'])}, {datum_latex(d3['q1_max'])}]$ m, "
-        f"$q_2 \\in [{datum_latex(d3['q2_min'])}, {datum_latex(d3['q2_max'])}]$ m, "
-        f"$q_3 \\in [{datum_latex(d3['q3_min'])}, {datum_latex(d3['q3_max'])}]$ rad. Sketch its primary workspace, locate the "
-        "corner points of its boundary and compute its area.")
+    e.statement = statement(d3)
     rows = "\n".join(f"| $P_{{{k}}}$ | {number_text(x)} | {number_text(y)} | {p} |"
                      for k, ((x, y), p) in enumerate(zip(a3["vertices"], a3["pieces"]), start=1))
     e.solution = (

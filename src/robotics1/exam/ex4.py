@@ -11,12 +11,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
 
 from ..models import gear_train
 from .parse import as_float
 from .grading import Alternative, Box, Group, value_box
-from .text import PageText, datum_latex, decimals_for
+from .text import PageText, decimals_for, fill, statement_fields
 from .spec import Answer, Control, Datum, Exercise, Grid, finite_number
 
 #: the data each answer comes from (named when it overflows)
@@ -49,19 +48,28 @@ def compute(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate):
     return {name: finite_number(a[name], name, keys, data) for name, keys in _SOURCES.items()}, a
 
 
+#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`)
+STATEMENT = (
+    "In the transmission of Fig. 3 of the exam, the gears have radii $r_m = <<r_m>>$, "
+    "$r_e = <<r_e>>$, $r_l = <<r_l>>$ cm; the encoder is on the middle gear's axis. "
+    "The motor inertia is $J_m = <<J_m>>$ kg m$^2$. "
+    "(a) What link inertia $J_l$ optimises the torque transmission? (b) With it, what is the link "
+    "acceleration for a motor torque $\\tau_m = <<tau_m>>$ N m? (c) For a link resolution of "
+    "$<<link_resolution_deg>>^\\circ$, how many pulses per turn (with quadrature) must the "
+    "encoder have, and how many lines its disc? (d) What is the average motor speed when the encoder counts "
+    "$<<pulse_rate>>$ pulses per second?")
+
+
+def statement(d: dict) -> str:
+    """The statement of the data ``d``: :data:`STATEMENT` filled with them in LaTeX."""
+    return fill(STATEMENT, statement_fields(d))
+
+
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(4, "A gear transmission")
     d4, a4 = d, a
-    e.statement = (
-        f"In the transmission of Fig. 3 of the exam, the gears have radii $r_m = {datum_latex(d4['r_m'])}$, "
-        f"$r_e = {datum_latex(d4['r_e'])}$, $r_l = {datum_latex(d4['r_l'])}$ cm; the encoder is on the middle gear's axis. "
-        f"The motor inertia is $J_m = {sp.latex(sp.Float(as_float(d4['J_m']), 3))}$ kg m$^2$. "
-        "(a) What link inertia $J_l$ optimises the torque transmission? (b) With it, what is the link "
-        f"acceleration for a motor torque $\\tau_m = {datum_latex(d4['tau_m'])}$ N m? (c) For a link resolution of "
-        f"${datum_latex(d4['link_resolution_deg'])}^\\circ$, how many pulses per turn (with quadrature) must the "
-        "encoder have, and how many lines its disc? (d) What is the average motor speed when the encoder counts "
-        f"${datum_latex(d4['pulse_rate'])}$ pulses per second?")
+    e.statement = statement(d4)
     e.solution = (
         f"$n_{{me}} = r_e/r_m = {a4['n_me']:.6g}$, $n_{{el}} = r_l/r_e = {a4['n_el']:.6g}$, "
         f"$n = n_{{me}} n_{{el}} = r_l/r_m = {a4['n']:.6g}$. "

@@ -18,7 +18,7 @@ from ..printing import number_text
 from ..models import rppr_robot as rppr
 from .parse import as_float
 from .grading import Alternative, Box, Group, degree_misses, equal, word
-from .text import PageText, datum_latex
+from .text import PageText, fill, statement_fields
 from .spec import Answer, Control, Datum, Exercise, Grid
 
 #: the classes, in the order of the exam's cases (the package's own tuple)
@@ -92,17 +92,27 @@ def compute(L, p_x, p_y, p_z, alpha):
             "margin": f(res.measure), "reason": res.reason}, res
 
 
+#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`); ``<<targets>>``:
+#: each target by ``TARGET_STATEMENT`` (``<<k>>`` its number from 1), separated by commas
+STATEMENT = (
+    "For the RPPR robot of Fig. 4 and Table 1 of the exam, with the task vector "
+    "$\\boldsymbol{r} = (q_3 \\sin q_1 + L\\cos q_1 \\cos q_4,\\ -q_3\\cos q_1 + L \\sin q_1\\cos q_4,\\ "
+    "q_2 + L\\sin q_4,\\ q_4)$ and $L = <<L>>$ m, solve the inverse kinematics for <<targets>> "
+    "[m, m, m, rad]: every solution, or the singular or empty case.")
+TARGET_STATEMENT = "$\\boldsymbol{r}_{d<<k>>} = (<<p_x>>, <<p_y>>, <<p_z>>, <<alpha>>)$"
+
+
+def statement(d: dict) -> str:
+    """The statement of the data ``d`` (``L`` and the ``targets``): :data:`STATEMENT` filled."""
+    listed = ", ".join(fill(TARGET_STATEMENT, {"k": k, **statement_fields(t)}) for k, t in enumerate(d["targets"], start=1))
+    return fill(STATEMENT, {**statement_fields(d), "targets": listed})
+
+
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(5, "An RPPR spatial robot")
     d5, a5 = d, a
-    listed = ", ".join(f"$\\boldsymbol{{r}}_{{d{k}}} = ({', '.join(datum_latex(t[c]) for c in ('p_x', 'p_y', 'p_z', 'alpha'))})$"
-                       for k, t in enumerate(d5["targets"], start=1))
-    e.statement = (
-        "For the RPPR robot of Fig. 4 and Table 1 of the exam, with the task vector "
-        "$\\boldsymbol{r} = (q_3 \\sin q_1 + L\\cos q_1 \\cos q_4,\\ -q_3\\cos q_1 + L \\sin q_1\\cos q_4,\\ "
-        f"q_2 + L\\sin q_4,\\ q_4)$ and $L = {datum_latex(d5['L'])}$ m, solve the inverse kinematics for {listed} "
-        "[m, m, m, rad]: every solution, or the singular or empty case.")
+    e.statement = statement(d5)
     lines = []
     for k, (t, a) in enumerate(zip(d5["targets"], a5), start=1):
         qs = ", ".join("$(" + ", ".join(number_text(v) for v in q) + ")$" for q in a["solutions"])

@@ -3,7 +3,9 @@ an exercise's page (:class:`PageText`) that each specification's ``texts`` write
 
 from __future__ import annotations
 
+import decimal
 import math
+import re
 
 import sympy as sp
 
@@ -59,13 +61,37 @@ def format_text(exercise: str, answers: dict, decimals: int = 4) -> str:
 
 
 def datum_latex(value) -> str:
-    """A datum in LaTeX: plain decimals as typed, expressions typeset."""
+    """A datum in LaTeX: plain decimals as typed (``"7.1e-4"`` written out, ``0.00071``),
+    expressions typeset, a vector's components (``"0, -sqrt(2)/2, sqrt(2)/2"``) separated by
+    commas. The browser's ``draw.js`` writes the variants' data alike (``R1DRAW.datumLatex``).
+
+    >>> datum_latex("0.35"), datum_latex("7.1e-4"), datum_latex("-3*pi/4"), datum_latex("1, -2, 0")
+    ('0.35', '0.00071', '- \\frac{3 \\pi}{4}', '1, -2, 0')
+    """
     text = str(value).strip()
+    if "," in text:
+        return ", ".join(datum_latex(c) for c in text.split(","))
     try:
         float(text)
-        return text
     except ValueError:
         return sp.latex(parse_value(text))
+    return format(decimal.Decimal(text), "f") if "e" in text.lower() else text
+
+
+def fill(template: str, fields: dict) -> str:
+    """``template`` with each ``<<name>>`` replaced by ``fields[name]`` (a statement's data; the
+    marks cannot be confused with LaTeX's braces). The browser's ``draw.js`` fills the same
+    templates (:func:`robotics1.jsgen.draw_tables`)."""
+    def one(m):
+        if m.group(1) not in fields:
+            raise KeyError(f"Expected a value for <<{m.group(1)}>>, got fields {sorted(fields)}.")
+        return str(fields[m.group(1)])
+    return re.sub(r"<<(\w+)>>", one, template)
+
+
+def statement_fields(d: dict) -> dict:
+    """Every datum of an exercise's data in LaTeX (:func:`datum_latex`), by its key."""
+    return {k: datum_latex(v) for k, v in d.items() if not isinstance(v, (list, dict))}
 
 
 def decimals_for(x, significant=4) -> int:
