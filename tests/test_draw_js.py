@@ -15,6 +15,7 @@ from __future__ import annotations
 import itertools
 import math
 import pathlib
+import re
 
 import pytest
 import sympy as sp
@@ -50,6 +51,11 @@ const out = calls.map(([fn, args]) => {
     if (fn === "surdText") { return {value: D.surdText(args[0])}; }
     if (fn === "solve") { return {value: window.R1PRACTICE.solve(D.draw(args[0]))}; }
     if (fn === "statements") { return {value: D.statements(D.draw(args[0]))}; }
+    if (fn === "formatText") {
+      const v = D.draw(args[0]), a = window.R1PRACTICE.solve(v), P = window.R1PRACTICE;
+      return {value: {ex1: P.formatText("ex1", a.ex1, 4), ex2: P.formatText("ex2", a.ex2, 4), ex4: P.formatText("ex4", a.ex4, 4),
+                      ex5: a.ex5.map(t => P.formatText("ex5", t, 4))}};
+    }
     if (fn === "value") { return {value: window.R1PRACTICE.value(args[0])}; }
     throw new Error("unknown call " + fn);
   } catch (err) {
@@ -201,3 +207,39 @@ def test_same_statements_as_the_package(node):
     for seed, got in zip(SEEDS, out):
         data = variants.draw(seed)["data"]
         assert got == {"value": {ex: m.statement(data[ex]) for ex, m in modules.items()}}, seed
+
+
+def test_answers_printed_as_robotics1_solve_prints_them(node):
+    """400 seeds: the page's text of the answers of Exercises 1, 2, 4 and 5 is what
+    ``./run solve`` prints at 4 decimals (robotics1.exam.format_text; Exercise 5 without the
+    package's diagnostics, ``margin`` and ``reason``, which the page does not print), but for
+    a tie in the last decimal and the sign of pi (see ``_same_print``)."""
+    from robotics1.exam.text import format_text
+
+    out = node([("formatText", [s]) for s in SEEDS])
+    for seed, got in zip(SEEDS, out):
+        data = variants.draw(seed)["data"]
+        want = {ex: format_text(ex, variants.exam.solve(ex, data[ex]), 4) for ex in ("ex1", "ex2", "ex4")}
+        want["ex5"] = []
+        for t in data["ex5"]["targets"]:
+            a = variants.exam.solve("ex5", {"L": data["ex5"]["L"], **t})
+            want["ex5"].append(format_text("ex5", {k: v for k, v in a.items() if k not in ("margin", "reason")}, 4))
+        got = got["value"]
+        for ex in ("ex1", "ex2", "ex4"):
+            _same_print(got[ex], want[ex], f"seed {seed} {ex}")
+        for k, (g, w) in enumerate(zip(got["ex5"], want["ex5"], strict=True)):
+            _same_print(g, w, f"seed {seed} ex5[{k}]")
+
+
+_NUMBER = re.compile(r"(-?\d+(?:\.\d+)?(?:e[-+]?\d+)?)")
+
+
+def _same_print(got: str, want: str, where: str):
+    """The same text but for the last printed decimal (a tie such as 0.12375, rounded from
+    different doubles, prints 0.1237 or 0.1238) and the sign of pi (an angle on the branch cut
+    of atan2 prints 3.1416 or -3.1416)."""
+    g, w = _NUMBER.split(got), _NUMBER.split(want)
+    assert g[::2] == w[::2], (where, got, want)
+    for a, b in zip(g[1::2], w[1::2]):
+        x, y = float(a), float(b)
+        assert abs(x - y) <= 1.01e-4 or (a.lstrip("-") == b.lstrip("-") == "3.1416"), (where, a, b, got, want)

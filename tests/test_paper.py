@@ -90,16 +90,23 @@ def test_paper_has_the_header_and_every_statement(made):
     assert '<script src="mathjax/tex-chtml.js"></script>' in page
 
 
+def test_a_leaked_answer_is_found(made):
+    """The no-leak check can fail: an answer's number written into the paper is found, a
+    one-digit integer is not."""
+    v, solutions, _, page, _ = made
+    text, _ = _read(page)
+    answer = sorted(n for n in paper.answer_numbers(solutions) - paper.data_numbers(v) if "." in n)[0]
+    assert paper.leaked_numbers(text + f" the answer {answer}", solutions, v) == {answer}
+    assert not paper.leaked_numbers(text + " Fig. 2", solutions, v)
+
+
 def test_paper_holds_no_answer(made):
     """No answer's number at the decimals printed (but a datum's own, e.g. n = r_l / r_m = 20 with
     r_l = 20), no class of an inverse problem, no solution figure, no answer box."""
     v, solutions, _, page, _ = made
     text, _ = _read(page)
-    answers, data = paper.answer_numbers(solutions), paper.data_numbers(v)
-    assert len(answers) > 40
-    # a one-digit integer (an exercise's or a figure's number, an exponent, the 2 of h/2) is in
-    # every paper and cannot tell an answer: seed 7's n_el = r_l / r_e = 2 is not leaked by "Fig. 2"
-    leaked = {n for n in (set(paper.numbers_in(text)) & answers) - data if not re.fullmatch(r"-?\d", n)}
+    assert len(paper.answer_numbers(solutions)) > 40
+    leaked = paper.leaked_numbers(text, solutions, v)
     assert not leaked, leaked
     words = set(re.findall(r"[a-z-]+", text))
     assert not words & {"regular", "singular-single", "singular-infinite"}

@@ -50,7 +50,7 @@ import re
 import shutil
 
 __all__ = ["EXAM", "PAPER_DPI", "PaperError", "exam_variant", "markdown_html", "paper_html", "key_html",
-           "printed_answers", "answer_numbers", "data_numbers", "numbers_in", "find_mathjax", "find_chromium",
+           "printed_answers", "answer_numbers", "data_numbers", "leaked_numbers", "numbers_in", "find_mathjax", "find_chromium",
            "require", "offline_context", "print_pdf", "write_paper"]
 
 #: The exam's own header (the first page and the last line of its text,
@@ -135,6 +135,15 @@ def data_numbers(variant: dict) -> set[str]:
 
     walk(variant["data"])
     return found
+
+
+def leaked_numbers(text: str, solutions: dict, variant: dict) -> set[str]:
+    """The answers' numbers (:func:`answer_numbers`) that ``text`` (a paper, which must hold none)
+    shows, less the data's own (:func:`data_numbers`) and the one-digit integers, which every paper
+    holds as an exercise's or a figure's number, an exponent or the 2 of ``h/2``, and which cannot
+    tell an answer (an integer answer such as ``n_el = 2`` is not leaked by "Fig. 2")."""
+    found = set(numbers_in(text)) & answer_numbers(solutions)
+    return {n for n in found - data_numbers(variant) if not re.fullmatch(r"-?\d", n)}
 
 
 # ------------------------------------------------------------------ text to HTML

@@ -74,7 +74,7 @@ def test_paper_holds_data_and_no_answer(printed, name):
              for value in table.values() if isinstance(value, str) for part in value.split(",")
              if re.fullmatch(r"-?\d+(\.\d+)?", part.strip())}
     assert plain and plain <= found, plain - found
-    leaked = (found & paper.answer_numbers(solutions)) - paper.data_numbers(v)
+    leaked = paper.leaked_numbers(text, solutions, v)
     assert not leaked, leaked
     assert "Robotics 1" in text and "180 minutes" in text and "Open books" in text
     assert ("22 November 2024" in text) == (name == "exam")

@@ -71,7 +71,55 @@ function solve(variant, G, Live) {
           ex5: d.ex5.targets.map(t => S.ex5(d.ex5, t))};
 }
 
-const R1PRACTICE = {value, vector, solve};
+// ---------------------------------------------------------------- the answers as `./run solve` prints them
+// robotics1.exam.text.format_text (its order: the specification's answers, then the fixed values);
+// not the package's diagnostics of Exercise 5, its `margin` (on the singular cylinder, rounding
+// noise whose digits differ between the exact and the browser's route) and its `reason` sentence
+function numberText(x, d) {            // robotics1.printing.number_text: -0.0000 as 0.0000
+  const t = x.toFixed(d);
+  return /^-0\.?0*$/.test(t) ? t.slice(1) : t;
+}
+function rowsText(M, d) {              // robotics1.printing.matrix_rows_text
+  const texts = M.map(row => row.map(x => numberText(x, d)));
+  const width = Math.max(...texts.flat().map(t => t.length));
+  return texts.map(row => "  [" + row.map(t => t.padStart(width)).join("  ") + "]").join("\n");
+}
+// an answer that the package computes exactly as an integer (robotics1.exam.spec.finite_number)
+// comes here as a double at most a few roundings away from it
+function whole(x) { return Number.isInteger(x) || Math.abs(x - Math.round(x)) <= 1e-12 * Math.abs(x); }
+function formatText(ex, answers, d, G) {
+  G = G || root.R1GEN;
+  const keys = G.answers[ex].map(([name]) => name).concat(["fixed"].filter(k => k in answers && !G.answers[ex].some(([n]) => n === k)));
+  const lines = [];
+  for (const key of keys) {
+    const v = answers[key];
+    if (["R_i", "R_f", "R_if", "wTc"].includes(key)) {
+      lines.push(`${key} =\n${rowsText(v, d)}`);
+    } else if (key === "solutions") {
+      const names = ex === "ex1" ? "(phi, chi, psi) [rad]" : "q = (q1, q2, q3, q4) [rad, m, m, rad]";
+      let body = v.map(s => "  (" + s.map(x => numberText(x, d)).join(", ") + ")").join("\n");
+      if (!body) {
+        body = {"singular": "  infinitely many: only the fixed values below are determined",
+                "singular-infinite": "  infinitely many: q1 is free, the fixed values below"}[answers.kind] || "  none";
+      }
+      lines.push(`solutions ${names}:\n${body}`);
+    } else if (key === "fixed") {
+      lines.push("fixed: " + (Object.entries(v).map(([k, x]) => `${k} = ${numberText(x, d)}`).join(", ") || "-"));
+    } else if (typeof v === "number" && ex === "ex4" && whole(v) && (key !== "dtheta_m_rad" || v === 0)) {
+      // Exercise 4 is solved exactly: an integer result prints as one (2 pi times a rational is
+      // an integer only when 0)
+      lines.push(`${key} = ${Math.round(v)}`);
+    } else if (typeof v === "number") {
+      const a = Math.abs(v);
+      lines.push(a >= 1e5 || (a > 0 && a < 10 ** -d) ? `${key} = ${root.R1Live.formatGeneral(v, d)}` : `${key} = ${numberText(v, d)}`);
+    } else {
+      lines.push(`${key} = ${v}`);
+    }
+  }
+  return lines.join("\n");
+}
+
+const R1PRACTICE = {value, vector, solve, formatText};
 root.R1PRACTICE = R1PRACTICE;
 if (typeof module !== "undefined") { module.exports = R1PRACTICE; }
 })(typeof window !== "undefined" ? window : globalThis);
