@@ -15,7 +15,9 @@ puts this folder on ``sys.path``). It does three things:
   runtime: controls, SVG drawing, text results, kept in ``_ext/static/`` and
   added to ``html_static_path`` here) on those pages only. (Not in the
   book's ``_static/``: Jupyter Book links every script and stylesheet found
-  there into every page.)
+  there into every page.) The Practice page that draws a new set
+  (``book/practice/new``) loads them too, with ``play/draw.js`` (the variants'
+  draws) and ``play/practice.js`` (their answers, and the page).
 """
 
 from __future__ import annotations
@@ -61,10 +63,20 @@ def place_widgets(app, doctree, docname):
     app.env.r1_live_pages = getattr(app.env, "r1_live_pages", set()) | {docname}
 
 
+#: the Practice page that draws a new set in the browser (robotics1.variants.new_set_page)
+NEW_SET_PAGE = "book/practice/new"
+
+
 def add_assets(app, pagename, templatename, context, doctree):
     if pagename in getattr(app.env, "r1_live_pages", set()):
         app.add_js_file(GENERATED, priority=600)
         app.add_js_file("play/live.js", priority=601)
+        app.add_css_file("play/live.css")
+    elif pagename == NEW_SET_PAGE:   # the generated module and live.js's inverses, the draws, the page
+        app.add_js_file(GENERATED, priority=600)
+        app.add_js_file("play/live.js", priority=601)
+        app.add_js_file("play/draw.js", priority=602)
+        app.add_js_file("play/practice.js", priority=603)
         app.add_css_file("play/live.css")
 
 

@@ -98,21 +98,28 @@ def _unit(text: str) -> float:
     return unit
 
 
-def same_text(shown: str, want: str, ignore_tiny_exponent: bool = True) -> str | None:
+def same_text(shown: str, want: str, ignore_tiny_exponent: bool = True, either_pi: bool = False,
+              same_decimals: bool = False) -> str | None:
     """None when ``shown`` equals ``want`` in its words and, number by number,
     to the printed digits (one unit of the last digit: the two sides round
     the same value computed in two orders of floating-point operations);
     otherwise what differs. A number printed in e-notation below 1e-9 (the
     rounding noise of a singular measure such as sigma = 1.2e-17) is only
-    compared as 'tiny'."""
+    compared as 'tiny'. With ``either_pi``, an angle of pi may print with either sign
+    (on the branch cut of atan2, two routes give pi and -pi at a rounding's distance); with
+    ``same_decimals``, each number must be printed to as many decimals as the package's."""
     a, b = NUMBER.findall(shown), NUMBER.findall(want)
     if NUMBER.sub("#", shown) != NUMBER.sub("#", want):
         return f"words differ: shown {shown!r}, package {want!r}"
     if len(a) != len(b):
         return f"number count differs: shown {shown!r}, package {want!r}"
     for x, y in zip(a, b):
+        if same_decimals and _unit(x) != _unit(y):
+            return f"{x} shown, {y} from the package: other decimals (in {want!r})"
         fx, fy = float(x), float(y)
         if ignore_tiny_exponent and "e" in x.lower() and abs(fx) < 1e-9 and abs(fy) < 1e-9:
+            continue
+        if either_pi and x.lstrip("-") == y.lstrip("-") and abs(abs(fx) - math.pi) <= _unit(x):
             continue
         if abs(fx - fy) > 1.0001 * max(_unit(x), _unit(y)):
             return f"{x} shown, {y} from the package (in {want!r})"

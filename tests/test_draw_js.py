@@ -15,7 +15,6 @@ from __future__ import annotations
 import itertools
 import math
 import pathlib
-import re
 
 import pytest
 import sympy as sp
@@ -212,8 +211,9 @@ def test_same_statements_as_the_package(node):
 def test_answers_printed_as_robotics1_solve_prints_them(node):
     """400 seeds: the page's text of the answers of Exercises 1, 2, 4 and 5 is what
     ``./run solve`` prints at 4 decimals (robotics1.exam.format_text; Exercise 5 without the
-    package's diagnostics, ``margin`` and ``reason``, which the page does not print), but for
-    a tie in the last decimal and the sign of pi (see ``_same_print``)."""
+    package's diagnostics, ``margin`` and ``reason``, which the page does not print), to one unit
+    of the last decimal (a tie such as 0.12375 rounds either way from two routes' doubles) and
+    either sign of pi (``live_reference.same_text``)."""
     from robotics1.exam.text import format_text
 
     out = node([("formatText", [s]) for s in SEEDS])
@@ -226,20 +226,7 @@ def test_answers_printed_as_robotics1_solve_prints_them(node):
             want["ex5"].append(format_text("ex5", {k: v for k, v in a.items() if k not in ("margin", "reason")}, 4))
         got = got["value"]
         for ex in ("ex1", "ex2", "ex4"):
-            _same_print(got[ex], want[ex], f"seed {seed} {ex}")
+            assert ref.same_text(got[ex], want[ex], either_pi=True, same_decimals=True) is None, (seed, ex)
         for k, (g, w) in enumerate(zip(got["ex5"], want["ex5"], strict=True)):
-            _same_print(g, w, f"seed {seed} ex5[{k}]")
+            assert ref.same_text(g, w, either_pi=True, same_decimals=True) is None, (seed, k)
 
-
-_NUMBER = re.compile(r"(-?\d+(?:\.\d+)?(?:e[-+]?\d+)?)")
-
-
-def _same_print(got: str, want: str, where: str):
-    """The same text but for the last printed decimal (a tie such as 0.12375, rounded from
-    different doubles, prints 0.1237 or 0.1238) and the sign of pi (an angle on the branch cut
-    of atan2 prints 3.1416 or -3.1416)."""
-    g, w = _NUMBER.split(got), _NUMBER.split(want)
-    assert g[::2] == w[::2], (where, got, want)
-    for a, b in zip(g[1::2], w[1::2]):
-        x, y = float(a), float(b)
-        assert abs(x - y) <= 1.01e-4 or (a.lstrip("-") == b.lstrip("-") == "3.1416"), (where, a, b, got, want)

@@ -168,7 +168,8 @@ def test_toc_lists_the_practice_seeds():
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
     practice = next(p for p in toc["parts"] if p["caption"] == "Practice")
     files = [c["file"] for c in practice["chapters"]]
-    assert files == ["book/practice/index"] + [f"book/practice/seed-{s}" for s in variant.PRACTICE_SEEDS]
+    assert files == (["book/practice/index"] + [f"book/practice/seed-{s}" for s in variant.PRACTICE_SEEDS]
+                     + ["book/practice/new"])
 
 
 def test_cli_rejects_a_bad_seed():

@@ -218,8 +218,9 @@ def open_all_solutions(page) -> None:
         document.querySelectorAll('.bd-article .solution.toggle-hidden > .admonition-title .toggle-button, '
                                   + '.bd-article .toggle-hidden > .admonition-title .toggle-button')
             .forEach(b => { if (b.getAttribute('aria-expanded') !== 'true') b.click(); });
-        // toggles, and the Practice solutions' steps (sphinx-design drop-downs)
-        document.querySelectorAll('.bd-article details.toggle-details, .bd-article details.sd-dropdown')
+        // toggles, the Practice solutions' steps (sphinx-design drop-downs), a new set's answers
+        document.querySelectorAll('.bd-article details.toggle-details, .bd-article details.sd-dropdown, '
+                                  + '.bd-article details.r1-newset-answers')
             .forEach(d => { d.open = true; });
     }""")
     # the content fades in: until every fade has ended, and all of it is fully shown

@@ -119,7 +119,103 @@ function formatText(ex, answers, d, G) {
   return lines.join("\n");
 }
 
-const R1PRACTICE = {value, vector, solve, formatText};
+// ---------------------------------------------------------------- the page: book/practice/new
+// A statement (Markdown with $math$, robotics1.exam.exN.statement) as HTML: the text escaped, each
+// formula in a span that the book's MathJax typesets (its processHtmlClass: "math")
+function escapeHtml(t) { return t.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;"); }
+function statementHtml(text) {
+  return text.split("$").map((part, k) => k % 2
+    ? `<span class="math notranslate nohighlight">\\(${escapeHtml(part)}\\)</span>` : escapeHtml(part)).join("");
+}
+function el(tag, attrs, parent, text) {
+  const e = document.createElement(tag);
+  for (const k in attrs || {}) { e.setAttribute(k, attrs[k]); }
+  if (text !== undefined) { e.textContent = text; }
+  if (parent) { parent.appendChild(e); }
+  return e;
+}
+function randomSeed() {                // a short seed, easy to note down and share
+  const u = new Uint32Array(1);
+  (root.crypto || globalThis.crypto).getRandomValues(u);
+  return u[0] % 1000000;
+}
+function seedOf(text) {                // a seed typed or in the address, checked as the generator checks it
+  if (!/^\s*\d+\s*$/.test(text)) { throw new RangeError(`seed: expected an integer 0 <= seed < 2**53, got "${text}".`); }
+  const seed = Number(text);
+  new root.R1DRAW.Rng(seed);           // the generator's own check (RangeError naming the limit)
+  return seed;
+}
+function startNewSet() {
+  const top = document.querySelector(".r1-newset");
+  if (!top || !root.R1DRAW || !root.R1GEN) { return; }
+  const places = {};
+  document.querySelectorAll(".r1-newset-exercise[data-exercise]").forEach(p => { places[p.dataset.exercise] = p; });
+  top.textContent = "";
+  const form = el("form", {class: "r1-newset-form", autocomplete: "off"}, top);
+  el("label", {for: "r1-newset-seed"}, form, "Seed");
+  const input = el("input", {id: "r1-newset-seed", type: "text", inputmode: "numeric", size: "17", spellcheck: "false"}, form);
+  el("button", {type: "submit", class: "r1-newset-draw"}, form, "Draw this set");
+  const fresh = el("button", {type: "button", class: "r1-newset-new"}, form, "New data");
+  const status = el("p", {class: "r1-newset-status", "aria-live": "polite"}, top);
+
+  function show(seed) {
+    const variant = root.R1DRAW.draw(seed), texts = root.R1DRAW.statements(variant);
+    const answers = solve(variant);
+    input.value = String(seed);
+    const url = new URL(window.location.href);
+    url.searchParams.set("seed", String(seed));
+    window.history.replaceState(null, "", url.toString());
+    status.textContent = `The set of seed ${seed}: the same data as ./run variant --seed ${seed}.`;
+    const all = Object.values(places);
+    if (root.MathJax && root.MathJax.typesetClear) { root.MathJax.typesetClear(all); }
+    for (const [ex, place] of Object.entries(places)) {
+      place.textContent = "";
+      const p = el("p", {class: "r1-newset-statement", "data-tex": texts[ex]}, place);
+      p.innerHTML = statementHtml(texts[ex]);
+      const details = el("details", {class: "r1-newset-answers"}, place);
+      el("summary", {}, details, "Answers");
+      // written when opened: no answer is in the page before the reader asks for it
+      details.addEventListener("toggle", () => {
+        if (!details.open || details.querySelector(".r1-newset-answer")) { return; }
+        if (ex === "ex3") {
+          el("p", {class: "r1-newset-answer"}, details,
+             `This page does not compute Exercise 3's workspace yet (its boundary depends on the range of q3 in a way the browser's code does not cover): ./run variant --seed ${seed} gives its corner points and area.`);
+        } else if (ex === "ex5") {
+          answers.ex5.forEach((a, k) => {
+            el("p", {class: "r1-newset-target"}, details, `Target ${k + 1}:`);
+            el("pre", {class: "r1-newset-answer"}, details, formatText(ex, a, 4));
+          });
+        } else {
+          el("pre", {class: "r1-newset-answer"}, details, formatText(ex, answers[ex], 4));
+        }
+      });
+    }
+    if (root.MathJax && root.MathJax.startup && root.MathJax.startup.promise && root.MathJax.typesetPromise) {
+      root.MathJax.startup.promise.then(() => root.MathJax.typesetPromise(all));
+    }
+  }
+  form.addEventListener("submit", (event) => {
+    event.preventDefault();
+    try {
+      show(seedOf(input.value));
+    } catch (err) {
+      status.textContent = String(err.message || err);
+    }
+  });
+  fresh.addEventListener("click", () => show(randomSeed()));
+  const asked = new URL(window.location.href).searchParams.get("seed");
+  let seed = null, problem = null;
+  if (asked !== null) {
+    try { seed = seedOf(asked); } catch (err) { problem = String(err.message || err); }
+  }
+  show(seed === null ? randomSeed() : seed);
+  if (problem) { status.textContent = `${problem} A new set was drawn instead.`; }
+}
+
+const R1PRACTICE = {value, vector, solve, formatText, statementHtml, start: startNewSet};
 root.R1PRACTICE = R1PRACTICE;
 if (typeof module !== "undefined") { module.exports = R1PRACTICE; }
+if (typeof document !== "undefined" && document.querySelector) {
+  if (document.readyState === "loading") { document.addEventListener("DOMContentLoaded", startNewSet); } else { startNewSet(); }
+}
 })(typeof window !== "undefined" ? window : globalThis);
