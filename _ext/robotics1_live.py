@@ -29,6 +29,7 @@ from docutils import nodes
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 GENERATED = "play/generated/robotics1.js"
+GENERATED_PRACTICE = "play/generated/robotics1-practice.js"
 WIDGET_CALL = "widgets.interact("
 
 
@@ -74,6 +75,7 @@ def add_assets(app, pagename, templatename, context, doctree):
         app.add_css_file("play/live.css")
     elif pagename == NEW_SET_PAGE:   # the generated module and live.js's inverses, the draws, the page
         app.add_js_file(GENERATED, priority=600)
+        app.add_js_file(GENERATED_PRACTICE, priority=600)
         app.add_js_file("play/live.js", priority=601)
         app.add_js_file("play/draw.js", priority=602)
         app.add_js_file("play/practice.js", priority=603)
@@ -83,9 +85,11 @@ def add_assets(app, pagename, templatename, context, doctree):
 def write_generated(app, exception):
     if exception is not None or app.builder.format != "html":
         return
-    out = pathlib.Path(app.outdir) / "_static" / GENERATED
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(_jsgen().generate_cached(cache=ROOT / "_build" / ".cache" / "jsgen"), encoding="utf-8")
+    for name, practice in ((GENERATED, False), (GENERATED_PRACTICE, True)):
+        out = pathlib.Path(app.outdir) / "_static" / name
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(_jsgen().generate_cached(cache=ROOT / "_build" / ".cache" / "jsgen", practice=practice),
+                       encoding="utf-8")
 
 
 def add_static_path(app, config):

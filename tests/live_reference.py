@@ -41,6 +41,12 @@ def generated() -> str:
 
 
 @functools.lru_cache(maxsize=None)
+def generated_practice() -> str:
+    """The generated module of the Practice page that draws new sets (as :func:`generated`)."""
+    return jsgen().generate_cached(cache=ROOT / "_build" / ".cache" / "jsgen", practice=True)
+
+
+@functools.lru_cache(maxsize=None)
 def specs(widget: str) -> dict:
     """The controls of the widget's notebook cell, as jsgen reads them."""
     return jsgen().widget_specs(widget)

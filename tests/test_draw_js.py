@@ -6,7 +6,7 @@ module) is run in Node and compared with :class:`robotics1.exam.prng.Rng` and
 the data and notes of 400 seeds (every exercise's edge cases among them), the exact
 values of the RPPR targets on every grid point they can take, and the errors for bad
 seeds, and the statements written from the package's templates. ``_ext/static/play/practice.js`` (``R1PRACTICE.solve``, on ``live.js``) gives the
-answers of those 400 variants (Exercise 3's excepted) as :func:`robotics1.exam.solve`
+answers of those 400 variants as :func:`robotics1.exam.solve`
 does. One Node process answers each test's calls.
 """
 
@@ -52,7 +52,8 @@ const out = calls.map(([fn, args]) => {
     if (fn === "statements") { return {value: D.statements(D.draw(args[0]))}; }
     if (fn === "formatText") {
       const v = D.draw(args[0]), a = window.R1PRACTICE.solve(v), P = window.R1PRACTICE;
-      return {value: {ex1: P.formatText("ex1", a.ex1, 4), ex2: P.formatText("ex2", a.ex2, 4), ex4: P.formatText("ex4", a.ex4, 4),
+      return {value: {ex1: P.formatText("ex1", a.ex1, 4), ex2: P.formatText("ex2", a.ex2, 4), ex3: P.formatText("ex3", a.ex3, 4),
+                      ex4: P.formatText("ex4", a.ex4, 4),
                       ex5: a.ex5.map(t => P.formatText("ex5", t, 4))}};
     }
     if (fn === "value") { return {value: window.R1PRACTICE.value(args[0])}; }
@@ -72,7 +73,9 @@ def node(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("draw")
     gen = tmp / "robotics1.js"
     gen.write_text(ref.generated(), encoding="utf-8")
-    return lambda calls: run_node(tmp, RUNNER, [gen, *SCRIPTS], calls)
+    practice = tmp / "robotics1-practice.js"
+    practice.write_text(ref.generated_practice(), encoding="utf-8")
+    return lambda calls: run_node(tmp, RUNNER, [gen, practice, *SCRIPTS], calls)
 
 
 SEEDS_RAW = (0, 1, 2, 7, 2 ** 32 - 1, 2 ** 32, 2 ** 32 + 1, 123456789012345, SEED_LIMIT - 1)
@@ -156,7 +159,7 @@ def _close(got, want, where, tol=1e-9, angles=False):
 
 
 def test_same_answers_as_the_package(node):
-    """400 variants solved in the browser: every answer of Exercises 1, 2, 4 and 5 as
+    """400 variants solved in the browser: every answer of the five exercises as
     robotics1.exam.solve gives it (the cases, the encoder's counts exactly; numbers to 1e-9),
     every case of Exercises 1 and 5 among them."""
     out = node([("solve", [s]) for s in SEEDS])
@@ -169,7 +172,7 @@ def test_same_answers_as_the_package(node):
         for angles in ("solutions", "fixed"):       # YXY angles: modulo 2 pi
             _close(got["ex1"].pop(angles, None), ex1.pop(angles, None), f"seed {seed} ex1.{angles}", angles=True)
         _close(got["ex1"], ex1, f"seed {seed} ex1")
-        for ex in ("ex2", "ex4"):
+        for ex in ("ex2", "ex3", "ex4"):
             _close(got[ex], variants.exam.solve(ex, data[ex]), f"seed {seed} {ex}")
         assert (got["ex4"]["N"], got["ex4"]["N_e"]) == tuple(variants.exam.solve("ex4", data["ex4"])[k]
                                                               for k in ("N", "N_e"))
@@ -209,7 +212,7 @@ def test_same_statements_as_the_package(node):
 
 
 def test_answers_printed_as_robotics1_solve_prints_them(node):
-    """400 seeds: the page's text of the answers of Exercises 1, 2, 4 and 5 is what
+    """400 seeds: the page's text of the answers of the five exercises is what
     ``./run solve`` prints at 4 decimals (robotics1.exam.format_text; Exercise 5 without the
     package's diagnostics, ``margin`` and ``reason``, which the page does not print), to one unit
     of the last decimal (a tie such as 0.12375 rounds either way from two routes' doubles) and
@@ -219,13 +222,13 @@ def test_answers_printed_as_robotics1_solve_prints_them(node):
     out = node([("formatText", [s]) for s in SEEDS])
     for seed, got in zip(SEEDS, out):
         data = variants.draw(seed)["data"]
-        want = {ex: format_text(ex, variants.exam.solve(ex, data[ex]), 4) for ex in ("ex1", "ex2", "ex4")}
+        want = {ex: format_text(ex, variants.exam.solve(ex, data[ex]), 4) for ex in ("ex1", "ex2", "ex3", "ex4")}
         want["ex5"] = []
         for t in data["ex5"]["targets"]:
             a = variants.exam.solve("ex5", {"L": data["ex5"]["L"], **t})
             want["ex5"].append(format_text("ex5", {k: v for k, v in a.items() if k not in ("margin", "reason")}, 4))
         got = got["value"]
-        for ex in ("ex1", "ex2", "ex4"):
+        for ex in ("ex1", "ex2", "ex3", "ex4"):
             assert ref.same_text(got[ex], want[ex], either_pi=True, same_decimals=True) is None, (seed, ex)
         for k, (g, w) in enumerate(zip(got["ex5"], want["ex5"], strict=True)):
             assert ref.same_text(g, w, either_pi=True, same_decimals=True) is None, (seed, k)

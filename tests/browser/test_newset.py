@@ -4,7 +4,7 @@ Twenty sets are drawn in one page, by typing their seeds as a reader does (the
 first from the page's address): each one's statements are the package's
 (``robotics1.exam.exN.statement`` of ``robotics1.variants.draw(seed)``), typeset, and
 each exercise's answers, written only once its "Answers" is opened, are what
-``./run solve`` prints (Exercise 3's: the note that the page does not compute them).
+``./run solve`` prints.
 The seeds cover every edge case of Exercise 1 and every class of Exercise 5. The
 "New data" button and a bad seed in the address are checked on pages of their own;
 every check of the chapter pages (axe-core, legibility, no sideways scroll, ...) runs on
@@ -55,7 +55,7 @@ TYPESET = """() => [...document.querySelectorAll('.r1-newset-statement .math')]
 
 
 def _expected_answers(data: dict) -> dict:
-    want = {ex: [format_text(ex, exam.solve(ex, data[ex]), 4)] for ex in ("ex1", "ex2", "ex4")}
+    want = {ex: [format_text(ex, exam.solve(ex, data[ex]), 4)] for ex in ("ex1", "ex2", "ex3", "ex4")}
     want["ex5"] = [format_text("ex5", {k: v for k, v in exam.solve("ex5", {"L": data["ex5"]["L"], **t}).items()
                                        if k not in ("margin", "reason")}, 4)
                    for t in data["ex5"]["targets"]]
@@ -82,8 +82,6 @@ def test_twenty_sets_drawn_in_the_page_are_the_package_s(fresh):
             assert got["math"] > 0 and got["typeset"] == got["math"], (seed, ex, got)
             assert got["answersBefore"] == 0, (seed, ex)      # nothing shown before it is asked for
         opened = page.evaluate(OPEN_ANSWERS)
-        assert len(opened["ex3"]) == 1 and opened["ex3"][0].startswith("This page does not compute Exercise 3")
-        assert f"./run variant --seed {seed}" in opened["ex3"][0]
         for ex, want in _expected_answers(v["data"]).items():
             assert len(opened[ex]) == len(want), (seed, ex)
             for g, w in zip(opened[ex], want):

@@ -1,9 +1,9 @@
 // The answers of a practice variant, computed in the browser: R1PRACTICE.solve(variant) gives,
 // for data drawn by R1DRAW.draw(seed), the answers robotics1.exam.solve gives (the same JSON
 // fields), from the JavaScript generated from the package (R1GEN) and the live widgets'
-// classified inverses (R1Live.eulerInverse, R1Live.rpprInverse): no formula is typed here.
-// Exercise 3's workspace is not computed here yet: the generated boundary is the one of the
-// exam's q3 range (the live widget's), and a variant draws others.
+// classified inverses (R1Live.eulerInverse, R1Live.rpprInverse), and Exercise 3's workspace from
+// the Practice page's generated module (R1GEN_PRACTICE: one boundary per q3 range a variant can
+// draw, whose shape that range fixes): no formula is typed here.
 // tests/test_draw_js.py compares it with the package for hundreds of seeds, in Node.
 (function (root) {
 "use strict";
@@ -29,7 +29,7 @@ function transpose(A) { return A[0].map((_, j) => A.map(row => row[j])); }
 function zero(x) { return x + 0; }     // -0 as 0, as the package's answers give it
 function matrix(M) { return M.map(row => row.map(zero)); }
 
-function solvers(G, Live) {
+function solvers(G, Live, P) {
   const C = G.consts;
   return {
     ex1(d) {
@@ -46,6 +46,12 @@ function solvers(G, Live) {
     },
     ex2(d) {
       return {wTc: matrix(G.cylinder_pose(value(d.h), value(d.r), value(d.d), value(d.vartheta), value(d.varphi)))};
+    },
+    ex3(d) {
+      const entry = P.consts.PPR_PRACTICE[`${d.q3_min} ${d.q3_max}`];
+      if (!entry) { throw new Error(`ex3: no generated workspace for the range of q3 [${d.q3_min}, ${d.q3_max}].`); }
+      const w = P[entry.function](value(d.q1_min), value(d.q1_max), value(d.q2_min), value(d.q2_max), value(d.L));
+      return {vertices: w.pieces.map(p => p.start.map(zero)), area: zero(w.area), pieces: entry.kinds.slice()};
     },
     ex4(d) {
       const [r_m, r_e, r_l] = [d.r_m, d.r_e, d.r_l].map(value);
@@ -64,10 +70,10 @@ function solvers(G, Live) {
   };
 }
 
-// every exercise's answers but Exercise 3's; Exercise 5's, one per target
-function solve(variant, G, Live) {
-  const S = solvers(G || root.R1GEN, Live || root.R1Live), d = variant.data;
-  return {ex1: S.ex1(d.ex1), ex2: S.ex2(d.ex2), ex4: S.ex4(d.ex4),
+// every exercise's answers; Exercise 5's, one per target
+function solve(variant, G, Live, P) {
+  const S = solvers(G || root.R1GEN, Live || root.R1Live, P || root.R1GEN_PRACTICE), d = variant.data;
+  return {ex1: S.ex1(d.ex1), ex2: S.ex2(d.ex2), ex3: S.ex3(d.ex3), ex4: S.ex4(d.ex4),
           ex5: d.ex5.targets.map(t => S.ex5(d.ex5, t))};
 }
 
@@ -103,6 +109,11 @@ function formatText(ex, answers, d, G) {
                 "singular-infinite": "  infinitely many: q1 is free, the fixed values below"}[answers.kind] || "  none";
       }
       lines.push(`solutions ${names}:\n${body}`);
+    } else if (key === "vertices") {
+      lines.push("vertices (x_w, y_w), counter-clockwise:\n"
+                 + v.map(([x, y], k) => `  P${k + 1} = (${numberText(x, d)}, ${numberText(y, d)})`).join("\n"));
+    } else if (key === "pieces") {
+      lines.push("pieces = " + v.map((p, k) => `P${k + 1}-P${(k + 1) % v.length + 1} ${p}`).join(", "));
     } else if (key === "fixed") {
       lines.push("fixed: " + (Object.entries(v).map(([k, x]) => `${k} = ${numberText(x, d)}`).join(", ") || "-"));
     } else if (typeof v === "number" && ex === "ex4" && whole(v) && (key !== "dtheta_m_rad" || v === 0)) {
@@ -147,7 +158,7 @@ function seedOf(text) {                // a seed typed or in the address, checke
 }
 function startNewSet() {
   const top = document.querySelector(".r1-newset");
-  if (!top || !root.R1DRAW || !root.R1GEN) { return; }
+  if (!top || !root.R1DRAW || !root.R1GEN || !root.R1GEN_PRACTICE) { return; }
   const places = {};
   document.querySelectorAll(".r1-newset-exercise[data-exercise]").forEach(p => { places[p.dataset.exercise] = p; });
   top.textContent = "";
@@ -177,10 +188,7 @@ function startNewSet() {
       // written when opened: no answer is in the page before the reader asks for it
       details.addEventListener("toggle", () => {
         if (!details.open || details.querySelector(".r1-newset-answer")) { return; }
-        if (ex === "ex3") {
-          el("p", {class: "r1-newset-answer"}, details,
-             `This page does not compute Exercise 3's workspace yet (its boundary depends on the range of q3 in a way the browser's code does not cover): ./run variant --seed ${seed} gives its corner points and area.`);
-        } else if (ex === "ex5") {
+        if (ex === "ex5") {
           answers.ex5.forEach((a, k) => {
             el("p", {class: "r1-newset-target"}, details, `Target ${k + 1}:`);
             el("pre", {class: "r1-newset-answer"}, details, formatText(ex, a, 4));
