@@ -21,8 +21,9 @@ Writes ``_build/variants/seed-N/``: ``statement.md`` and ``solution.md``
 (Markdown with inline math), ``page.md`` (the same as a page in the book's style:
 exercise statements, solutions in dropdowns, answer boxes checked in the
 page) and ``figures/``. ``--practice DIR`` writes the book's Practice part
-instead: one page per seed of ``PRACTICE_SEEDS`` and an index (``./run
-build`` calls it for ``book/practice``).
+instead: one page per seed of ``PRACTICE_SEEDS``, an index, and the page that
+draws a new set in the browser (:func:`new_set_page`) (``./run build`` calls it
+for ``book/practice``).
 """
 
 from __future__ import annotations

@@ -12,7 +12,7 @@ import sympy as sp
 from ..printing import matrix_rows_text, number_text
 from .parse import parse_value
 
-__all__ = ["format_text", "PageText", "datum_latex", "decimals_for"]
+__all__ = ["format_text", "PageText", "datum_latex", "decimals_for", "fill", "statement_fields"]
 
 _EXTRAS = ("fixed", "margin", "reason")
 
