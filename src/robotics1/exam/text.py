@@ -61,7 +61,7 @@ def format_text(exercise: str, answers: dict, decimals: int = 4) -> str:
 
 
 def datum_latex(value) -> str:
-    """A datum in LaTeX: plain decimals as typed (``"7.1e-4"`` written out, ``0.00071``),
+    r"""A datum in LaTeX: plain decimals as typed (``"7.1e-4"`` written out, ``0.00071``),
     expressions typeset, a vector's components (``"0, -sqrt(2)/2, sqrt(2)/2"``) separated by
     commas. The browser's ``draw.js`` writes the variants' data alike (``R1DRAW.datumLatex``).
 
