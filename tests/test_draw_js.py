@@ -20,7 +20,7 @@ import pytest
 import sympy as sp
 
 from robotics1 import variants
-from robotics1.exam import ex1, ex2, ex3, ex4, ex5
+from robotics1.exam import ex2, ex3, ex5
 from robotics1.exam.prng import SEED_LIMIT, Rng
 from robotics1.models import rppr_robot as rppr
 
@@ -203,12 +203,11 @@ def test_a_form_the_variants_never_draw_is_refused(node):
 
 def test_same_statements_as_the_package(node):
     """400 seeds: each exercise's statement (its template filled with the data in LaTeX) as
-    ``robotics1.exam.exN.statement`` writes it, character for character."""
+    the specification's ``statement_of`` writes it, character for character."""
     out = node([("statements", [s]) for s in SEEDS])
-    modules = {"ex1": ex1, "ex2": ex2, "ex3": ex3, "ex4": ex4, "ex5": ex5}
     for seed, got in zip(SEEDS, out):
         data = variants.draw(seed)["data"]
-        assert got == {"value": {ex: m.statement(data[ex]) for ex, m in modules.items()}}, seed
+        assert got == {"value": {ex: spec.statement_of(data[ex]) for ex, spec in variants.exam.EXERCISES.items()}}, seed
 
 
 def test_answers_printed_as_robotics1_solve_prints_them(node):

@@ -37,8 +37,9 @@ def test_a_change_in_the_specification_reaches_every_consumer(changed_ex2, capsy
     assert controls["h"].max == 2.0 and controls["h"].value == 0.5        # the exam's h still starts it
     # the live widget's specs, which the generated JavaScript embeds
     assert jsgen.widget_specs("ex2")["h"]["max"] == 2.0
-    # a practice variant's draw
+    # a practice variant's draw, and the browser's (draw.js reads the grids from jsgen's tables)
     assert {variants.draw(seed)["data"]["ex2"]["r"] for seed in range(5)} == {"0.25"}
+    assert jsgen.draw_tables()["grids"]["ex2"]["r"] == {"lo": [1, 4], "step": [1, 20], "count": 1}
     # the command line's help and its messages
     assert cli.solve_main(["--help"]) == 0
     assert "r: the roller's radius [dm], > 0" in capsys.readouterr().out

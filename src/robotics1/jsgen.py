@@ -401,7 +401,7 @@ def draw_tables() -> dict:
     exercise's ``DRAW`` table and notes, and the exact values the draws combine (``[p, q, r]``
     for ``(p/q) sqrt(r)``): ``cos(k pi / n)``, ``sin(k pi / n)`` and the radius of the RPPR robot's
     singular cylinder per unit length, ``ws1_radius(k pi / 6, 1)``, for ``k`` in ``[0, 2n)``; and
-    the statements' templates (each exercise's ``STATEMENT``)."""
+    the statements' templates (each specification's ``statement``)."""
     from robotics1 import variants
     from robotics1.exam import ex1 as e1, ex2 as e2, ex3 as e3, ex4 as e4, ex5 as e5
 
@@ -421,8 +421,8 @@ def draw_tables() -> dict:
         "ex4": {"resolutions": list(e4.RESOLUTIONS), "resolution_key": "link_resolution_deg"},
         "ex5": {**e5.DRAW, "clearance": _ratio(e5.DRAW["clearance"])},
         # the statements' templates (robotics1.exam.text.fill), by exercise
-        "statements": {ex: m.STATEMENT for ex, m in zip(exam.EXERCISES, (e1, e2, e3, e4, e5))},
-        "target_statement": e5.TARGET_STATEMENT,
+        "statements": {ex: spec.statement for ex, spec in exam.EXERCISES.items()},
+        "target_statement": exam.spec_of("ex5").target_statement,
     }
 
 

@@ -203,6 +203,7 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
         sol = solutions[ex]
         result = [s.result for s in sol] if isinstance(sol, list) else sol.result
         e = spec.texts(d[ex], answers[ex], result, figs)
+        e.statement = spec.statement_of(d[ex])
         e.checks = checks[ex]
         e.key = grading.AnswerKey(ex, spec.grading(d[ex], answers[ex], result))
         out.append(e)

@@ -2,7 +2,7 @@
 
 Twenty sets are drawn in one page, by typing their seeds as a reader does (the
 first from the page's address): each one's statements are the package's
-(``robotics1.exam.exN.statement`` of ``robotics1.variants.draw(seed)``), typeset, and
+(each specification's ``statement_of`` the data of ``robotics1.variants.draw(seed)``), typeset, and
 each exercise's answers, written only once its "Answers" is opened, are what
 ``./run solve`` prints.
 The seeds cover every edge case of Exercise 1 and every class of Exercise 5. The
@@ -16,14 +16,13 @@ from __future__ import annotations
 import pytest
 
 from robotics1 import exam, variants
-from robotics1.exam import ex1, ex2, ex3, ex4, ex5
+from robotics1.exam import ex1, ex5
 from robotics1.exam.text import format_text
 
 from tests import live_reference as ref
 
 PAGE = "book/practice/new"
 SEEDS = list(range(20))
-MODULES = {"ex1": ex1, "ex2": ex2, "ex3": ex3, "ex4": ex4, "ex5": ex5}
 
 # the page as a reader sees it: the seed, the address, each exercise's statement source and
 # typeset state, and what its opened "Answers" shows
@@ -76,9 +75,9 @@ def test_twenty_sets_drawn_in_the_page_are_the_package_s(fresh):
         v = variants.draw(seed)
         assert seen["seed"] == str(seed) and seen["url"] == f"?seed={seed}", seen
         assert seen["status"] == f"The set of seed {seed}: the same data as ./run variant --seed {seed}."
-        for ex, m in MODULES.items():
+        for ex, spec in exam.EXERCISES.items():
             got = seen["exercises"][ex]
-            assert got["tex"] == m.statement(v["data"][ex]), (seed, ex)
+            assert got["tex"] == spec.statement_of(v["data"][ex]), (seed, ex)
             assert got["math"] > 0 and got["typeset"] == got["math"], (seed, ex, got)
             assert got["answersBefore"] == 0, (seed, ex)      # nothing shown before it is asked for
         opened = page.evaluate(OPEN_ANSWERS)
@@ -101,7 +100,7 @@ def test_new_data_draws_another_set_and_puts_its_seed_in_the_address(fresh):
     seed = page.input_value("#r1-newset-seed")
     assert 0 <= int(seed) < 10 ** 6 and page.evaluate("location.search") == f"?seed={seed}"
     after = page.evaluate("() => document.querySelector('.r1-newset-statement').dataset.tex")
-    assert after == ex1.statement(variants.draw(int(seed))["data"]["ex1"]) and after != before
+    assert after == exam.spec_of("ex1").statement_of(variants.draw(int(seed))["data"]["ex1"]) and after != before
     assert not visit.problems(), visit.problems()
 
 

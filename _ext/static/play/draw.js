@@ -277,7 +277,7 @@ function latexFields(d) {             // robotics1.exam.text.statement_fields
   for (const [k, v] of Object.entries(d)) { if (typeof v !== "object") { out[k] = datumLatex(v); } }
   return out;
 }
-// each exercise's statement of the variant (robotics1.exam.exN.statement), Markdown with $math$
+// each exercise's statement of the variant (robotics1.exam.spec.Exercise.statement_of), Markdown with $math$
 function statements(variant, tables) {
   const T = tables || root.R1GEN.consts.DRAW, out = {};
   for (const ex of T.exercises) {

@@ -131,7 +131,7 @@ function formatText(ex, answers, d, G) {
 }
 
 // ---------------------------------------------------------------- the page: book/practice/new
-// A statement (Markdown with $math$, robotics1.exam.exN.statement) as HTML: the text escaped, each
+// A statement (Markdown with $math$, robotics1.exam.spec.Exercise.statement_of) as HTML: the text escaped, each
 // formula in a span that the book's MathJax typesets (its processHtmlClass: "math")
 function escapeHtml(t) { return t.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;"); }
 function statementHtml(text) {

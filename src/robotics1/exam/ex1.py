@@ -19,7 +19,7 @@ from ..rotations import SEQUENCES, euler_from_rotation, rotation_from_axis_angle
 from ..rotations import scipy_sequence
 from .parse import as_float
 from .grading import Alternative, Box, Group, combination, degree_misses, equal, matrix_group, value_box, word
-from .text import PageText, fill, statement_fields
+from .text import PageText
 from .spec import Answer, Control, Datum, Exercise
 
 #: the edge cases a practice variant may get
@@ -131,7 +131,7 @@ def check(d: dict, a: dict, solution) -> list:
                     f"({field} = {value:.4f}) rebuild R_if to {max(errs):.0e}")
     return done
 
-#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`)
+#: the statement (:attr:`robotics1.exam.spec.Exercise.statement`)
 STATEMENT = (
     "The end-effector of a robot has an initial orientation given by the ZXY Euler angles "
     "$(\\alpha, \\beta, \\gamma) = (<<alpha>>, <<beta>>, <<gamma>>)$ [rad] "
@@ -142,16 +142,10 @@ STATEMENT = (
     "(all the solutions, or what is left when they are infinitely many).")
 
 
-def statement(d: dict) -> str:
-    """The statement of the data ``d``: :data:`STATEMENT` filled with them in LaTeX."""
-    return fill(STATEMENT, statement_fields(d))
-
-
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(1, "Orientation")
-    d1, a1 = d, a
-    e.statement = statement(d1)
+    a1 = a
     sol = [f"$\\boldsymbol{{R}}_i = \\boldsymbol{{R}}_z(\\alpha)\\boldsymbol{{R}}_x(\\beta)\\boldsymbol{{R}}_y(\\gamma) = "
            f"{matrix_latex(a1['R_i'])}$, and with the unit axis "
            f"$\\boldsymbol{{r}} = ({', '.join(number_text(c) for c in a1['axis_unit'])})$, Rodrigues' formula gives "
@@ -265,6 +259,7 @@ _ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 36)
 
 SPEC = Exercise(
     key="ex1",
+    statement=STATEMENT,
     title="Orientation: ZXY Euler angles, axis-angle, YXY RPY angles",
     data=(
         Datum("alpha", "the first ZXY Euler angle (about z)", "rad", r"\alpha"),

@@ -17,7 +17,7 @@ from ..models.rolling_cylinder import cylinder_pose, initial_pose
 from .ex1 import angle_on_grid
 from .parse import as_float
 from .grading import Alternative, Box, Group, equal, matrix_group
-from .text import PageText, fill, statement_fields
+from .text import PageText
 from .spec import Answer, Control, Datum, Exercise, Grid
 
 #: what :func:`draw` draws the two turns from (``k pi / 6``, ``k`` in ``[-5, 7)``, not 0), besides
@@ -60,7 +60,7 @@ def check(d: dict, a: dict, pose) -> list:
             f"to {max(e1, e2):.0e}"]
 
 
-#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`)
+#: the statement (:attr:`robotics1.exam.spec.Exercise.statement`)
 STATEMENT = (
     "A cylinder of height $h = <<h>>$ m and radius $r = <<r>>$ m lies on the plane "
     "$(x_w, y_w)$ as in Fig. 1 of the exam: frame $RF_c$ at its centre $(h/2, 0, r)$, $z_c$ along $x_w$, "
@@ -69,16 +69,10 @@ STATEMENT = (
     "$\\varphi = <<varphi>>$ about the current $z_c$ axis. Find ${}^w\\boldsymbol{T}_c$.")
 
 
-def statement(d: dict) -> str:
-    """The statement of the data ``d``: :data:`STATEMENT` filled with them in LaTeX."""
-    return fill(STATEMENT, statement_fields(d))
-
-
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(2, "A rolling cylinder")
-    d2, T = d, a["wTc"]
-    e.statement = statement(d2)
+    T = a["wTc"]
     e.solution = (
         "With $\\alpha = -d/r$ (the roll turns the body clockwise about $z_c$), "
         "${}^w\\boldsymbol{T}_c = \\boldsymbol{T}_\\vartheta\\,{}^w\\boldsymbol{T}_c^{in}\\,\\boldsymbol{T}_d\\,"
@@ -120,6 +114,7 @@ def grading(d: dict, a: dict, result) -> tuple:
 
 SPEC = Exercise(
     key="ex2",
+    statement=STATEMENT,
     title="The pose of a rolling cylinder",
     data=(
         Datum("h", "the cylinder's height", "m", "h", assume="> 0", grid=Grid(0.2, 1.0, 0.05)),

@@ -19,7 +19,7 @@ from ..models import ppr_robot
 from .datafile import load_data
 from .parse import as_float, parse_value
 from .grading import Alternative, Box, Group, value_box
-from .text import PageText, fill, statement_fields
+from .text import PageText
 from .spec import Answer, Control, DataError, Datum, Exercise, Grid, decimal_text, show_value
 
 #: The exam's range of q3 [rad], exact (its own numbers; the data file's ``q3_min``, ``q3_max``).
@@ -119,7 +119,7 @@ def check(d: dict, a: dict, W) -> list:
             f"area by a grid of {gx.size} cells {h:.3g} m wide: {estimate:.4f}, relative difference {rel:.1e} (< 1 %)"]
 
 
-#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`)
+#: the statement (:attr:`robotics1.exam.spec.Exercise.statement`)
 STATEMENT = (
     "The PPR planar robot of Fig. 2 of the exam (joint 1 slides along $y_w$, joint 2 along $x_w$, the last "
     "link of length $L = <<L>>$ m points along $y_w$ at $q_3 = 0$) has the direct kinematics "
@@ -130,16 +130,10 @@ STATEMENT = (
     "corner points of its boundary and compute its area.")
 
 
-def statement(d: dict) -> str:
-    """The statement of the data ``d``: :data:`STATEMENT` filled with them in LaTeX."""
-    return fill(STATEMENT, statement_fields(d))
-
-
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(3, "A PPR planar robot")
-    d3, a3 = d, a
-    e.statement = statement(d3)
+    a3 = a
     rows = "\n".join(f"| $P_{{{k}}}$ | {number_text(x)} | {number_text(y)} | {p} |"
                      for k, ((x, y), p) in enumerate(zip(a3["vertices"], a3["pieces"]), start=1))
     e.solution = (
@@ -175,6 +169,7 @@ _LIMIT = dict(step=0.1)
 
 SPEC = Exercise(
     key="ex3",
+    statement=STATEMENT,
     title="DH frames, kinematics and workspace of a planar PPR robot",
     data=(
         Datum("L", "the last link's length", "m", "L", assume="> 0", grid=Grid(0.3, 1.0, 0.1)),

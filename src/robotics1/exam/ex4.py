@@ -15,7 +15,7 @@ import numpy as np
 from ..models import gear_train
 from .parse import as_float
 from .grading import Alternative, Box, Group, value_box
-from .text import PageText, decimals_for, fill, statement_fields
+from .text import PageText, decimals_for
 from .spec import Answer, Control, Datum, Exercise, Grid, finite_number
 
 #: the data each answer comes from (named when it overflows)
@@ -48,7 +48,7 @@ def compute(r_m, r_e, r_l, J_m, tau_m, link_resolution_deg, pulse_rate):
     return {name: finite_number(a[name], name, keys, data) for name, keys in _SOURCES.items()}, a
 
 
-#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`)
+#: the statement (:attr:`robotics1.exam.spec.Exercise.statement`)
 STATEMENT = (
     "In the transmission of Fig. 3 of the exam, the gears have radii $r_m = <<r_m>>$, "
     "$r_e = <<r_e>>$, $r_l = <<r_l>>$ cm; the encoder is on the middle gear's axis. "
@@ -60,16 +60,10 @@ STATEMENT = (
     "$<<pulse_rate>>$ pulses per second?")
 
 
-def statement(d: dict) -> str:
-    """The statement of the data ``d``: :data:`STATEMENT` filled with them in LaTeX."""
-    return fill(STATEMENT, statement_fields(d))
-
-
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(4, "A gear transmission")
-    d4, a4 = d, a
-    e.statement = statement(d4)
+    a4 = a
     e.solution = (
         f"$n_{{me}} = r_e/r_m = {a4['n_me']:.6g}$, $n_{{el}} = r_l/r_e = {a4['n_el']:.6g}$, "
         f"$n = n_{{me}} n_{{el}} = r_l/r_m = {a4['n']:.6g}$. "
@@ -144,6 +138,7 @@ def grading(d: dict, a: dict, result) -> tuple:
 
 SPEC = Exercise(
     key="ex4",
+    statement=STATEMENT,
     title="A gear transmission with an encoder",
     data=(
         Datum("r_m", "the motor gear's radius", "cm", "r_m", assume="> 0", grid=Grid(0.5, 2.0, 0.5)),

@@ -18,7 +18,7 @@ from ..printing import number_text
 from ..models import rppr_robot as rppr
 from .parse import as_float
 from .grading import Alternative, Box, Group, degree_misses, equal, word
-from .text import PageText, fill, statement_fields
+from .text import PageText
 from .spec import Answer, Control, Datum, Exercise, Grid
 
 #: the classes, in the order of the exam's cases (the package's own tuple)
@@ -92,8 +92,7 @@ def compute(L, p_x, p_y, p_z, alpha):
             "margin": f(res.measure), "reason": res.reason}, res
 
 
-#: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`); ``<<targets>>``:
-#: each target by ``TARGET_STATEMENT`` (``<<k>>`` its number from 1), separated by commas
+#: the statement and each target's (:attr:`robotics1.exam.spec.Exercise.statement`)
 STATEMENT = (
     "For the RPPR robot of Fig. 4 and Table 1 of the exam, with the task vector "
     "$\\boldsymbol{r} = (q_3 \\sin q_1 + L\\cos q_1 \\cos q_4,\\ -q_3\\cos q_1 + L \\sin q_1\\cos q_4,\\ "
@@ -102,17 +101,10 @@ STATEMENT = (
 TARGET_STATEMENT = "$\\boldsymbol{r}_{d<<k>>} = (<<p_x>>, <<p_y>>, <<p_z>>, <<alpha>>)$"
 
 
-def statement(d: dict) -> str:
-    """The statement of the data ``d`` (``L`` and the ``targets``): :data:`STATEMENT` filled."""
-    listed = ", ".join(fill(TARGET_STATEMENT, {"k": k, **statement_fields(t)}) for k, t in enumerate(d["targets"], start=1))
-    return fill(STATEMENT, {**statement_fields(d), "targets": listed})
-
-
 def texts(d: dict, a: dict, result, figs: dict):
     """This exercise's page text: :attr:`robotics1.exam.spec.Exercise.texts`."""
     e = PageText(5, "An RPPR spatial robot")
     d5, a5 = d, a
-    e.statement = statement(d5)
     lines = []
     for k, (t, a) in enumerate(zip(d5["targets"], a5), start=1):
         qs = ", ".join("$(" + ", ".join(number_text(v) for v in q) + ")$" for q in a["solutions"])
@@ -212,6 +204,8 @@ def grading(d: dict, a: list, result) -> tuple:
 
 SPEC = Exercise(
     key="ex5",
+    statement=STATEMENT,
+    target_statement=TARGET_STATEMENT,
     title="Closed-form inverse kinematics and singularities of an RPPR robot",
     data=(
         Datum("L", "the last link's length", "m", "L", assume="> 0", grid=Grid(0.5, 2.0, 0.25)),

@@ -207,19 +207,35 @@ class Exercise:
     draw: Callable | None = None                #: rng -> (data as exact strings, a note on the case drawn)
     #: ``texts(d, a, result, figs)``: the exercise's page for the data ``d`` and answers ``a``
     #: (``result``: the package's result object; ``figs``: the figures' file names by role): its
-    #: statement, solution, figures and answer boxes, as Markdown with inline math (a
-    #: :class:`~robotics1.exam.text.PageText`)
+    #: solution and figures, as Markdown with inline math (a :class:`~robotics1.exam.text.PageText`,
+    #: whose statement :meth:`statement_of` writes)
     texts: Callable | None = None
     #: ``grading(d, a, result)``: the groups of the answer key for the data ``d`` and answers ``a``
     #: (:mod:`robotics1.exam.grading`): every right alternative, and the near misses with their hints
     grading: Callable | None = None
     #: Exercise 5's exam data hold four targets: the one the explorer starts at
     exam_target: str | None = None
+    #: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`); Exercise 5's
+    #: ``<<targets>>`` are its targets, each by :attr:`target_statement` (``<<k>>``: its number from 1)
+    statement: str = ""
+    target_statement: str = ""
 
     @property
     def keys(self) -> tuple[str, ...]:
         """The data's keys, in the order of the exam's text."""
         return tuple(d.key for d in self.data)
+
+    def statement_of(self, d: dict) -> str:
+        """The statement for the data ``d`` (strings, as drawn or typed; Exercise 5: ``L`` and
+        its ``targets``): :attr:`statement` filled with the data in LaTeX. The browser's
+        ``draw.js`` fills the same templates (``R1DRAW.statements``)."""
+        from .text import fill, statement_fields
+
+        fields = statement_fields(d)
+        if "targets" in d:
+            fields["targets"] = ", ".join(fill(self.target_statement, {"k": k, **statement_fields(t)})
+                                          for k, t in enumerate(d["targets"], start=1))
+        return fill(self.statement, fields)
 
     def datum(self, key: str) -> Datum:
         """The datum named ``key``."""
