@@ -216,7 +216,7 @@ class Exercise:
     #: Exercise 5's exam data hold four targets: the one the explorer starts at
     exam_target: str | None = None
     #: the statement, its data as ``<<key>>`` (:func:`robotics1.exam.text.fill`); Exercise 5's
-    #: ``<<targets>>`` are its targets, each by :attr:`target_statement` (``<<k>>``: its number from 1)
+    #: ``<<targets>>`` are its targets, each by ``target_statement`` (``<<k>>``: its number from 1)
     statement: str = ""
     target_statement: str = ""
 
