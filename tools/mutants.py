@@ -27,7 +27,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 MODULES = ["transmission", "_backend", "validation", "results", "checks", "printing",
            "models.gear_train", "models.rolling_cylinder", "models.ppr_robot", "transforms",
-           "models.rppr_robot", "dh", "rotations", "workspace", "exam.grading"]
+           "models.rppr_robot", "dh", "rotations", "workspace", "exam.grading", "exam.prng"]
 
 # mutmut's exit codes (mutmut/stats.py), grouped for the score. -9 (SIGKILL),
 # which mutmut files as "segfault", counts as killed: mutmut's hard CPU limit

@@ -4,7 +4,8 @@ Twenty sets are drawn in one page, by typing their seeds as a reader does (the
 first from the page's address): each one's statements are the package's
 (each specification's ``statement_of`` the data of ``robotics1.variants.draw(seed)``), typeset, and
 each exercise's answers, written only once its "Answers" is opened, are what
-``./run solve`` prints.
+``./run solve`` prints, with the answers' figures (the live widgets' scenes); the statements'
+figures (data only) show before.
 The seeds cover every edge case of Exercise 1 and every class of Exercise 5. The
 "New data" button and a bad seed in the address are checked on pages of their own;
 every check of the chapter pages (axe-core, legibility, no sideways scroll, ...) runs on
@@ -37,6 +38,7 @@ READ = """async () => {
             math: p.querySelectorAll('.math').length,
             typeset: p.querySelectorAll('.math mjx-container mjx-math').length,
             answersBefore: place.querySelectorAll('.r1-newset-answer').length,
+            figuresBefore: place.querySelectorAll('.r1-newset-figure').length,
         };
     }
     return out;
@@ -46,8 +48,14 @@ OPEN_ANSWERS = """async () => {
     const places = [...document.querySelectorAll('.r1-newset-exercise')];
     for (const place of places) { place.querySelector('details.r1-newset-answers > summary').click(); }
     while (!places.every(p => p.querySelector('.r1-newset-answer'))) { await new Promise(r => setTimeout(r, 20)); }
-    return Object.fromEntries(places.map(p => [p.dataset.exercise,
-        [...p.querySelectorAll('.r1-newset-answer')].map(e => e.textContent)]));
+    return Object.fromEntries(places.map(p => [p.dataset.exercise, {
+        answers: [...p.querySelectorAll('.r1-newset-answer')].map(e => e.textContent),
+        // each figure: its SVG's role and label, its caption, and whether it drew anything
+        figures: [...p.querySelectorAll('.r1-newset-figure')].map(f => {
+            const svg = f.querySelector('svg'), r = svg.getBoundingClientRect(), box = svg.querySelector('g').getBBox();
+            return [svg.getAttribute('role'), svg.getAttribute('aria-label'), f.querySelector('figcaption').textContent,
+                    r.width > 300 && r.height > 150 && box.width > 50 && box.height > 50];
+        })}]));
 }"""
 TYPESET = """() => [...document.querySelectorAll('.r1-newset-statement .math')]
     .every(m => m.querySelector('mjx-container mjx-math'))"""
@@ -80,10 +88,19 @@ def test_twenty_sets_drawn_in_the_page_are_the_package_s(fresh):
             assert got["tex"] == spec.statement_of(v["data"][ex]), (seed, ex)
             assert got["math"] > 0 and got["typeset"] == got["math"], (seed, ex, got)
             assert got["answersBefore"] == 0, (seed, ex)      # nothing shown before it is asked for
+            # the statement's figures (the cylinder at rest, the gears: data only) before the answers
+            assert got["figuresBefore"] == {"ex2": 1, "ex4": 1}.get(ex, 0), (seed, ex)
         opened = page.evaluate(OPEN_ANSWERS)
+        # and the answers' figures: RF_i and RF_f, the cylinder at the end, the workspace, the robot at each target
+        n_targets = len(v["data"]["ex5"]["targets"])
+        assert {ex: len(o["figures"]) for ex, o in opened.items()} == {"ex1": 1, "ex2": 2, "ex3": 1, "ex4": 1,
+                                                                     "ex5": n_targets}, seed
+        for ex, o in opened.items():
+            for role, label, caption, drawn in o["figures"]:
+                assert role == "img" and label and caption == label + "." and drawn, (seed, ex, label)
         for ex, want in _expected_answers(v["data"]).items():
-            assert len(opened[ex]) == len(want), (seed, ex)
-            for g, w in zip(opened[ex], want):
+            assert len(opened[ex]["answers"]) == len(want), (seed, ex)
+            for g, w in zip(opened[ex]["answers"], want):
                 assert ref.same_text(g, w, either_pi=True, same_decimals=True) is None, (seed, ex, ref.same_text(g, w, either_pi=True, same_decimals=True))
         cases |= set(v["notes"].values())
     assert {f"edge case: {c}" for c in ex1.EDGE_CASES} <= cases

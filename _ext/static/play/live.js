@@ -216,6 +216,100 @@ function scene3(v, lay, half, name) {
 }
 function add(a, b, s) { return [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]]; }
 
+// ------------------------------------------------------------------ the exercises' scenes
+// Each draws one exercise's figure from its state; the widgets below and the Practice page's
+// figures (R1Live.figure) call the same ones.
+const SCENES = {
+  // Exercise 1: the fixed frame (grey) and the rotated frames [[R, name], ...]
+  ex1(v3, lay, frames) {
+    lay.clear();
+    frame3(v3, lay.g, [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], 1.0, "w");
+    lay.g.querySelectorAll(".r1-axis").forEach(e => e.classList.add("r1-grey"));
+    for (const [R, name] of frames) { frame3(v3, lay.g, R.map(r => [...r, 0]), 1.0, name); }
+  },
+  // Exercise 2: the cylinder (height h, radius r) at the pose T, on the ground, with its frame
+  ex2(v3, lay, { T, h, r }) {
+    const g = scene3(v3, lay, 3.5, "w");
+    if (!T) { return; }
+    const o = pos(T), x = col(T, 0), y = col(T, 1), z = col(T, 2);
+    const n = 24, faces = [[], []];
+    for (let k = 0; k < n; k++) {
+      const a = 2 * Math.PI * k / n;
+      for (let f = 0; f < 2; f++) {
+        const c = add(o, z, (f ? 0.5 : -0.5) * h);
+        faces[f].push(add(add(c, x, r * Math.cos(a)), y, r * Math.sin(a)));
+      }
+    }
+    for (let k = 0; k < n; k += 3) { line3(v3, g, faces[0][k], faces[1][k], "r1-body"); }
+    poly3(v3, g, faces[0], "r1-body", true);
+    poly3(v3, g, faces[1], "r1-body", true);
+    line3(v3, g, add(o, z, -0.5 * h), add(add(o, z, -0.5 * h), x, r), "r1-mark");
+    frame3(v3, g, T, Math.max(0.3, 1.5 * r), "c");
+  },
+  // Exercise 3: the primary workspace's boundary (generated pieces, their kinds, the link length)
+  ex3(view, g, { pieces, kinds, L }) {
+    const P = p => `${view.x(p[0]).toFixed(1)} ${view.y(p[1]).toFixed(1)}`;
+    let d = "M" + P(pieces[0].start);
+    pieces.forEach((p, k) => {
+      if (kinds[k] === "arc") {
+        const sweep = p.end_angle - p.start_angle, rr = (L * view.s).toFixed(1);
+        d += `A${rr} ${rr} 0 ${Math.abs(sweep) > Math.PI ? 1 : 0} ${sweep > 0 ? 0 : 1} ${P(p.end)}`;
+      } else {
+        d += "L" + P(p.end);
+      }
+    });
+    el("svg:path", { d: d + "Z", class: "r1-workspace" }, g);
+  },
+  // Exercise 4: the three gears to scale, side by side and meshing, named with their senses
+  ex4(lay, radii, W, H) {
+    const C = G.consts;
+    lay.clear();
+    const scale = Math.min((W - 20) / (2 * (radii[0] + radii[1] + radii[2])), (H - 40) / (2 * Math.max(...radii)));
+    let x = 10;
+    radii.forEach((r, k) => {
+      x += r * scale;
+      el("svg:circle", { cx: x.toFixed(1), cy: (H / 2 - 10).toFixed(1), r: (r * scale).toFixed(1), class: "r1-gear r1-gear" + k }, lay.g);
+      // the package's names and senses of rotation (relative to the motor's, drawn clockwise)
+      el("svg:text", { x: Math.min(W - 45, Math.max(45 + 95 * k, x)).toFixed(1), y: (H / 2 - 10 + r * scale + 14).toFixed(1), class: "r1-label r1-center" }, lay.g,
+         C.GEAR_NAMES[k] + (C.GEAR_SENSES[k] > 0 ? " ↻" : " ↺"));
+      x += r * scale;
+    });
+  },
+  // Exercise 5: the cylinder of WS1(alpha) (radius), the target and the robot at each of qs
+  ex5(v3, lay, state) {
+    const g = scene3(v3, lay, 3, "0");
+    if (!state) { return; }
+    const R = state.radius, circle = z => Array.from({ length: 48 }, (_, k) => [R * Math.cos(k * Math.PI / 24), R * Math.sin(k * Math.PI / 24), z]);
+    poly3(v3, g, circle(0), "r1-ws", true);
+    poly3(v3, g, circle(5.5), "r1-ws", true);
+    for (let k = 0; k < 8; k++) {       // generators of the cylinder of WS1(alpha)
+      const a = k * Math.PI / 4;
+      line3(v3, g, [R * Math.cos(a), R * Math.sin(a), 0], [R * Math.cos(a), R * Math.sin(a), 5.5], "r1-ws r1-thin");
+    }
+    line3(v3, g, state.target, [state.target[0], state.target[1], 0], "r1-drop");
+    state.qs.slice().reverse().forEach((q, k) => {
+      const o = G.rppr_frames(q[0], q[1], q[2], q[3], state.L).map(pos);
+      poly3(v3, g, o, k === state.qs.length - 1 ? "r1-link" : "r1-link r1-faded", false);
+      o.slice(1, -1).forEach(p => { const s = v3.project(p); el("svg:circle", { cx: s[0].toFixed(1), cy: s[1].toFixed(1), r: "3", class: "r1-joint" }, g); });
+    });
+    const t = v3.project(state.target);
+    el("svg:circle", { cx: t[0].toFixed(1), cy: t[1].toFixed(1), r: "4", class: "r1-target" }, g);
+  },
+};
+// the joint values Exercise 5's figure draws: the solutions, or q1 at four values when it is free
+function rpprPoses(ik) {
+  return ik.kind === "singular-infinite" ? [0, Math.PI / 2, Math.PI, 3 * Math.PI / 2].map(a => [a, ik.fixed.q2, 0, ik.fixed.q4])
+                                         : ik.solutions;
+}
+// each exercise's figure: its size, its view (3D: [scale, centre]; 2D: the world's window)
+const FIGURES = {
+  ex1: { w: 340, h: 300, view: [110, [0, 0, 0]] },
+  ex2: { w: 420, h: 320, view: [58, [0, 0, 0.4]] },
+  ex3: { w: 420, h: 360, window: [-0.5, 4, -0.5, 3.5] },
+  ex4: { w: 380, h: 190 },
+  ex5: { w: 420, h: 340, view: [44, [0, 0, 2.6]] },
+};
+
 // ------------------------------------------------------------------ the widgets
 const WIDGETS = {};
 
@@ -240,18 +334,9 @@ function defineWidget(name, w, h, label, view, body) {
 }
 
 // Exercise 1: rotation of a convention, and its classified inverse.
-defineWidget("ex1", 340, 300, "the fixed frame and the rotated frame", [110, [0, 0, 0]], ({ controls, res, v3, lay }) => {
+defineWidget("ex1", FIGURES.ex1.w, FIGURES.ex1.h, "the fixed frame and the rotated frame", FIGURES.ex1.view, ({ controls, res, v3, lay }) => {
   let last = null;
-  function draw() {
-    lay.clear();
-    const I = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]];
-    frame3(v3, lay.g, I, 1.0, "w");
-    if (last) {
-      const T = last.map((r) => [...r, 0]);
-      frame3(v3, lay.g, T, 1.0, "b");
-    }
-    lay.g.querySelectorAll(".r1-axis").forEach((e, i) => { if (i < 3) { e.classList.add("r1-grey"); } });
-  }
+  function draw() { SCENES.ex1(v3, lay, last ? [[last, "b"]] : []); }
   function update() {
     const v = values(controls);
     const [seq, axes] = v.convention;
@@ -273,26 +358,9 @@ defineWidget("ex1", 340, 300, "the fixed frame and the rotated frame", [110, [0,
 });
 
 // Exercise 2: the pose of the rolling cylinder.
-defineWidget("ex2", 420, 320, "the cylinder on the ground plane, with its frame", [58, [0, 0, 0.4]], ({ controls, res, v3, lay }) => {
+defineWidget("ex2", FIGURES.ex2.w, FIGURES.ex2.h, "the cylinder on the ground plane, with its frame", FIGURES.ex2.view, ({ controls, res, v3, lay }) => {
   let T = null, h = 0, r = 0;
-  function draw() {
-    const g = scene3(v3, lay, 3.5, "w");
-    if (!T) { return; }
-    const o = pos(T), x = col(T, 0), y = col(T, 1), z = col(T, 2);
-    const n = 24, faces = [[], []];
-    for (let k = 0; k < n; k++) {
-      const a = 2 * Math.PI * k / n;
-      for (let f = 0; f < 2; f++) {
-        const c = add(o, z, (f ? 0.5 : -0.5) * h);
-        faces[f].push(add(add(c, x, r * Math.cos(a)), y, r * Math.sin(a)));
-      }
-    }
-    for (let k = 0; k < n; k += 3) { line3(v3, g, faces[0][k], faces[1][k], "r1-body"); }
-    poly3(v3, g, faces[0], "r1-body", true);
-    poly3(v3, g, faces[1], "r1-body", true);
-    line3(v3, g, add(o, z, -0.5 * h), add(add(o, z, -0.5 * h), x, r), "r1-mark");
-    frame3(v3, g, T, Math.max(0.3, 1.5 * r), "c");
-  }
+  function draw() { SCENES.ex2(v3, lay, { T, h, r }); }
   function update() {
     const v = values(controls);
     h = v.h; r = v.r;
@@ -304,8 +372,8 @@ defineWidget("ex2", 420, 320, "the cylinder on the ground plane, with its frame"
 });
 
 // Exercise 3: the PPR robot with its DH frames, and the primary workspace.
-defineWidget("ex3", 420, 360, "the PPR robot in the plane (x_w, y_w) and its primary workspace", null, ({ controls, res, svg, lay, W, H }) => {
-  const view = view2d(svg, [-0.5, 4, -0.5, 3.5], W, H);
+defineWidget("ex3", FIGURES.ex3.w, FIGURES.ex3.h, "the PPR robot in the plane (x_w, y_w) and its primary workspace", null, ({ controls, res, svg, lay, W, H }) => {
+  const view = view2d(svg, FIGURES.ex3.window, W, H);
   const C = G.consts;
   function P(p) { return `${view.x(p[0]).toFixed(1)} ${view.y(p[1]).toFixed(1)}`; }
   function update() {
@@ -318,16 +386,7 @@ defineWidget("ex3", 420, 360, "the PPR robot in the plane (x_w, y_w) and its pri
     const okX = v.q2_max - v.q2_min > C.PPR_MIN_RATIO.x * L, okY = v.q1_max - v.q1_min > C.PPR_MIN_RATIO.y * L;
     if (okX && okY) {
       const ws = G.ppr_workspace(v.q1_min, v.q1_max, v.q2_min, v.q2_max, L);
-      let d = "M" + P(ws.pieces[0].start);
-      ws.pieces.forEach((p, k) => {
-        if (C.PPR_PIECE_KINDS[k] === "arc") {
-          const sweep = p.end_angle - p.start_angle, rr = (L * view.s).toFixed(1);
-          d += `A${rr} ${rr} 0 ${Math.abs(sweep) > Math.PI ? 1 : 0} ${sweep > 0 ? 0 : 1} ${P(p.end)}`;
-        } else {
-          d += "L" + P(p.end);
-        }
-      });
-      el("svg:path", { d: d + "Z", class: "r1-workspace" }, g);
+      SCENES.ex3(view, g, { pieces: ws.pieces, kinds: C.PPR_PIECE_KINDS, L: L });
       res.set("area", "workspace area [m²]", fixed(ws.area, 4));
     } else {
       res.set("area", "workspace area [m²]", "— (needs q_iM − q_im > 2L for each joint)");
@@ -358,7 +417,7 @@ defineWidget("ex3", 420, 360, "the PPR robot in the plane (x_w, y_w) and its pri
 });
 
 // Exercise 4: the gear train's answers.
-defineWidget("ex4", 380, 190, "the three gears, to scale, with their senses of rotation", null, ({ controls, res, lay, W, H }) => {
+defineWidget("ex4", FIGURES.ex4.w, FIGURES.ex4.h, "the three gears, to scale, with their senses of rotation", null, ({ controls, res, lay, W, H }) => {
   const C = G.consts;
   function update() {
     const v = values(controls);
@@ -369,51 +428,20 @@ defineWidget("ex4", 380, 190, "the three gears, to scale, with their senses of r
     const value = { ...a, ...s, N: N, N_e: G.disc_lines(N, C.QUADRATURE) };
     // every answer of the exercise's specification, labelled as it labels them
     for (const [name, label] of G.answers.ex4) { res.set(label, label, general(value[name], 6)); }
-    // the gears to scale, side by side and meshing
-    lay.clear();
-    const radii = [v.r_m, v.r_e, v.r_l], scale = Math.min((W - 20) / (2 * (radii[0] + radii[1] + radii[2])), (H - 40) / (2 * Math.max(...radii)));
-    let x = 10;
-    radii.forEach((r, k) => {
-      x += r * scale;
-      el("svg:circle", { cx: x.toFixed(1), cy: (H / 2 - 10).toFixed(1), r: (r * scale).toFixed(1), class: "r1-gear r1-gear" + k }, lay.g);
-      // the package's names and senses of rotation (relative to the motor's, drawn clockwise)
-      el("svg:text", { x: Math.min(W - 45, Math.max(45 + 95 * k, x)).toFixed(1), y: (H / 2 - 10 + r * scale + 14).toFixed(1), class: "r1-label r1-center" }, lay.g,
-         C.GEAR_NAMES[k] + (C.GEAR_SENSES[k] > 0 ? " ↻" : " ↺"));
-      x += r * scale;
-    });
+    SCENES.ex4(lay, [v.r_m, v.r_e, v.r_l], W, H);     // the gears to scale
   }
   return { update: update };
 });
 
 // Exercise 5: the RPPR robot's classified inverse kinematics.
-defineWidget("ex5", 420, 340, "the target, the cylinder of WS1(alpha) and the robot at each solution", [44, [0, 0, 2.6]], ({ controls, res, v3, lay }) => {
+defineWidget("ex5", FIGURES.ex5.w, FIGURES.ex5.h, "the target, the cylinder of WS1(alpha) and the robot at each solution", FIGURES.ex5.view, ({ controls, res, v3, lay }) => {
   let state = null;
-  function draw() {
-    const g = scene3(v3, lay, 3, "0");
-    if (!state) { return; }
-    const R = state.radius, circle = z => Array.from({ length: 48 }, (_, k) => [R * Math.cos(k * Math.PI / 24), R * Math.sin(k * Math.PI / 24), z]);
-    poly3(v3, g, circle(0), "r1-ws", true);
-    poly3(v3, g, circle(5.5), "r1-ws", true);
-    for (let k = 0; k < 8; k++) {       // generators of the cylinder of WS1(alpha)
-      const a = k * Math.PI / 4;
-      line3(v3, g, [R * Math.cos(a), R * Math.sin(a), 0], [R * Math.cos(a), R * Math.sin(a), 5.5], "r1-ws r1-thin");
-    }
-    line3(v3, g, state.target, [state.target[0], state.target[1], 0], "r1-drop");
-    state.qs.slice().reverse().forEach((q, k) => {
-      const o = G.rppr_frames(q[0], q[1], q[2], q[3], state.L).map(pos);
-      poly3(v3, g, o, k === state.qs.length - 1 ? "r1-link" : "r1-link r1-faded", false);
-      o.slice(1, -1).forEach(p => { const s = v3.project(p); el("svg:circle", { cx: s[0].toFixed(1), cy: s[1].toFixed(1), r: "3", class: "r1-joint" }, g); });
-    });
-    const t = v3.project(state.target);
-    el("svg:circle", { cx: t[0].toFixed(1), cy: t[1].toFixed(1), r: "4", class: "r1-target" }, g);
-  }
+  function draw() { SCENES.ex5(v3, lay, state); }
   function update() {
     const v = values(controls);
     const target = [v.p_x, v.p_y, v.p_z, v.alpha_d];
     const ik = R1Live.rpprInverse(target, v.L_len);
-    const qs = ik.kind === "singular-infinite" ? [0, Math.PI / 2, Math.PI, 3 * Math.PI / 2].map(a => [a, ik.fixed.q2, 0, ik.fixed.q4])
-                                               : ik.solutions;
-    state = { radius: ik.radius, qs: qs, L: v.L_len, target: target.slice(0, 3) };
+    state = { radius: ik.radius, qs: rpprPoses(ik), L: v.L_len, target: target.slice(0, 3) };
     res.set("kind", "class", ik.kind);
     res.set("summary", "solutions", R1Live.rpprSummary(ik));
     draw();
@@ -425,6 +453,28 @@ defineWidget("ex5", 420, 340, "the target, the cylinder of WS1(alpha) and the ro
 // ------------------------------------------------------------------ classified inverses
 const R1Live = {
   widgets: {},
+  // A figure of `exercise` (an SVG labelled `label`, at the widget's size) drawing its scene from
+  // `state`, turnable when 3D: Exercise 1 [[R, name], ...]; 2 {T, h, r}; 3 {pieces, kinds, L}
+  // (a window around them); 4 the three radii; 5 {radius, target, L, ik} (the robot at its poses).
+  // A 3D figure's state may set its own view, [scale, centre] (else the widget's).
+  figure(root, exercise, label, state) {
+    const F = FIGURES[exercise], svg = svgBox(root, F.w, F.h, label), lay = layer(svg);
+    if (F.view) {
+      let v3 = null;
+      const [scale, center] = state.view || F.view;
+      const draw = () => SCENES[exercise](v3, lay, exercise === "ex5" ? { ...state, qs: rpprPoses(state.ik) } : state);
+      v3 = view3d(svg, F.w, F.h, scale, center, draw);
+      draw();
+    } else if (exercise === "ex3") {
+      const pts = state.pieces.map(p => p.start), xs = pts.map(p => p[0]), ys = pts.map(p => p[1]);
+      const pad = 0.1 * Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys));
+      const view = view2d(svg, [Math.min(...xs) - pad, Math.max(...xs) + pad, Math.min(...ys) - pad, Math.max(...ys) + pad], F.w, F.h);
+      SCENES.ex3(view, lay.g, state);
+    } else {
+      SCENES.ex4(lay, state, F.w, F.h);
+    }
+    return svg;
+  },
   formatGeneral: general,              // exposed for tests/test_jsgen.py
   matrixText: matrixText,
   // rppr.inverse_kinematics: the class from the generated margin and the package's tol,

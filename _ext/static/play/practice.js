@@ -29,6 +29,19 @@ function transpose(A) { return A[0].map((_, j) => A.map(row => row[j])); }
 function zero(x) { return x + 0; }     // -0 as 0, as the package's answers give it
 function matrix(M) { return M.map(row => row.map(zero)); }
 
+// Exercise 3's workspace for the data d: the generated function of its q3 range (pieces, area),
+// the pieces' kinds and the link length
+function workspace(d, P) {
+  const entry = P.consts.PPR_PRACTICE[`${d.q3_min} ${d.q3_max}`];
+  if (!entry) { throw new Error(`ex3: no generated workspace for the range of q3 [${d.q3_min}, ${d.q3_max}].`); }
+  const w = P[entry.function](value(d.q1_min), value(d.q1_max), value(d.q2_min), value(d.q2_max), value(d.L));
+  return {pieces: w.pieces, area: w.area, kinds: entry.kinds, L: value(d.L)};
+}
+// Exercise 5's classified inverse of one target (R1Live.rpprInverse), and the target
+function rppr(d, target, Live) {
+  const t = ["p_x", "p_y", "p_z", "alpha"].map(k => value(target[k]));
+  return {ik: Live.rpprInverse(t, value(d.L)), target: t};
+}
 function solvers(G, Live, P) {
   const C = G.consts;
   return {
@@ -48,10 +61,8 @@ function solvers(G, Live, P) {
       return {wTc: matrix(G.cylinder_pose(value(d.h), value(d.r), value(d.d), value(d.vartheta), value(d.varphi)))};
     },
     ex3(d) {
-      const entry = P.consts.PPR_PRACTICE[`${d.q3_min} ${d.q3_max}`];
-      if (!entry) { throw new Error(`ex3: no generated workspace for the range of q3 [${d.q3_min}, ${d.q3_max}].`); }
-      const w = P[entry.function](value(d.q1_min), value(d.q1_max), value(d.q2_min), value(d.q2_max), value(d.L));
-      return {vertices: w.pieces.map(p => p.start.map(zero)), area: zero(w.area), pieces: entry.kinds.slice()};
+      const w = workspace(d, P);
+      return {vertices: w.pieces.map(p => p.start.map(zero)), area: zero(w.area), pieces: w.kinds.slice()};
     },
     ex4(d) {
       const [r_m, r_e, r_l] = [d.r_m, d.r_e, d.r_l].map(value);
@@ -62,7 +73,7 @@ function solvers(G, Live, P) {
               N_e: G.disc_lines(N, C.QUADRATURE), dtheta_m_turns: zero(s.dtheta_m_turns), dtheta_m_rad: zero(s.dtheta_m_rad)};
     },
     ex5(d, target) {
-      const ik = Live.rpprInverse(["p_x", "p_y", "p_z", "alpha"].map(k => value(target[k])), value(d.L));
+      const {ik} = rppr(d, target, Live);
       const fixed = {};
       for (const [k, x] of Object.entries(ik.fixed)) { fixed[k] = zero(x); }
       return {kind: ik.kind, solutions: ik.solutions.map(q => q.map(zero)), fixed: fixed, margin: zero(ik.margin)};
@@ -156,6 +167,21 @@ function seedOf(text) {                // a seed typed or in the address, checke
   new root.R1DRAW.Rng(seed);           // the generator's own check (RangeError naming the limit)
   return seed;
 }
+// Exercise 2's figure: the cylinder at the pose T, viewed at its size (with the world's origin too
+// when `withOrigin`: the widget's view is for its sliders' ranges, 3 m)
+function cylinder(T, d2, withOrigin) {
+  const h = value(d2.h), r = value(d2.r), p = [T[0][3], T[1][3], T[2][3]];
+  const reach = withOrigin ? Math.hypot(p[0], p[1]) : 0;
+  const center = withOrigin ? [p[0] / 2, p[1] / 2, r] : p;
+  return {T: T, h: h, r: r, view: [120 / Math.max(h, 2 * r, 0.3, reach), center]};
+}
+// a figure of the set (the live widgets' scene, R1Live.figure), captioned by what it shows
+function figure(parent, exercise, caption, state) {
+  const f = el("figure", {class: "r1-newset-figure"}, parent);
+  root.R1Live.figure(f, exercise, caption, state);
+  el("figcaption", {}, f, caption + ".");
+  return f;
+}
 function startNewSet() {
   const top = document.querySelector(".r1-newset");
   if (!top || !root.R1DRAW || !root.R1GEN || !root.R1GEN_PRACTICE) { return; }
@@ -179,10 +205,18 @@ function startNewSet() {
     status.textContent = `The set of seed ${seed}: the same data as ./run variant --seed ${seed}.`;
     const all = Object.values(places);
     if (root.MathJax && root.MathJax.typesetClear) { root.MathJax.typesetClear(all); }
+    const d = variant.data;
     for (const [ex, place] of Object.entries(places)) {
       place.textContent = "";
       const p = el("p", {class: "r1-newset-statement", "data-tex": texts[ex]}, place);
       p.innerHTML = statementHtml(texts[ex]);
+      if (ex === "ex2") {
+        figure(place, "ex2", "The cylinder at rest, with its frame RF_c, on the plane (x_w, y_w)",
+               cylinder(root.R1GEN.cylinder_pose(value(d.ex2.h), value(d.ex2.r), 0, 0, 0), d.ex2, false));
+      } else if (ex === "ex4") {
+        figure(place, "ex4", "The three gears to scale (radii r_m, r_e, r_l), with their senses of rotation",
+               [d.ex4.r_m, d.ex4.r_e, d.ex4.r_l].map(value));
+      }
       const details = el("details", {class: "r1-newset-answers"}, place);
       el("summary", {}, details, "Answers");
       // written when opened: no answer is in the page before the reader asks for it
@@ -192,9 +226,21 @@ function startNewSet() {
           answers.ex5.forEach((a, k) => {
             el("p", {class: "r1-newset-target"}, details, `Target ${k + 1}:`);
             el("pre", {class: "r1-newset-answer"}, details, formatText(ex, a, 4));
+            const {ik, target} = rppr(d.ex5, d.ex5.targets[k], root.R1Live);
+            figure(details, "ex5", `Target ${k + 1} (red), the cylinder of WS1(alpha) and the robot at ` +
+                   (a.kind === "singular-infinite" ? "four values of the free q1" : a.kind === "none" ? "no solution" : "each solution"),
+                   {radius: ik.radius, target: target.slice(0, 3), L: value(d.ex5.L), ik: ik});
           });
-        } else {
-          el("pre", {class: "r1-newset-answer"}, details, formatText(ex, answers[ex], 4));
+          return;
+        }
+        el("pre", {class: "r1-newset-answer"}, details, formatText(ex, answers[ex], 4));
+        if (ex === "ex1") {
+          figure(details, "ex1", "RF_i and RF_f in the world frame (grey)", [[answers.ex1.R_i, "i"], [answers.ex1.R_f, "f"]]);
+        } else if (ex === "ex2") {
+          figure(details, "ex2", "The cylinder at the end, with its frame RF_c, and the world frame",
+                 cylinder(answers.ex2.wTc, d.ex2, true));
+        } else if (ex === "ex3") {
+          figure(details, "ex3", "The primary workspace in the plane (x_w, y_w)", workspace(d.ex3, root.R1GEN_PRACTICE));
         }
       });
     }
