@@ -96,8 +96,8 @@ def test_twenty_sets_drawn_in_the_page_are_the_package_s(fresh):
         assert {ex: len(o["figures"]) for ex, o in opened.items()} == {"ex1": 1, "ex2": 2, "ex3": 1, "ex4": 1,
                                                                      "ex5": n_targets}, seed
         for ex, o in opened.items():
-            for role, label, caption, drawn in o["figures"]:
-                assert role == "img" and label and caption == label + "." and drawn, (seed, ex, label)
+            for k, (role, label, caption, drawn) in enumerate(o["figures"], start=1):
+                assert role == "img" and label and caption == f"Fig. E{ex[-1]}.{k} — {label}." and drawn, (seed, ex, caption)
         for ex, want in _expected_answers(v["data"]).items():
             assert len(opened[ex]["answers"]) == len(want), (seed, ex)
             for g, w in zip(opened[ex]["answers"], want):

@@ -175,11 +175,15 @@ function cylinder(T, d2, withOrigin) {
   const center = withOrigin ? [p[0] / 2, p[1] / 2, r] : p;
   return {T: T, h: h, r: r, view: [120 / Math.max(h, 2 * r, 0.3, reach), center]};
 }
-// a figure of the set (the live widgets' scene, R1Live.figure), captioned by what it shows
+// a figure of the set (the live widgets' scene, R1Live.figure), captioned as the book's figures
+// are: "Fig. E<N>.<k> — what it shows", numbered in each exercise in the order they appear
+const figureCount = {};
 function figure(parent, exercise, caption, state) {
   const f = el("figure", {class: "r1-newset-figure"}, parent);
   root.R1Live.figure(f, exercise, caption, state);
-  el("figcaption", {}, f, caption + ".");
+  figureCount[exercise] = (figureCount[exercise] || 0) + 1;
+  const cap = el("figcaption", {}, f);
+  el("span", {class: "caption-text"}, cap, `Fig. E${exercise.slice(2)}.${figureCount[exercise]} — ${caption}.`);
   return f;
 }
 function startNewSet() {
@@ -206,6 +210,7 @@ function startNewSet() {
     const all = Object.values(places);
     if (root.MathJax && root.MathJax.typesetClear) { root.MathJax.typesetClear(all); }
     const d = variant.data;
+    for (const ex in figureCount) { delete figureCount[ex]; }
     for (const [ex, place] of Object.entries(places)) {
       place.textContent = "";
       const p = el("p", {class: "r1-newset-statement", "data-tex": texts[ex]}, place);

@@ -62,6 +62,8 @@ __all__ = ["EXERCISES", "KEYS", "ANSWERS", "DATA_FILE", "DataError", "Solution",
            "parse_data", "load_data", "exam_data", "exam_values", "exam_targets", "solve", "solution", "format_text"]
 
 #: Each exercise's specification, by key.
+#:
+#: :meta hide-value:
 EXERCISES: dict[str, Exercise] = {m.SPEC.key: m.SPEC for m in (_ex1, _ex2, _ex3, _ex4, _ex5)}
 
 #: The data keys of each exercise, in the order of the exam's text.
