@@ -3,15 +3,17 @@
 ``_ext/static/play/draw.js`` (``R1DRAW``, with the package's tables from the generated
 module) is run in Node and compared with :class:`robotics1.exam.prng.Rng` and
 :func:`robotics1.variants.draw`: the generator's raw outputs and each method's draws,
-the data and notes of 400 seeds (every exercise's edge cases among them), the exact
-values of the RPPR targets on every grid point they can take, and the errors for bad
-seeds, and the statements written from the package's templates. ``_ext/static/play/practice.js`` (``R1PRACTICE.solve``, on ``live.js``) gives the
-answers of those 400 variants as :func:`robotics1.exam.solve`
-does. One Node process answers each test's calls.
+the data, notes and statements (the specifications' templates filled) of 400 seeds
+(every exercise's edge cases among them), the exact values of the RPPR targets on
+every grid point they can take, and the errors for bad seeds.
+``_ext/static/play/practice.js`` (``R1PRACTICE``, on ``live.js`` and the generated
+modules) gives the answers of the first 200 variants as :func:`robotics1.exam.solve`
+does, and prints them as ``./run solve`` does. One Node process answers each test's calls.
 """
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import pathlib
@@ -31,6 +33,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 PLAY = ROOT / "_ext" / "static" / "play"
 SCRIPTS = [PLAY / "live.js", PLAY / "draw.js", PLAY / "practice.js"]
 SEEDS = range(400)
+SOLVED = range(200)    # the seeds whose answers are compared (the package's exact solve is the cost)
 RUNNER = r"""
 const fs = require("fs");
 globalThis.window = globalThis;
@@ -158,26 +161,34 @@ def _close(got, want, where, tol=1e-9, angles=False):
         assert abs(diff) <= tol * max(1.0, abs(want)), (where, got, want)
 
 
+@functools.lru_cache(maxsize=None)
+def _package(seed: int) -> tuple[dict, dict]:
+    """The data of ``seed``'s variant and the package's answers (Exercise 5: one per target),
+    computed once for the tests that compare them."""
+    data = variants.draw(seed)["data"]
+    answers = {ex: variants.exam.solve(ex, data[ex]) for ex in ("ex1", "ex2", "ex3", "ex4")}
+    answers["ex5"] = [variants.exam.solve("ex5", {"L": data["ex5"]["L"], **t}) for t in data["ex5"]["targets"]]
+    return data, answers
+
+
 def test_same_answers_as_the_package(node):
-    """400 variants solved in the browser: every answer of the five exercises as
+    """200 variants solved in the browser: every answer of the five exercises as
     robotics1.exam.solve gives it (the cases, the encoder's counts exactly; numbers to 1e-9),
     every case of Exercises 1 and 5 among them."""
-    out = node([("solve", [s]) for s in SEEDS])
+    out = node([("solve", [s]) for s in SOLVED])
     kinds = set()
-    for seed, got in zip(SEEDS, out):
+    for seed, got in zip(SOLVED, out):
         assert "error" not in got, (seed, got)
         got = got["value"]
-        data = variants.draw(seed)["data"]
-        ex1 = variants.exam.solve("ex1", data["ex1"])
+        data, package = _package(seed)
+        ex1 = dict(package["ex1"])
         for angles in ("solutions", "fixed"):       # YXY angles: modulo 2 pi
             _close(got["ex1"].pop(angles, None), ex1.pop(angles, None), f"seed {seed} ex1.{angles}", angles=True)
         _close(got["ex1"], ex1, f"seed {seed} ex1")
         for ex in ("ex2", "ex3", "ex4"):
-            _close(got[ex], variants.exam.solve(ex, data[ex]), f"seed {seed} {ex}")
-        assert (got["ex4"]["N"], got["ex4"]["N_e"]) == tuple(variants.exam.solve("ex4", data["ex4"])[k]
-                                                              for k in ("N", "N_e"))
-        for k, t in enumerate(data["ex5"]["targets"]):
-            want = variants.exam.solve("ex5", {"L": data["ex5"]["L"], **t})
+            _close(got[ex], package[ex], f"seed {seed} {ex}")
+        assert (got["ex4"]["N"], got["ex4"]["N_e"]) == (package["ex4"]["N"], package["ex4"]["N_e"])
+        for k, want in enumerate(package["ex5"]):
             where = f"seed {seed} ex5[{k}]"
             _close(got["ex5"][k]["kind"], want["kind"], where)
             _close(got["ex5"][k]["margin"], want["margin"], where)
@@ -211,21 +222,19 @@ def test_same_statements_as_the_package(node):
 
 
 def test_answers_printed_as_robotics1_solve_prints_them(node):
-    """400 seeds: the page's text of the answers of the five exercises is what
+    """200 seeds: the page's text of the answers of the five exercises is what
     ``./run solve`` prints at 4 decimals (robotics1.exam.format_text; Exercise 5 without the
     package's diagnostics, ``margin`` and ``reason``, which the page does not print), to one unit
     of the last decimal (a tie such as 0.12375 rounds either way from two routes' doubles) and
     either sign of pi (``live_reference.same_text``)."""
     from robotics1.exam.text import format_text
 
-    out = node([("formatText", [s]) for s in SEEDS])
-    for seed, got in zip(SEEDS, out):
-        data = variants.draw(seed)["data"]
-        want = {ex: format_text(ex, variants.exam.solve(ex, data[ex]), 4) for ex in ("ex1", "ex2", "ex3", "ex4")}
-        want["ex5"] = []
-        for t in data["ex5"]["targets"]:
-            a = variants.exam.solve("ex5", {"L": data["ex5"]["L"], **t})
-            want["ex5"].append(format_text("ex5", {k: v for k, v in a.items() if k not in ("margin", "reason")}, 4))
+    out = node([("formatText", [s]) for s in SOLVED])
+    for seed, got in zip(SOLVED, out):
+        _, package = _package(seed)
+        want = {ex: format_text(ex, package[ex], 4) for ex in ("ex1", "ex2", "ex3", "ex4")}
+        want["ex5"] = [format_text("ex5", {k: v for k, v in a.items() if k not in ("margin", "reason")}, 4)
+                       for a in package["ex5"]]
         got = got["value"]
         for ex in ("ex1", "ex2", "ex3", "ex4"):
             assert ref.same_text(got[ex], want[ex], either_pi=True, same_decimals=True) is None, (seed, ex)
