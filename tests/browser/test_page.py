@@ -585,6 +585,27 @@ def test_nothing_wider_than_its_column(at, name):
     assert not wide, f"{name}: {len(wide)} wider than the column at 1280 px: " + "; ".join(wide[:8])
 
 
+# the pages with SVG figures drawn in the browser: the chapters' live widgets, the new set's figures
+SVG_PAGES = CHAPTERS + [p for p in PAGES if p == "book/practice/new"]
+
+
+@pytest.mark.parametrize("width", ["laptop", "phone"])
+@pytest.mark.parametrize("name", pages_for("test_svg_figure_text_legible", SVG_PAGES))
+def test_svg_figure_text_legible(at, name, width):
+    """Every text of an SVG figure drawn in the page (a live widget's, the new set's) is >= 11 CSS
+    px at its displayed size, on a laptop and on a phone, where the figure shrinks to the column:
+    its font size times the figure's displayed width over its viewBox width (every answer open)."""
+    found = at(width, name, "open").page.evaluate("""() => [...document.querySelectorAll('.bd-article svg.r1-figure')]
+        .flatMap(svg => {
+            const scale = svg.getBoundingClientRect().width / svg.viewBox.baseVal.width;
+            return [...svg.querySelectorAll('text')].map(t => [t.textContent,
+                parseFloat(getComputedStyle(t).fontSize) * scale, svg.getAttribute('aria-label').slice(0, 40)]);
+        })""")
+    assert found, f"{name}: expected SVG figures with text, found none"
+    small = [f"{text!r} {px:.1f} px in {label!r}" for text, px, label in found if px < MIN_TEXT_PX]
+    assert not small, f"{name} at {width}: {len(small)} SVG labels under {MIN_TEXT_PX} px: " + "; ".join(small[:6])
+
+
 @pytest.mark.parametrize("name", pages_for("test_visible_code_lines_not_more_than_prose", CHAPTERS))
 def test_visible_code_lines_not_more_than_prose(at, name):
     """With every solution open, the code lines shown (not folded) are no more than the prose lines."""

@@ -140,8 +140,22 @@ function vecText(v, d) { return "(" + v.map(x => fixed(x + 0, d)).join(", ") + "
 
 // ------------------------------------------------------------------ drawing
 function svgBox(root, w, h, label) {
-  return el("svg:svg", { class: "r1-figure", viewBox: `0 0 ${w} ${h}`, width: String(w), height: String(h),
-                         role: "img", "aria-label": label }, root);
+  const svg = el("svg:svg", { class: "r1-figure", viewBox: `0 0 ${w} ${h}`, width: String(w), height: String(h),
+                              role: "img", "aria-label": label }, root);
+  keepLegible(svg, w);
+  return svg;
+}
+// Labels legible at the size shown: a figure that shrinks to a phone's column draws its labels
+// larger in its own units (the CSS variable --r1-label-size, read by .r1-label), so that they
+// show at 11.5 CSS px or more (12 px at the figure's full size); again when its size changes.
+function keepLegible(svg, w) {
+  if (!svg.getBoundingClientRect || !svg.style) { return; }
+  const fit = () => {
+    const shown = svg.getBoundingClientRect().width;
+    if (shown > 0) { svg.style.setProperty("--r1-label-size", `${Math.max(12, 11.5 * w / shown).toFixed(2)}px`); }
+  };
+  if (typeof ResizeObserver !== "undefined") { new ResizeObserver(fit).observe(svg); }
+  fit();
 }
 // 2D: world (x, y) to pixels with a fixed window.
 function view2d(svg, win, w, h) {
@@ -269,8 +283,9 @@ const SCENES = {
     radii.forEach((r, k) => {
       x += r * scale;
       el("svg:circle", { cx: x.toFixed(1), cy: (H / 2 - 10).toFixed(1), r: (r * scale).toFixed(1), class: "r1-gear r1-gear" + k }, lay.g);
-      // the package's names and senses of rotation (relative to the motor's, drawn clockwise)
-      el("svg:text", { x: Math.min(W - 45, Math.max(45 + 95 * k, x)).toFixed(1), y: (H / 2 - 10 + r * scale + 14).toFixed(1), class: "r1-label r1-center" }, lay.g,
+      // the package's names and senses of rotation (relative to the motor's, drawn clockwise), under
+      // each gear, 60 units in from the edges: a label grown for a phone (keepLegible) is not cut
+      el("svg:text", { x: Math.min(W - 60, Math.max(60 + 95 * k, x)).toFixed(1), y: (H / 2 - 10 + r * scale + 14).toFixed(1), class: "r1-label r1-center" }, lay.g,
          C.GEAR_NAMES[k] + (C.GEAR_SENSES[k] > 0 ? " ↻" : " ↺"));
       x += r * scale;
     });
