@@ -11,7 +11,9 @@ import random
 import shutil
 import subprocess
 
+import numpy
 import pytest
+import sympy
 
 from grading_cases import garbage, keys_of, miss_cases, right_cases
 from robotics1 import exam
@@ -164,6 +166,9 @@ def test_typed_values_are_read_as_the_page_reads_them():
     assert parse_typed(" \u22121,5 ") == -1.5 and parse_typed("2") == 2.0 and parse_typed(3) == 3.0
     assert parse_typed("Free") == "free" and parse_typed("\u00a0none\t") == "none"
     assert parse_typed("") is None and parse_typed("   ") is None and parse_typed(None) is None
+    assert parse_typed(...) is None                                      # a student notebook's blank
+    assert parse_typed(sympy.Rational(1, 4)) == 0.25 and parse_typed(numpy.float32(0.5)) == 0.5
+    assert parse_typed(sympy.Symbol("free")) == "free"                   # not a number: its text
     assert parse_typed("1e3") == 1000.0 and parse_typed(".5") == 0.5 and parse_typed("1.") == 1.0
     assert parse_typed("1.2.3") == "1.2.3" and parse_typed("0x10") == "0x10" and parse_typed("1_0") == "1_0"
 

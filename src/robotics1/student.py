@@ -473,18 +473,6 @@ def check_formula(formula: Formula, value, samples: int = FORMULA_SAMPLES, tol: 
                                                  "(an equivalent form would agree at every one)")
 
 
-def _typed(value):
-    """A typed box value as the grading takes it: ``...`` is empty, a sympy number a float."""
-    if _is_empty(value):
-        return None
-    if isinstance(value, (str, int, float)) and not isinstance(value, bool):
-        return value
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        return str(value)
-
-
 @dataclasses.dataclass(frozen=True)
 class StepReport:
     """One step's verdict: the answer key's ``Report`` (``robotics1.exam.grading``) for its
@@ -539,13 +527,13 @@ class Checker:
         answer = dict(answer)
         report = None
         if step.groups:
-            report = self.key.grade({k: _typed(v) for k, v in answer.items()}, groups=step.groups)
+            report = self.key.grade(dict(answer), groups=step.groups)   # grading.parse_typed reads each value
         verdicts = tuple(check_formula(f, answer.get(f.name, ...)) for f in step.formulas)
         return StepReport(f"Step {number}", report, verdicts)
 
     def group(self, name: str, answer: dict) -> StepReport:
         """The verdict on the boxes of the answer key's group ``name``."""
-        report = self.key.grade({k: _typed(v) for k, v in dict(answer).items()}, groups=(name,))
+        report = self.key.grade(dict(answer), groups=(name,))
         return StepReport(self.key.group(name).title, report)
 
 

@@ -56,15 +56,21 @@ _SPACE = re.compile(r"^[ \t\n\r\f\v\u00a0]+|[ \t\n\r\f\v\u00a0]+$")   # the same
 
 def parse_typed(text):
     """A typed value: ``None`` (empty), a float (``1,5`` and the Unicode minus accepted) or a
-    lower-case word.
+    lower-case word. What a notebook cell holds is taken too: ``...`` (the student notebooks'
+    "not answered yet") is empty, a number of any kind (sympy's, numpy's) its float.
 
-    >>> parse_typed(" \N{MINUS SIGN}1,5 "), parse_typed("Free"), parse_typed("")
-    (-1.5, 'free', None)
+    >>> parse_typed(" \N{MINUS SIGN}1,5 "), parse_typed("Free"), parse_typed(""), parse_typed(...)
+    (-1.5, 'free', None, None)
     """
-    if text is None:
+    if text is None or text is ...:
         return None
     if isinstance(text, (int, float)) and not isinstance(text, bool):
         return float(text)
+    if not isinstance(text, (str, bool)):
+        try:                       # a sympy or numpy number (a bool is a word, not a number)
+            return float(text)
+        except (TypeError, ValueError):
+            text = str(text)
     t = _SPACE.sub("", str(text)).replace("\u2212", "-").replace(",", ".")
     if t == "":
         return None
