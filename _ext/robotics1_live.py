@@ -69,17 +69,16 @@ NEW_SET_PAGE = "book/practice/new"
 
 
 def add_assets(app, pagename, templatename, context, doctree):
-    if pagename in getattr(app.env, "r1_live_pages", set()):
-        app.add_js_file(GENERATED, priority=600)
-        app.add_js_file("play/live.js", priority=601)
-        app.add_css_file("play/live.css")
-    elif pagename == NEW_SET_PAGE:   # the generated module and live.js's inverses, the draws, the page
-        app.add_js_file(GENERATED, priority=600)
+    new_set = pagename == NEW_SET_PAGE
+    if not (new_set or pagename in getattr(app.env, "r1_live_pages", set())):
+        return
+    app.add_js_file(GENERATED, priority=600)
+    app.add_js_file("play/live.js", priority=601)
+    app.add_css_file("play/live.css")
+    if new_set:   # besides the widgets' runtime (its inverses, scenes): the draws, the page
         app.add_js_file(GENERATED_PRACTICE, priority=600)
-        app.add_js_file("play/live.js", priority=601)
         app.add_js_file("play/draw.js", priority=602)
         app.add_js_file("play/practice.js", priority=603)
-        app.add_css_file("play/live.css")
 
 
 def write_generated(app, exception):

@@ -130,3 +130,29 @@ def same_text(shown: str, want: str, ignore_tiny_exponent: bool = True, either_p
         if abs(fx - fy) > 1.0001 * max(_unit(x), _unit(y)):
             return f"{x} shown, {y} from the package (in {want!r})"
     return None
+
+
+# ------------------------------------------------------------------ the new-set page (practice.js)
+@functools.lru_cache(maxsize=None)
+def variant_answers(seed: int) -> tuple[dict, dict]:
+    """The data of ``seed``'s practice variant and the package's answers (``robotics1.exam.solve``;
+    Exercise 5: one per target), computed once per test process."""
+    from robotics1 import exam, variants
+
+    data = variants.draw(seed)["data"]
+    answers = {ex: exam.solve(ex, data[ex]) for ex in ("ex1", "ex2", "ex3", "ex4")}
+    answers["ex5"] = [exam.solve("ex5", {"L": data["ex5"]["L"], **t}) for t in data["ex5"]["targets"]]
+    return data, answers
+
+
+def printed_answers(seed: int) -> dict:
+    """What the new-set page prints as ``seed``'s answers, by exercise (a list: Exercise 5's one per
+    target): ``robotics1.exam.format_text`` at 4 decimals, Exercise 5 without the package's
+    diagnostics ``margin`` and ``reason``, which the page does not print."""
+    from robotics1.exam.text import format_text
+
+    _, answers = variant_answers(seed)
+    out = {ex: [format_text(ex, answers[ex], 4)] for ex in ("ex1", "ex2", "ex3", "ex4")}
+    out["ex5"] = [format_text("ex5", {k: v for k, v in a.items() if k not in ("margin", "reason")}, 4)
+                  for a in answers["ex5"]]
+    return out

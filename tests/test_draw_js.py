@@ -13,7 +13,6 @@ does, and prints them as ``./run solve`` does. One Node process answers each tes
 
 from __future__ import annotations
 
-import functools
 import itertools
 import math
 import pathlib
@@ -161,16 +160,6 @@ def _close(got, want, where, tol=1e-9, angles=False):
         assert abs(diff) <= tol * max(1.0, abs(want)), (where, got, want)
 
 
-@functools.lru_cache(maxsize=None)
-def _package(seed: int) -> tuple[dict, dict]:
-    """The data of ``seed``'s variant and the package's answers (Exercise 5: one per target),
-    computed once for the tests that compare them."""
-    data = variants.draw(seed)["data"]
-    answers = {ex: variants.exam.solve(ex, data[ex]) for ex in ("ex1", "ex2", "ex3", "ex4")}
-    answers["ex5"] = [variants.exam.solve("ex5", {"L": data["ex5"]["L"], **t}) for t in data["ex5"]["targets"]]
-    return data, answers
-
-
 def test_same_answers_as_the_package(node):
     """200 variants solved in the browser: every answer of the five exercises as
     robotics1.exam.solve gives it (the cases, the encoder's counts exactly; numbers to 1e-9),
@@ -180,7 +169,7 @@ def test_same_answers_as_the_package(node):
     for seed, got in zip(SOLVED, out):
         assert "error" not in got, (seed, got)
         got = got["value"]
-        data, package = _package(seed)
+        data, package = ref.variant_answers(seed)
         ex1 = dict(package["ex1"])
         for angles in ("solutions", "fixed"):       # YXY angles: modulo 2 pi
             _close(got["ex1"].pop(angles, None), ex1.pop(angles, None), f"seed {seed} ex1.{angles}", angles=True)
@@ -227,17 +216,12 @@ def test_answers_printed_as_robotics1_solve_prints_them(node):
     package's diagnostics, ``margin`` and ``reason``, which the page does not print), to one unit
     of the last decimal (a tie such as 0.12375 rounds either way from two routes' doubles) and
     either sign of pi (``live_reference.same_text``)."""
-    from robotics1.exam.text import format_text
-
     out = node([("formatText", [s]) for s in SOLVED])
     for seed, got in zip(SOLVED, out):
-        _, package = _package(seed)
-        want = {ex: format_text(ex, package[ex], 4) for ex in ("ex1", "ex2", "ex3", "ex4")}
-        want["ex5"] = [format_text("ex5", {k: v for k, v in a.items() if k not in ("margin", "reason")}, 4)
-                       for a in package["ex5"]]
+        want = ref.printed_answers(seed)
         got = got["value"]
         for ex in ("ex1", "ex2", "ex3", "ex4"):
-            assert ref.same_text(got[ex], want[ex], either_pi=True, same_decimals=True) is None, (seed, ex)
+            assert ref.same_text(got[ex], want[ex][0], either_pi=True, same_decimals=True) is None, (seed, ex)
         for k, (g, w) in enumerate(zip(got["ex5"], want["ex5"], strict=True)):
             assert ref.same_text(g, w, either_pi=True, same_decimals=True) is None, (seed, k)
 

@@ -18,7 +18,6 @@ import pytest
 
 from robotics1 import exam, variants
 from robotics1.exam import ex1, ex5
-from robotics1.exam.text import format_text
 
 from tests import live_reference as ref
 
@@ -61,14 +60,6 @@ TYPESET = """() => [...document.querySelectorAll('.r1-newset-statement .math')]
     .every(m => m.querySelector('mjx-container mjx-math'))"""
 
 
-def _expected_answers(data: dict) -> dict:
-    want = {ex: [format_text(ex, exam.solve(ex, data[ex]), 4)] for ex in ("ex1", "ex2", "ex3", "ex4")}
-    want["ex5"] = [format_text("ex5", {k: v for k, v in exam.solve("ex5", {"L": data["ex5"]["L"], **t}).items()
-                                       if k not in ("margin", "reason")}, 4)
-                   for t in data["ex5"]["targets"]]
-    return want
-
-
 def test_twenty_sets_drawn_in_the_page_are_the_package_s(fresh):
     visit = fresh(PAGE, f"?seed={SEEDS[0]}")
     page = visit.page
@@ -98,7 +89,7 @@ def test_twenty_sets_drawn_in_the_page_are_the_package_s(fresh):
         for ex, o in opened.items():
             for k, (role, label, caption, drawn) in enumerate(o["figures"], start=1):
                 assert role == "img" and label and caption == f"Fig. E{ex[-1]}.{k} — {label}." and drawn, (seed, ex, caption)
-        for ex, want in _expected_answers(v["data"]).items():
+        for ex, want in ref.printed_answers(seed).items():
             assert len(opened[ex]["answers"]) == len(want), (seed, ex)
             for g, w in zip(opened[ex]["answers"], want):
                 assert ref.same_text(g, w, either_pi=True, same_decimals=True) is None, (seed, ex, ref.same_text(g, w, either_pi=True, same_decimals=True))

@@ -249,21 +249,30 @@ function draw(seed, tables) {
   return {seed, data, notes};
 }
 
+// ---------------------------------------------------------------- the forms the variants draw
+// One datum as drawn ("0.35", "3/2", "-7*pi/12", "3*sqrt(2)/8"), read once for its LaTeX here and
+// its value (R1PRACTICE.value): {negative, coeff (its text, or undefined for 1), pi, radicand
+// (of sqrt, or undefined), den (or undefined)}; null for any other form
+const FORM = /^(-?)(?:(\d+(?:\.\d+)?)\*?)?(pi|sqrt\((\d+)\))?(?:\/(\d+))?$/;
+function parseForm(text) {
+  const m = FORM.exec(String(text).replace(/\s+/g, ""));
+  if (!m || (m[2] === undefined && m[3] === undefined)) { return null; }
+  return {negative: m[1] === "-", coeff: m[2], pi: m[3] === "pi", radicand: m[4], den: m[5]};
+}
+
 // ---------------------------------------------------------------- the statements
 // robotics1.exam.text.datum_latex on the forms the variants draw: decimals as typed, k pi / n,
 // k sqrt(m) / n and p / q as sympy's latex() writes them, a vector's components by commas
-const LATEX_FORM = /^(-?)(?:(\d+)\*)?(pi|sqrt\((\d+)\)|\d+)(?:\/(\d+))?$/;
 function datumLatex(text) {
   text = String(text).trim();
   if (text.includes(",")) { return text.split(",").map(datumLatex).join(", "); }
-  if (/^-?\d+(\.\d+)?$/.test(text)) { return text; }
-  const m = LATEX_FORM.exec(text);
-  if (!m) { throw new Error(`datumLatex: expected a decimal, k*pi/n, k*sqrt(m)/n or p/q, got "${text}".`); }
-  const [, sign, coeff, unit, radicand, den] = m;
-  const symbol = unit === "pi" ? "\\pi" : radicand !== undefined ? `\\sqrt{${radicand}}` : null;
-  const top = symbol === null ? unit : coeff === undefined ? symbol : `${coeff} ${symbol}`;
-  const body = den === undefined ? top : `\\frac{${top}}{${den}}`;
-  return sign ? `- ${body}` : body;
+  const f = parseForm(text);
+  if (!f) { throw new Error(`datumLatex: expected a decimal, k*pi/n, k*sqrt(m)/n or p/q, got "${text}".`); }
+  if (!f.pi && f.radicand === undefined && f.den === undefined) { return text; }   // a decimal, as typed
+  const symbol = f.pi ? "\\pi" : f.radicand !== undefined ? `\\sqrt{${f.radicand}}` : null;
+  const top = symbol === null ? f.coeff : f.coeff === undefined ? symbol : `${f.coeff} ${symbol}`;
+  const body = f.den === undefined ? top : `\\frac{${top}}{${f.den}}`;
+  return f.negative ? `- ${body}` : body;
 }
 // robotics1.exam.text.fill: <<name>> replaced by fields[name]
 function fill(template, fields) {
@@ -290,7 +299,7 @@ function statements(variant, tables) {
   return out;
 }
 
-const R1DRAW = {Rng, draw, SEED_LIMIT, surdText, piText, datumLatex, statements};
+const R1DRAW = {Rng, draw, SEED_LIMIT, surdText, piText, parseForm, datumLatex, statements};
 root.R1DRAW = R1DRAW;
 if (typeof module !== "undefined") { module.exports = R1DRAW; }
 })(typeof window !== "undefined" ? window : globalThis);

@@ -130,8 +130,12 @@ function resultList(root) {
   };
 }
 // printing.matrix_text: each entry at d decimals in a column of width d + 4 (-0 shown as 0), numpy's brackets
+function numberText(x, d) {           // printing.number_text: d decimals, -0.0000 shown as 0.0000
+  const t = fixed(x, d);
+  return /^-0\.?0*$/.test(t) ? t.slice(1) : t;
+}
 function matrixText(M, d) {
-  const entry = x => { const t = fixed(x, d); return (/^-0\.0*$/.test(t) ? t.slice(1) : t).padStart(d + 4); };
+  const entry = x => numberText(x, d).padStart(d + 4);
   return "[" + M.map(r => "[" + r.map(entry).join(" ") + "]").join("\n ") + "]";
 }
 // A template of the package's describe texts (Python's str.format fields, {name}) filled.
@@ -492,6 +496,8 @@ const R1Live = {
   },
   formatGeneral: general,              // exposed for tests/test_jsgen.py
   matrixText: matrixText,
+  numberText: numberText,              // and for the new-set page (practice.js), with el
+  el: el,
   // rppr.inverse_kinematics: the class from the generated margin and the package's tol,
   // the solutions from the generated branch formulas.
   rpprInverse(target, L, tol) {

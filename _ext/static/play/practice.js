@@ -9,16 +9,14 @@
 "use strict";
 
 // the values of the data's exact strings (robotics1.exam.parse: "7*pi/12", "-sqrt(3)/4", "3/2",
-// "0.35", "1, -2, 0"), as the nearest doubles of the forms the variants draw
-const FORM = /^(-?)(?:(\d+(?:\.\d+)?)\*?)?(pi|sqrt\((\d+)\))?(?:\/(\d+))?$/;
+// "0.35", "1, -2, 0"), as the nearest doubles of the forms the variants draw (R1DRAW.parseForm)
 function value(text) {
-  const m = FORM.exec(String(text).replace(/\s+/g, ""));
-  if (!m || (m[2] === undefined && m[3] === undefined)) { throw new Error(`value: expected a number, k*pi/n or k*sqrt(m)/n, got "${text}".`); }
-  const [, sign, coeff, unit, radicand, den] = m;
-  let x = coeff === undefined ? 1 : Number(coeff);
-  if (unit === "pi") { x *= Math.PI; } else if (unit !== undefined) { x *= Math.sqrt(Number(radicand)); }
-  if (den !== undefined) { x /= Number(den); }
-  return sign ? -x : x;
+  const f = root.R1DRAW.parseForm(text);
+  if (!f) { throw new Error(`value: expected a number, k*pi/n or k*sqrt(m)/n, got "${text}".`); }
+  let x = f.coeff === undefined ? 1 : Number(f.coeff);
+  if (f.pi) { x *= Math.PI; } else if (f.radicand !== undefined) { x *= Math.sqrt(Number(f.radicand)); }
+  if (f.den !== undefined) { x /= Number(f.den); }
+  return f.negative ? -x : x;
 }
 function vector(text) { return String(text).split(",").map(value); }
 
@@ -92,10 +90,7 @@ function solve(variant, G, Live, P) {
 // robotics1.exam.text.format_text (its order: the specification's answers, then the fixed values);
 // not the package's diagnostics of Exercise 5, its `margin` (on the singular cylinder, rounding
 // noise whose digits differ between the exact and the browser's route) and its `reason` sentence
-function numberText(x, d) {            // robotics1.printing.number_text: -0.0000 as 0.0000
-  const t = x.toFixed(d);
-  return /^-0\.?0*$/.test(t) ? t.slice(1) : t;
-}
+const numberText = (x, d) => root.R1Live.numberText(x, d);   // robotics1.printing.number_text
 function rowsText(M, d) {              // robotics1.printing.matrix_rows_text
   const texts = M.map(row => row.map(x => numberText(x, d)));
   const width = Math.max(...texts.flat().map(t => t.length));
@@ -149,13 +144,7 @@ function statementHtml(text) {
   return text.split("$").map((part, k) => k % 2
     ? `<span class="math notranslate nohighlight">\\(${escapeHtml(part)}\\)</span>` : escapeHtml(part)).join("");
 }
-function el(tag, attrs, parent, text) {
-  const e = document.createElement(tag);
-  for (const k in attrs || {}) { e.setAttribute(k, attrs[k]); }
-  if (text !== undefined) { e.textContent = text; }
-  if (parent) { parent.appendChild(e); }
-  return e;
-}
+const el = (tag, attrs, parent, text) => root.R1Live.el(tag, attrs, parent, text);
 function randomSeed() {                // a short seed, easy to note down and share
   const u = new Uint32Array(1);
   (root.crypto || globalThis.crypto).getRandomValues(u);
