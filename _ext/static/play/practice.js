@@ -221,8 +221,11 @@ function startNewSet() {
             el("p", {class: "r1-newset-target"}, details, `Target ${k + 1}:`);
             el("pre", {class: "r1-newset-answer"}, details, formatText(ex, a, 4));
             const {ik, target} = rppr(d.ex5, d.ex5.targets[k], root.R1Live);
-            figure(details, "ex5", `Target ${k + 1} (red), the cylinder of WS1(alpha) and the robot at ` +
-                   (a.kind === "singular-infinite" ? "four values of the free q1" : a.kind === "none" ? "no solution" : "each solution"),
+            const shows = {"regular": "and the robot at both solutions (the second faded)",
+                           "singular-single": "and the robot at its one solution, on the cylinder",
+                           "singular-infinite": "and the robot at four values of the free q1",
+                           "none": "which the target is inside: no solution reaches it"}[a.kind];
+            figure(details, "ex5", `Target ${k + 1} (the black dot), the cylinder of WS1(alpha) ${shows}`,
                    {radius: ik.radius, target: target.slice(0, 3), L: value(d.ex5.L), ik: ik});
           });
           return;
