@@ -283,15 +283,30 @@ const SCENES = {
     const C = G.consts;
     lay.clear();
     const scale = Math.min((W - 20) / (2 * (radii[0] + radii[1] + radii[2])), (H - 40) / (2 * Math.max(...radii)));
+    const cy = H / 2 - 10, centers = [];
     let x = 10;
     radii.forEach((r, k) => {
       x += r * scale;
-      el("svg:circle", { cx: x.toFixed(1), cy: (H / 2 - 10).toFixed(1), r: (r * scale).toFixed(1), class: "r1-gear r1-gear" + k }, lay.g);
-      // the package's names and senses of rotation (relative to the motor's, drawn clockwise), under
-      // each gear, 60 units in from the edges: a label grown for a phone (keepLegible) is not cut
-      el("svg:text", { x: Math.min(W - 60, Math.max(60 + 95 * k, x)).toFixed(1), y: (H / 2 - 10 + r * scale + 14).toFixed(1), class: "r1-label r1-center" }, lay.g,
-         C.GEAR_NAMES[k] + (C.GEAR_SENSES[k] > 0 ? " ↻" : " ↺"));
+      centers.push(x);
+      el("svg:circle", { cx: x.toFixed(1), cy: cy.toFixed(1), r: (r * scale).toFixed(1), class: "r1-gear r1-gear" + k }, lay.g);
       x += r * scale;
+    });
+    // the package's names and senses of rotation (relative to the motor's, drawn clockwise), in one row
+    // under the gears: each under its gear when there is room, else moved aside (at least LABEL_GAP
+    // apart, 60 units in from the edges: a label grown for a phone, keepLegible, is not cut) with a
+    // leader line to its gear
+    const LABEL_GAP = 125, y = cy + Math.max(...radii) * scale + 18, xs = [];
+    centers.forEach((c, k) => { xs.push(Math.max(c, 60, k ? xs[k - 1] + LABEL_GAP : 60)); });
+    const over = xs[xs.length - 1] - (W - 60);
+    if (over > 0) { for (let k = xs.length - 1; k >= 0; k--) { xs[k] = Math.max(60 + LABEL_GAP * k, xs[k] - over); } }
+    radii.forEach((r, k) => {
+      const bottom = cy + r * scale;
+      if (Math.abs(xs[k] - centers[k]) > 1 || y - bottom > 24) {
+        el("svg:line", { x1: centers[k].toFixed(1), y1: bottom.toFixed(1), x2: xs[k].toFixed(1), y2: (y - 12).toFixed(1),
+                         class: "r1-leader" }, lay.g);
+      }
+      el("svg:text", { x: xs[k].toFixed(1), y: y.toFixed(1), class: "r1-label r1-center" }, lay.g,
+         C.GEAR_NAMES[k] + (C.GEAR_SENSES[k] > 0 ? " ↻" : " ↺"));
     });
   },
   // Exercise 5: the cylinder of WS1(alpha) (radius), the target and the robot at each of qs
