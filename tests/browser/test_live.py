@@ -193,6 +193,38 @@ def test_every_displayed_number_is_the_packages(widget_page, widget):
     assert not visit.problems(), "; ".join(visit.problems())
 
 
+# Each gear's label in the gears' figure: [name, under its gear, joined to it by a leader line]
+GEAR_LABELS = """(w) => {
+    const svg = document.querySelector(`.r1-live[data-widget="${w}"] svg.r1-figure`);
+    const gears = [...svg.querySelectorAll('circle.r1-gear')], labels = [...svg.querySelectorAll('text.r1-label')];
+    const lines = [...svg.querySelectorAll('line.r1-leader')].map(l => ['x1', 'y1', 'x2'].map(a => +l.getAttribute(a)));
+    return gears.map((g, k) => {
+        const cx = +g.getAttribute('cx'), cy = +g.getAttribute('cy'), r = +g.getAttribute('r'), x = +labels[k].getAttribute('x');
+        return [labels[k].textContent, Math.abs(x - cx) <= r,
+                lines.some(([x1, y1, x2]) => Math.abs(x1 - cx) < 0.2 && Math.abs(y1 - cy - r) < 0.2 && Math.abs(x2 - x) < 0.2)];
+    });
+}"""
+
+
+def test_gear_labels_name_their_gears(widget_page):
+    """In the gears' figure, each gear's label (motor, middle, link) sits under that gear or is
+    joined to it by a leader line, whatever the radii (50 random settings of the sliders, and the
+    smallest motor gear beside the largest middle one)."""
+    page = widget_page("ex4").page
+    controls = controls_of(page, "ex4")
+    rng = np.random.default_rng(1404)
+    settings = [random_settings(rng, controls) for _ in range(SAMPLES)]
+    settings.append({"r_m": repr(controls["r_m"]["min"]), "r_e": repr(controls["r_e"]["max"]),
+                     "r_l": repr(controls["r_l"]["min"])})
+    bad = []
+    for s in settings:
+        page.evaluate(SET, ["ex4", s])
+        for name, under, joined in page.evaluate(GEAR_LABELS, "ex4"):
+            if not (under or joined):
+                bad.append(f"{name!r} at {s}")
+    assert not bad, f"{len(bad)} gear labels neither under their gear nor joined to it: " + "; ".join(bad[:5])
+
+
 @pytest.mark.parametrize("widget", WIDGETS)
 def test_keyboard_operates_every_control(widget_page, widget):
     """Tab to a control, an arrow key moves it one step, and the results follow."""
