@@ -1,11 +1,13 @@
 /* Check your answer, in the page, offline, without a kernel (the book's own script).
  *
  * A practice page has, under each exercise statement, a form
- *   <form class="check-answer" data-exercise="LABEL"> ... <fieldset data-group="NAME"> ...
- *     <input data-answer="BOX"> ... <p class="check-answer-hint"></p></fieldset> ... </form>
+ *   <form class="check-answer" data-exercise="LABEL">(a note for a reader without JavaScript)</form>
  * and, inside the exercise's solution (closed until the reader opens it), its answer key
  *   <script type="application/json" class="answer-key" data-exercise="LABEL">{...}</script>,
- * written by robotics1.exam.grading.AnswerKey.to_json. This script only interprets
+ * written by robotics1.exam.grading.AnswerKey.to_json. This script builds the form's boxes from
+ * the key's groups (R1CHECK.formHtml: a fieldset per group, <input data-answer="BOX"> per box,
+ * its verdict and hint under it; the new-set page calls R1CHECK.attach with a key built in the
+ * page), and interprets
  * that table, by the rules of robotics1.exam.grading (grade_group), step for step,
  * so that the page and the package give the same verdicts (tests/test_grading.py
  * runs both on the same inputs): a group of boxes is right when one of its right
@@ -113,8 +115,70 @@
     return { status: status, boxes: boxes, hint: hint };
   }
 
-  // exposed for the tests (Node and the browser): the same function the page uses
-  var api = { parseTyped: parseTyped, gradeGroup: gradeGroup };
+  // ------------------------------------------------------------ the form, from the key
+  // Each group of the key (AnswerKey.to_json) is a fieldset: a matrix's entries as a grid (its
+  // boxes have a cell), other boxes one per row with their label; a case is picked from a list.
+  // Its verdict and hint go under it. Labels are Markdown with $math$, typeset by the page's MathJax.
+  function escapeHtml(t) {
+    return String(t).replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;");
+  }
+  function mathHtml(text) {
+    var parts = escapeHtml(text).split("$"), out = "";
+    for (var i = 0; i < parts.length; i++) {
+      out += i % 2 === 0 ? parts[i] : '<span class="math notranslate nohighlight">\\(' + parts[i] + "\\)</span>";
+    }
+    return out;
+  }
+  function askedHtml(what) { return what ? ' <span class="check-answer-asked">(' + escapeHtml(what) + ")</span>" : ""; }
+  var MARK = '<span class="check-answer-verdict" aria-hidden="true"></span>';
+  function fieldHtml(ident, box, aria) {
+    if (box.choices) {
+      var opts = "";
+      for (var i = 0; i < box.choices.length; i++) {
+        opts += '<option value="' + escapeHtml(box.choices[i]) + '">' + escapeHtml(box.choices[i]) + "</option>";
+      }
+      return '<select id="in-' + ident + '" data-answer="' + box.key + '"' + aria + '><option value="">choose\u2026</option>'
+             + opts + "</select>";
+    }
+    return '<input id="in-' + ident + '" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" size="9" '
+           + 'data-answer="' + box.key + '"' + aria + ">";
+  }
+  function groupHtml(label, group) {
+    var legend, body = "", i, b;
+    if (group.symbol) {
+      var cols = 0, asks = {};
+      for (i = 0; i < group.boxes.length; i++) {
+        b = group.boxes[i];
+        cols = Math.max(cols, b.cell[1]);
+        asks[b.asked] = true;
+        body += '<span class="check-answer-box">' + fieldHtml(label + "-" + b.key, b, ' aria-label="' + escapeHtml(group.name)
+                + ", row " + b.cell[0] + ", column " + b.cell[1] + '"') + MARK + "</span>";
+      }
+      var asked = Object.keys(asks);
+      legend = mathHtml("$" + group.symbol + "$") + ", every entry" + askedHtml(asked.length === 1 ? asked[0] : "");
+      body = '<div class="check-answer-matrix" style="--cols: ' + cols + '">' + body + "</div>";
+    } else {
+      for (i = 0; i < group.boxes.length; i++) {
+        b = group.boxes[i];
+        var ident = label + "-" + b.key;
+        body += '<div class="check-answer-box check-answer-row"><label for="in-' + ident + '">' + mathHtml(b.label)
+                + askedHtml(b.asked) + "</label> " + fieldHtml(ident, b, "") + MARK + "</div>";
+      }
+      legend = mathHtml(group.title);
+    }
+    return '<fieldset class="check-answer-group" data-group="' + group.name + '"><legend>' + legend + "</legend>" + body
+           + '<p class="check-answer-foot"><span class="check-answer-status" aria-live="polite"></span> '
+           + '<span class="check-answer-hint" aria-live="polite"></span></p></fieldset>';
+  }
+  // The inner HTML of the form of exercise `label` (its title, then a fieldset per group).
+  function formHtml(label, key) {
+    var out = '<p class="check-answer-title">Check your answers</p>';
+    for (var i = 0; i < key.groups.length; i++) { out += groupHtml(label, key.groups[i]); }
+    return out;
+  }
+
+  // exposed for the tests (Node and the browser): the same functions the page uses
+  var api = { parseTyped: parseTyped, gradeGroup: gradeGroup, formHtml: formHtml };
   if (typeof module !== "undefined" && module.exports) { module.exports = api; }
   if (typeof window === "undefined") { return; }
   window.R1CHECK = api;
@@ -172,36 +236,35 @@
     }
   }
 
+  // The form's boxes built from the key, and each group's boxes checked as they are typed in.
+  function attach(form, key) {
+    form.innerHTML = formHtml(form.getAttribute("data-exercise"), key);
+    form.addEventListener("submit", function (ev) { ev.preventDefault(); });
+    var sets = form.querySelectorAll("fieldset[data-group]");
+    for (var j = 0; j < sets.length; j++) {
+      (function (fieldset, group) {
+        var fields = fieldset.querySelectorAll("[data-answer]");
+        for (var k = 0; k < fields.length; k++) {
+          fields[k].addEventListener("input", function (ev) { show(form, fieldset, group, ev.target.tagName === "SELECT", key.marks); });
+          fields[k].addEventListener("change", function () { show(form, fieldset, group, true, key.marks); });
+          fields[k].addEventListener("keydown", function (ev) {
+            if (ev.key === "Enter") { ev.preventDefault(); show(form, fieldset, group, true, key.marks); }
+          });
+        }
+      })(sets[j], key.groups[j]);
+    }
+    var M = window.MathJax;
+    if (M && M.startup && M.startup.promise && M.typesetPromise) {
+      M.startup.promise.then(function () { return M.typesetPromise([form]); }).catch(function () {});
+    }
+  }
+  api.attach = attach;
+
   function setUp() {
     var forms = document.querySelectorAll("form.check-answer");
     for (var i = 0; i < forms.length; i++) {
-      (function (form) {
-        form.addEventListener("submit", function (ev) { ev.preventDefault(); });
-        var key = keyOf(form.getAttribute("data-exercise"));
-        var sets = form.querySelectorAll("fieldset[data-group]");
-        for (var j = 0; j < sets.length; j++) {
-          (function (fieldset) {
-            var group = null;
-            if (key) {
-              for (var g = 0; g < key.groups.length; g++) {
-                if (key.groups[g].name === fieldset.getAttribute("data-group")) { group = key.groups[g]; }
-              }
-            }
-            var fields = fieldset.querySelectorAll("[data-answer]");
-            if (!group) {
-              fieldset.querySelector(".check-answer-status").textContent = "(no answer key on this page)";
-              return;
-            }
-            for (var k = 0; k < fields.length; k++) {
-              fields[k].addEventListener("input", function (ev) { show(form, fieldset, group, ev.target.tagName === "SELECT", key.marks); });
-              fields[k].addEventListener("change", function () { show(form, fieldset, group, true, key.marks); });
-              fields[k].addEventListener("keydown", function (ev) {
-                if (ev.key === "Enter") { ev.preventDefault(); show(form, fieldset, group, true, key.marks); }
-              });
-            }
-          })(sets[j]);
-        }
-      })(forms[i]);
+      var key = keyOf(forms[i].getAttribute("data-exercise"));
+      if (key) { attach(forms[i], key); }     // the new-set page attaches its own, when a set is drawn
     }
   }
 

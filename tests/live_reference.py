@@ -134,15 +134,37 @@ def same_text(shown: str, want: str, ignore_tiny_exponent: bool = True, either_p
 
 # ------------------------------------------------------------------ the new-set page (practice.js)
 @functools.lru_cache(maxsize=None)
-def variant_answers(seed: int) -> tuple[dict, dict]:
-    """The data of ``seed``'s practice variant and the package's answers (``robotics1.exam.solve``;
-    Exercise 5: one per target), computed once per test process."""
+def _variant_solutions(seed: int) -> tuple[dict, dict]:
     from robotics1 import exam, variants
 
     data = variants.draw(seed)["data"]
-    answers = {ex: exam.solve(ex, data[ex]) for ex in ("ex1", "ex2", "ex3", "ex4")}
-    answers["ex5"] = [exam.solve("ex5", {"L": data["ex5"]["L"], **t}) for t in data["ex5"]["targets"]]
+    sols = {ex: exam.solution(ex, data[ex]) for ex in ("ex1", "ex2", "ex3", "ex4")}
+    sols["ex5"] = [exam.solution("ex5", {"L": data["ex5"]["L"], **t}) for t in data["ex5"]["targets"]]
+    return data, sols
+
+
+def variant_answers(seed: int) -> tuple[dict, dict]:
+    """The data of ``seed``'s practice variant and the package's answers (``robotics1.exam.solve``;
+    Exercise 5: one per target), computed once per test process."""
+    data, sols = _variant_solutions(seed)
+    answers = {ex: s.answers for ex, s in sols.items() if ex != "ex5"}
+    answers["ex5"] = [s.answers for s in sols["ex5"]]
     return data, answers
+
+
+def variant_keys(seed: int) -> dict:
+    """The package's answer keys of ``seed``'s practice variant, by exercise: each an
+    :class:`~robotics1.exam.grading.AnswerKey`, as ``robotics1.exam.grading.answer_key`` builds it,
+    from the solutions of :func:`variant_answers` (solved once per test process)."""
+    from robotics1.exam import spec_of
+    from robotics1.exam.grading import AnswerKey
+
+    data, sols = _variant_solutions(seed)
+    out = {ex: AnswerKey(ex, tuple(spec_of(ex).grading(data[ex], sols[ex].answers, sols[ex].result)))
+           for ex in ("ex1", "ex2", "ex3", "ex4")}
+    out["ex5"] = AnswerKey("ex5", tuple(spec_of("ex5").grading(data["ex5"], [s.answers for s in sols["ex5"]],
+                                                               [s.result for s in sols["ex5"]])))
+    return out
 
 
 def printed_answers(seed: int) -> dict:

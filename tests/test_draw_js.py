@@ -22,6 +22,7 @@ import sympy as sp
 
 from robotics1 import variants
 from robotics1.exam import ex2, ex3, ex5
+from robotics1.exam.grading import DEGREE_TOL
 from robotics1.exam.prng import SEED_LIMIT, Rng
 from robotics1.models import rppr_robot as rppr
 
@@ -57,6 +58,11 @@ const out = calls.map(([fn, args]) => {
       return {value: {ex1: P.formatText("ex1", a.ex1, 4), ex2: P.formatText("ex2", a.ex2, 4), ex3: P.formatText("ex3", a.ex3, 4),
                       ex4: P.formatText("ex4", a.ex4, 4),
                       ex5: a.ex5.map(t => P.formatText("ex5", t, 4))}};
+    }
+    if (fn === "keys") {
+      const v = D.draw(args[0]), a = window.R1PRACTICE.solve(v), P = window.R1PRACTICE, out = {};
+      for (const ex of ["ex1", "ex2", "ex3", "ex4", "ex5"]) { out[ex] = P.key(ex, v.data[ex], a[ex]); }
+      return {value: out};
     }
     if (fn === "value") { return {value: window.R1PRACTICE.value(args[0])}; }
     throw new Error("unknown call " + fn);
@@ -225,3 +231,42 @@ def test_answers_printed_as_robotics1_solve_prints_them(node):
         for k, (g, w) in enumerate(zip(got["ex5"], want["ex5"], strict=True)):
             assert ref.same_text(g, w, either_pi=True, same_decimals=True) is None, (seed, k)
 
+
+
+def _same_key(got, want, where):
+    """Two answer keys alike: the same groups, boxes, words, hints and tolerances; the values
+    of their conditions to 1e-9 (relative, and modulo 2 pi for an angle)."""
+    assert got.keys() == want.keys(), where
+    assert got["marks"] == want["marks"] and got["exercise"] == want["exercise"], where
+    assert [g["name"] for g in got["groups"]] == [g["name"] for g in want["groups"]], where
+    for g, w in zip(got["groups"], want["groups"]):
+        at = f"{where} {w['name']}"
+        assert {k: g[k] for k in ("title", "symbol", "boxes")} == {k: w[k] for k in ("title", "symbol", "boxes")}, at
+        assert g["tols"] == w["tols"], at
+        for part in ("right", "misses"):
+            assert len(g[part]) == len(w[part]), (at, part, len(g[part]), len(w[part]))
+        alts = [(a, b) for a, b in zip(g["right"], w["right"])]
+        alts += [(a["conditions"], b["conditions"]) for a, b in zip(g["misses"], w["misses"])]
+        assert [m["hint"] for m in g["misses"]] == [m["hint"] for m in w["misses"]], at
+        for a, b in alts:
+            assert len(a) == len(b), at
+            for c, d in zip(a, b):
+                assert c["terms"] == d["terms"] and c.get("angle") == d.get("angle") and c.get("tol") == d.get("tol"), (at, c, d)
+                if isinstance(d["value"], str):
+                    assert c["value"] == d["value"], (at, c, d)
+                elif d.get("tol") == DEGREE_TOL:      # a "degrees" near miss: q1 = pi may come as -pi
+                    assert abs(math.remainder(c["value"] - d["value"], 360)) <= 1e-9 * max(1, abs(d["value"])), (at, c, d)
+                else:
+                    _close(c["value"], d["value"], at, angles=bool(d.get("angle")))
+
+
+def test_same_answer_keys_as_the_package(node):
+    """200 variants' answer keys built in the browser (``R1PRACTICE.key``) are the package's
+    (``robotics1.exam.grading.answer_key``): every group, box, tolerance, right alternative and
+    near miss with its hint, in the same order, the values to 1e-9; both cases of Exercise 1 and
+    every case of Exercise 5 among them."""
+    out = node([("keys", [s]) for s in SOLVED])
+    for seed, got in zip(SOLVED, out):
+        assert "error" not in got, (seed, got)
+        for ex, want in ref.variant_keys(seed).items():
+            _same_key(got["value"][ex], want.to_json(), f"seed {seed} {ex}")

@@ -200,7 +200,17 @@ def test_the_key_as_the_page_reads_it():
     assert data == key.to_json() and data["exercise"] == "ex1"
     # compact (the page carries five of them)
     marks = json.dumps(MARKS, separators=(",", ":"))
-    assert key.dumps().startswith('{"exercise":"ex1","marks":' + marks + ',"groups":[{"name":"R_if","tols":{"R_if_11":5e-05,')
+    assert key.dumps().startswith('{"exercise":"ex1","marks":' + marks + ',"groups":[{"name":"R_if","title":')
+    # the boxes, from which the page builds the form: a matrix's entries with their cells, a
+    # case with its choices
+    R_if = data["groups"][0]
+    assert R_if["symbol"] == r"\boldsymbol{R}_{if}" and R_if["tols"]["R_if_11"] == 5e-05
+    assert R_if["boxes"][5] == {"key": "R_if_23", "label": "$(\\boldsymbol{R}_{if})_{23}$", "decimals": 4,
+                                "asked": "4 decimals", "cell": [2, 3]}
+    kind = answer_key("ex5").to_json()["groups"][0]
+    assert kind["boxes"] == [{"key": "kind1", "label": kind["title"], "decimals": None, "asked": "",
+                              "choices": ["regular", "singular-single", "singular-infinite", "none"]}]
+    assert data["groups"][1]["symbol"] == "" and "cell" not in data["groups"][1]["boxes"][0]
     # the verdict words the page writes are the package's (check-answer.js types none)
     assert data["marks"] == MARKS
     assert [g["name"] for g in data["groups"]] == ["R_if", "sigma", "angles"]

@@ -159,9 +159,12 @@ def test_page_keeps_keys_inside_the_solutions(written):
     assert "answer-key" not in outside and inside.count('class="answer-key"') == 5
     keys = [json.loads(k) for k in re.findall(r'<script type="application/json" class="answer-key" '
                                               r'data-exercise="p\d+-ex\d">(.*?)</script>', inside)]
-    boxes = [k for key in keys for g in key["groups"] for k in g["tols"]]
-    # every box of the forms has its key, and no number of a key is outside
-    assert sorted(re.findall(r'data-answer="([^"]+)"', outside)) == sorted(boxes) and len(boxes) >= 40
+    boxes = [b["key"] for key in keys for g in key["groups"] for b in g["boxes"]]
+    # every form has its key (the page's script builds the form's boxes from it: there are none
+    # before, and so no number of a key is outside)
+    forms = re.findall(r'<form class="check-answer" data-exercise="([^"]+)"', outside)
+    assert forms == re.findall(r'class="answer-key" data-exercise="([^"]+)"', inside) and len(forms) == 5
+    assert "data-answer" not in outside and len(boxes) >= 40
 
 
 def test_toc_lists_the_practice_seeds():

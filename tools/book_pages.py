@@ -223,6 +223,13 @@ def open_all_solutions(page) -> None:
                                   + '.bd-article details.r1-newset-answers')
             .forEach(d => { d.open = true; });
     }""")
+    # a new set's solutions come a step at a time: every "Next step" pressed (the first step is
+    # written on the toggle event, which follows the opening)
+    page.evaluate("""async () => {
+        const sets = [...document.querySelectorAll('.bd-article details.r1-newset-answers')];
+        while (!sets.every(d => d.querySelector('.r1-newset-step'))) { await new Promise(r => setTimeout(r, 20)); }
+        for (let b; (b = document.querySelector('.bd-article .r1-newset-next'));) { b.click(); }
+    }""")
     # the content fades in: until every fade has ended, and all of it is fully shown
     # (while a fade is at opacity 0, its text is not seen)
     finish_transitions(page)

@@ -228,10 +228,6 @@ def markdown(variant, exercises, figure_dir="figures") -> tuple[str, str]:
     return "\n".join(st), "\n".join(so)
 
 
-def _html_escape(text: str) -> str:
-    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace('"', "&quot;")
-
-
 def page(variant, exercises, figure_dir: str, title: str | None = None) -> str:
     """The variant as a MyST page in the book's style."""
     seed = variant["seed"]
@@ -324,59 +320,13 @@ def _md_escape(text: str) -> str:
     return text.replace("*", "\\*").replace("_", "\\_").replace("$", "\\$")
 
 
-def _math_html(text: str) -> str:
-    """Markdown with inline ``$math$`` as HTML that MathJax typesets (the class Sphinx gives inline math)."""
-    parts = _html_escape(text).split("$")
-    return "".join(p if k % 2 == 0 else f'<span class="math notranslate nohighlight">\\({p}\\)</span>'
-                   for k, p in enumerate(parts))
-
-
-def _asked(what: str) -> str:
-    """A box's :attr:`~robotics1.exam.grading.Box.asked`, as the label's note."""
-    return f' <span class="check-answer-asked">({what})</span>' if what else ""
-
-
-def _field_html(ident: str, box, aria: str = "") -> str:
-    if box.choices:
-        opts = "".join(f'<option value="{o}">{o}</option>' for o in box.choices)
-        return (f'<select id="in-{ident}" data-answer="{box.key}"{aria}><option value="">choose…</option>{opts}'
-                "</select>")
-    return (f'<input id="in-{ident}" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" '
-            f'size="9" data-answer="{box.key}"{aria}>')
-
-
-_MARK = '<span class="check-answer-verdict" aria-hidden="true"></span>'
-
-
-def _group_html(label: str, group) -> str:
-    """One group of boxes: a matrix as a grid of entries, other boxes one per row; its verdict and hint."""
-    if group.symbol:
-        cols = max(b.cell[1] for b in group.boxes)
-        entries = []
-        for b in group.boxes:
-            aria = f' aria-label="{_html_escape(group.name)}, row {b.cell[0]}, column {b.cell[1]}"'
-            entries.append(f'<span class="check-answer-box">{_field_html(f"{label}-{b.key}", b, aria)}{_MARK}</span>')
-        asks = {b.asked for b in group.boxes}
-        asked = _asked(asks.pop() if len(asks) == 1 else "")
-        legend = f"{_math_html(f'${group.symbol}$')}, every entry{asked}"
-        body = f'<div class="check-answer-matrix" style="--cols: {cols}">{"".join(entries)}</div>'
-    else:
-        rows = []
-        for b in group.boxes:
-            ident = f"{label}-{b.key}"
-            rows.append(f'<div class="check-answer-box check-answer-row"><label for="in-{ident}">'
-                        f'{_math_html(b.label)}{_asked(b.asked)}</label> {_field_html(ident, b)}{_MARK}</div>')
-        legend = _math_html(group.title)
-        body = "".join(rows)
-    return (f'<fieldset class="check-answer-group" data-group="{group.name}"><legend>{legend}</legend>{body}'
-            '<p class="check-answer-foot"><span class="check-answer-status" aria-live="polite"></span> '
-            '<span class="check-answer-hint" aria-live="polite"></span></p></fieldset>')
-
-
 def _boxes_html(label, e) -> str:
+    """The form of an exercise's answer boxes: ``_static/check-answer.js`` builds its boxes from the
+    answer key (:meth:`~robotics1.exam.grading.AnswerKey.to_json`: its groups and boxes); without
+    JavaScript it says so."""
     return (f'<form class="check-answer" data-exercise="{label}" autocomplete="off">'
-            f'<p class="check-answer-title">Check your answers</p>'
-            f'{"".join(_group_html(label, g) for g in e.key.groups)}</form>')
+            '<p class="check-answer-note">The answer boxes are made by JavaScript in your browser, which is off '
+            'or has not run: compare with the solution below.</p></form>')
 
 
 def _keys_html(label, e) -> str:
@@ -460,8 +410,11 @@ def new_set_page(titles) -> str:
              "`./run variant --seed N` (the same data for the same seed, in the page and on any machine): "
              "angles on grids such as $k\\pi/12$, lengths on grids of 5 or 10 cm, and now and then an edge case. "
              "The seed is in the page's address: keep it, or share it, to come back to the same set. Solve each "
-             "exercise on paper, then open its answers (computed in the page by the JavaScript generated "
-             "from the book's formulas, and printed as `./run solve` prints them).", "",
+             "exercise on paper and type your numbers in its boxes (a tick appears when a number is right to "
+             "the decimals asked; every correct alternative counts, and a wrong group of boxes gets a hint "
+             "naming the step to look at again), then open its solution, one step at a time (computed in the "
+             "page by the JavaScript generated from the book's formulas, and printed as `./run solve` "
+             "prints them).", "",
              "```{raw} html", f"<div class=\"r1-newset\">{stand_in}</div>", "```", ""]
     for ex, heading in titles:
         parts += [f"## {heading}", "", "```{raw} html",

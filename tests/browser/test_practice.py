@@ -24,21 +24,6 @@ BOXES = """() => [...document.querySelectorAll('form.check-answer [data-answer]'
             key: cond ? String(cond.value) : null, keyInSolution: !!(node && node.closest('.solution'))};
 })"""
 
-# Sets the typed values of one group, fires the events a reader's typing fires (input on each
-# box, then change on the last: leaving it), and reads the group's verdict, hint and boxes.
-TYPE_GROUP = """([form, group, typed]) => {
-    const set = document.querySelector(`form[data-exercise="${form}"] fieldset[data-group="${group}"]`);
-    const fields = [...set.querySelectorAll('[data-answer]')];
-    for (const f of fields) { f.value = typed[f.dataset.answer] ?? ''; f.dispatchEvent(new Event('input')); }
-    fields[fields.length - 1].dispatchEvent(new Event('change'));
-    return {status: set.classList.contains('right') ? 'right' : set.classList.contains('wrong') ? 'wrong' : '',
-            text: set.querySelector('.check-answer-status').textContent,
-            hint: set.querySelector('.check-answer-hint').getAttribute('data-hint') || '',
-            boxes: Object.fromEntries(fields.map(f => [f.dataset.answer,
-                f.closest('.check-answer-box').classList.contains('right') ? 'right' :
-                f.closest('.check-answer-box').classList.contains('wrong') ? 'wrong' : '']))};
-}"""
-
 def _boxes(page):
     """The page's boxes (BOXES), their decimals as ints (the browser gives numbers as floats)."""
     return [dict(b, decimals=None if b["decimals"] is None else int(b["decimals"])) for b in page.evaluate(BOXES)]
@@ -121,31 +106,18 @@ def test_every_alternative_and_near_miss_through_the_boxes(fresh, practice_page)
     verdict never shows the answer."""
     import random
 
-    from grading_cases import garbage, miss_cases, right_cases
-    from robotics1.exam.grading import grade_group
+    from tests.browser.boxes import check_hint_typeset, check_through_boxes
 
     visit = fresh(practice_page)
     page = visit.page
     rng = random.Random(5)
     seen = {"right": 0, "hint": 0}
     for form, key in _keys(practice_page).items():
-        for g in key.groups:
-            cases = right_cases(g, rng, per_alt=1) + [t for t, _ in miss_cases(g, rng)] + garbage(g, rng)[:2]
-            picks = {b.key: b.choices for b in g.boxes if b.choices}
-            for typed in cases:
-                # a drop-down holds one of its cases or nothing
-                typed = {k: (v.strip().lower() if v.strip().lower() in picks[k] else "") if k in picks else v
-                         for k, v in typed.items()}
-                got = page.evaluate(TYPE_GROUP, [form, g.name, typed])
-                want = grade_group(g, typed)
-                status = want["status"] if want["status"] in ("right", "wrong") else ""
-                assert got["status"] == status, (practice_page, form, g.name, typed, got, want)
-                assert got["hint"] == (want["hint"] if want["hint"] and status == "wrong" else ""), \
-                    (practice_page, form, g.name, typed, got, want)
-                assert got["boxes"] == {k: v if v in ("right", "wrong") else "" for k, v in want["boxes"].items()}
-                seen["right"] += status == "right"
-                seen["hint"] += bool(got["hint"])
+        got = check_through_boxes(page, form, key, rng, practice_page)
+        seen = {k: seen[k] + got[k] for k in seen}
     assert seen["right"] >= 20 and seen["hint"] >= 20, seen
+    form, key = next(iter(_keys(practice_page).items()))
+    check_hint_typeset(page, form, key)
     problems = visit.problems()
     assert not problems, f"{practice_page}: " + "; ".join(problems)
 

@@ -299,7 +299,7 @@ function statements(variant, tables) {
   return out;
 }
 
-const R1DRAW = {Rng, draw, SEED_LIMIT, surdText, piText, parseForm, datumLatex, statements};
+const R1DRAW = {Rng, draw, SEED_LIMIT, surdText, piText, parseForm, datumLatex, statements, fill};
 root.R1DRAW = R1DRAW;
 if (typeof module !== "undefined") { module.exports = R1DRAW; }
 })(typeof window !== "undefined" ? window : globalThis);

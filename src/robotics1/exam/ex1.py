@@ -19,7 +19,7 @@ from ..rotations import SEQUENCES, euler_from_rotation, rotation_from_axis_angle
 from ..rotations import scipy_sequence
 from .parse import as_float
 from .grading import Alternative, Box, Group, combination, degree_misses, equal, matrix_group, value_box, word
-from .text import PageText
+from .text import PageText, fill
 from .spec import Answer, Control, Datum, Exercise
 
 #: the edge cases a practice variant may get
@@ -192,6 +192,30 @@ def _rows_hold(angles: list) -> tuple:
                  for c in equal([f"{a}{n}" for a in _TRIPLE], t, angle=True))
 
 
+#: The hints of this exercise's near misses, by name (the Practice pages' script reads them:
+#: :func:`robotics1.jsgen.grading_tables`); ``<<name>>`` is filled by :func:`robotics1.exam.text.fill`.
+HINTS = {
+    "transposed": r"This is $\boldsymbol{R}_{if}^T = \boldsymbol{R}_f^T \boldsymbol{R}_i$: the relative rotation is "
+                  r"$\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$, the transpose of $\boldsymbol{R}_i$ on the left.",
+    "world": r"This is $\boldsymbol{R}_f \boldsymbol{R}_i^T$, the rotation from $RF_i$ to $RF_f$ seen in the world "
+             r"frame; $\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$ is the same rotation seen in $RF_i$.",
+    "no_transpose": r"$\boldsymbol{R}_i \boldsymbol{R}_f$: the transpose of $\boldsymbol{R}_i$ is missing, "
+                    r"$\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$.",
+    "fixed_axes": r"ZXY Euler angles turn about the moving axes: $\boldsymbol{R}_i = \boldsymbol{R}_z(\alpha) "
+                  r"\boldsymbol{R}_x(\beta) \boldsymbol{R}_y(\gamma)$ (post-multiplied), not about the fixed ones.",
+    "sigma_sign": r"$\sigma = |\sin\chi| = \sqrt{R_{21}^2 + R_{23}^2} \geq 0$.",
+    "same_solution": r"Both rows hold the same solution: the other one has $\chi$ of the opposite sign.",
+    "mixed": r"$\phi$, $\chi$ and $\psi$ come from different solutions: the sign taken for $\sigma$ in "
+             r"$\chi = \mathrm{ATAN2}\{\pm\sigma, R_{22}\}$ fixes the signs in $\phi$ and $\psi$ too.",
+    "atan2_order": r"ATAN2 takes the sine first: $\chi = \mathrm{ATAN2}\{\pm\sigma, R_{22}\}$.",
+    "other_matrix": "The angles of another matrix. <<hint>>",
+    "combination": "For $\\chi = <<chi>>$ only $<<fixed>>$ is fixed, not $<<other>>$: write "
+                   "$\\boldsymbol{R}_{if}$ with $\\sin\\chi = 0$ and read the combination of the outer angles from it.",
+}
+#: The wrong matrices whose near misses the key holds, in order (each its hint's name)
+WRONG_R = ("transposed", "world", "no_transpose", "fixed_axes")
+
+
 def grading(d: dict, a: dict, result) -> tuple:
     """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): the whole of
     ``R_if``, sigma, and both YXY triples in either order (a singular case: any member of
@@ -199,41 +223,30 @@ def grading(d: dict, a: dict, result) -> tuple:
     R_i, R_f, R_if = (np.array(a[k]) for k in ("R_i", "R_f", "R_if"))
     ang = [as_float(d[k]) for k in ("alpha", "beta", "gamma")]
     R_i_fixed = rotation_from_euler("ZXY", tuple(ang), axes="fixed")
-    wrong_R = [(R_if.T, r"This is $\boldsymbol{R}_{if}^T = \boldsymbol{R}_f^T \boldsymbol{R}_i$: the relative rotation is "
-                        r"$\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$, the transpose of $\boldsymbol{R}_i$ on the left."),
-               (R_f @ R_i.T, r"This is $\boldsymbol{R}_f \boldsymbol{R}_i^T$, the rotation from $RF_i$ to $RF_f$ seen in the world "
-                             r"frame; $\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$ is the same rotation seen in $RF_i$."),
-               (R_i @ R_f, r"$\boldsymbol{R}_i \boldsymbol{R}_f$: the transpose of $\boldsymbol{R}_i$ is missing, "
-                            r"$\boldsymbol{R}_{if} = \boldsymbol{R}_i^T \boldsymbol{R}_f$."),
-               (R_i_fixed.T @ R_f, r"ZXY Euler angles turn about the moving axes: $\boldsymbol{R}_i = \boldsymbol{R}_z(\alpha) "
-                                   r"\boldsymbol{R}_x(\beta) \boldsymbol{R}_y(\gamma)$ (post-multiplied), not about the fixed ones.")]
+    wrong_R = list(zip((R_if.T, R_f @ R_i.T, R_i @ R_f, R_i_fixed.T @ R_f), (HINTS[k] for k in WRONG_R)))
     mat = matrix_group("R_if", r"$\boldsymbol{R}_{if}$", r"\boldsymbol{R}_{if}", R_if, 3, 3, wrong_R)
     sigma = Group("sigma", r"$\sigma$", (Box("sigma", r"$\sigma = |\sin\chi|$"),),
                   (Alternative((value_box("sigma", a["sigma"]),)),),
-                  (Alternative((value_box("sigma", -a["sigma"]),), r"$\sigma = |\sin\chi| = \sqrt{R_{21}^2 + R_{23}^2} \geq 0$."),))
+                  (Alternative((value_box("sigma", -a["sigma"]),), HINTS["sigma_sign"]),))
     boxes = tuple(Box(f"{n}{k}", f"${{\\{n}}}$ of {what} [rad]") for k, what in _ROWS
                   for n in _TRIPLE)
     misses = []
     if a["kind"] == "regular":
         plus, minus = a["solutions"]
         right = (Alternative(_rows_hold([plus, minus])), Alternative(_rows_hold([minus, plus])))
-        same = r"Both rows hold the same solution: the other one has $\chi$ of the opposite sign."
-        misses += [Alternative(_rows_hold([plus, plus]), same),
-                   Alternative(_rows_hold([minus, minus]), same)]
-        mixed = (r"$\phi$, $\chi$ and $\psi$ come from different solutions: the sign taken for $\sigma$ in "
-                 r"$\chi = \mathrm{ATAN2}\{\pm\sigma, R_{22}\}$ fixes the signs in $\phi$ and $\psi$ too.")
+        misses += [Alternative(_rows_hold([plus, plus]), HINTS["same_solution"]),
+                   Alternative(_rows_hold([minus, minus]), HINTS["same_solution"])]
         for k, _ in _ROWS:
             for s, t in ((plus, minus), (minus, plus)):
                 for mix in ((t[0], s[1], s[2]), (s[0], s[1], t[2]), (t[0], s[1], t[2])):
-                    misses.append(Alternative(equal([f"{n}{k}" for n in _TRIPLE], mix, angle=True), mixed))
+                    misses.append(Alternative(equal([f"{n}{k}" for n in _TRIPLE], mix, angle=True), HINTS["mixed"]))
             swapped = math.atan2(R_if[1, 1], a["sigma"])
-            misses.append(Alternative((value_box(f"chi{k}", swapped, angle=True),),
-                                      r"ATAN2 takes the sine first: $\chi = \mathrm{ATAN2}\{\pm\sigma, R_{22}\}$."))
+            misses.append(Alternative((value_box(f"chi{k}", swapped, angle=True),), HINTS["atan2_order"]))
         for M, hint in wrong_R:
             for t in _triples(M):
                 for k, _ in _ROWS:
                     misses.append(Alternative(equal([f"{n}{k}" for n in _TRIPLE], t, angle=True),
-                                              "The angles of another matrix. " + hint))
+                                              fill(HINTS["other_matrix"], {"hint": hint})))
         misses += degree_misses(right, {b.key for b in boxes})
     else:
         rpy = result
@@ -245,12 +258,10 @@ def grading(d: dict, a: dict, result) -> tuple:
                           value_box(f"psi{k}", value, angle=True))
         right = tuple(Alternative(r1 + r2) for r1 in (family("1"), free("1")) for r2 in (family("2"), free("2")))
         fixed, other = ("\\phi + \\psi", "\\phi - \\psi") if plus else ("\\phi - \\psi", "\\phi + \\psi")
+        hint = fill(HINTS["combination"], {"chi": number_text(chi), "fixed": fixed, "other": other})
         for k, _ in _ROWS:
             misses.append(Alternative((value_box(f"chi{k}", chi, angle=True),
-                                       combination({f"phi{k}": 1, f"psi{k}": -sign}, value, angle=True)),
-                                      f"For $\\chi = {number_text(chi)}$ only ${fixed}$ is "
-                                      f"fixed, not ${other}$: write $\\boldsymbol{{R}}_{{if}}$ with $\\sin\\chi = 0$ and "
-                                      "read the combination of the outer angles from it."))
+                                       combination({f"phi{k}": 1, f"psi{k}": -sign}, value, angle=True)), hint))
     angles = Group("angles", r"$(\phi, \chi, \psi)$", boxes, right, tuple(misses))
     return (mat, sigma, angles)
 

@@ -85,28 +85,36 @@ def texts(d: dict, a: dict, result, figs: dict):
 
 _ANGLE = dict(lo=-math.pi, hi=math.pi, step=math.pi / 24)
 
+#: The hints of this exercise's near misses, by name (read by the Practice pages' script too:
+#: :func:`robotics1.jsgen.grading_tables`).
+HINTS = {
+    "roll_sign": r"The roll turns the body clockwise about $z_c$: $\alpha = -d/r$, not $+d/r$.",
+    "no_roll": r"Rolling without slipping also turns the body: $\boldsymbol{T}_d = \mathrm{Trans}_x(d)\,\boldsymbol{R}_z(-d/r)$, "
+               "not the translation alone.",
+    "varphi_fixed": r"$\varphi$ turns about the current $z_c$, so its rotation post-multiplies (on the right); here it was "
+                    r"applied about the fixed $z_w$.",
+    "vartheta_current": r"$\vartheta$ turns about the original (fixed) $z_w$, so its rotation pre-multiplies (on the left); here it "
+                        "was applied about the current axis.",
+    "transposed": r"This is the transpose: the columns of ${}^w\boldsymbol{R}_c$ are $x_c, y_c, z_c$ in the world frame.",
+    "centre": r"The turn $\vartheta$ about $z_w$ moves the centre too: $O_c = \boldsymbol{R}_z(\vartheta)\,(h/2, d, r)$.",
+}
+
+
 def grading(d: dict, a: dict, result) -> tuple:
     """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): every entry of the
     orientation and of the position of ${}^w T_c$, with the near misses of the usual mistakes."""
     h, r, dist, th, ph = (as_float(d[k]) for k in SPEC.keys)
     T = np.array(a["wTc"])
-    wrong = [(cylinder_pose(h, r, dist, th, ph + 2 * dist / r),
-              r"The roll turns the body clockwise about $z_c$: $\alpha = -d/r$, not $+d/r$."),
-             (cylinder_pose(h, r, dist, th, ph + dist / r),
-              r"Rolling without slipping also turns the body: $\boldsymbol{T}_d = \mathrm{Trans}_x(d)\,\boldsymbol{R}_z(-d/r)$, "
-              "not the translation alone."),
-             (cylinder_pose(h, r, dist, th + ph, 0.0),
-              r"$\varphi$ turns about the current $z_c$, so its rotation post-multiplies (on the right); here it was "
-              r"applied about the fixed $z_w$."),
-             (cylinder_pose(h, r, dist, 0.0, th + ph),
-              r"$\vartheta$ turns about the original (fixed) $z_w$, so its rotation pre-multiplies (on the left); here it "
-              "was applied about the current axis.")]
-    transposed = [(T[:3, :3].T, r"This is the transpose: the columns of ${}^w\boldsymbol{R}_c$ are $x_c, y_c, z_c$ in the world frame.")]
+    wrong = [(cylinder_pose(h, r, dist, th, ph + 2 * dist / r), HINTS["roll_sign"]),
+             (cylinder_pose(h, r, dist, th, ph + dist / r), HINTS["no_roll"]),
+             (cylinder_pose(h, r, dist, th + ph, 0.0), HINTS["varphi_fixed"]),
+             (cylinder_pose(h, r, dist, 0.0, th + ph), HINTS["vartheta_current"])]
+    transposed = [(T[:3, :3].T, HINTS["transposed"])]
     R = matrix_group("R", r"${}^w\boldsymbol{R}_c$", r"{}^w\boldsymbol{R}_c", T, 3, 3, wrong + transposed)
     keys = ("p_x", "p_y", "p_z")
     p_boxes = tuple(Box(k, f"${k}$ of $O_c$ [m]") for k in keys)
     p_wrong = [(M[:3, 3], hint) for M, hint in wrong if not np.allclose(M[:3, 3], T[:3, 3])]
-    p_wrong.append(((h / 2, dist, r), r"The turn $\vartheta$ about $z_w$ moves the centre too: $O_c = \boldsymbol{R}_z(\vartheta)\,(h/2, d, r)$."))
+    p_wrong.append(((h / 2, dist, r), HINTS["centre"]))
     p = Group("p", "$O_c$", p_boxes, (Alternative(equal(keys, T[:3, 3])),),
               tuple(Alternative(equal(keys, v), hint) for v, hint in p_wrong))
     return (R, p)

@@ -146,19 +146,24 @@ def texts(d: dict, a: dict, result, figs: dict):
     return e
 
 
+#: The hints of this exercise's near misses, by name (read by the Practice pages' script too:
+#: :func:`robotics1.jsgen.grading_tables`).
+HINTS = {
+    "rectangle": "That is the rectangle of $(q_2, q_1)$ alone: the workspace is that rectangle swept by the arc "
+                 "of the last link (a Minkowski sum).",
+    "x_link": r"The last link reaches beyond the prismatic joints: $x_w = q_2 - L \sin q_3$.",
+    "y_link": r"The last link reaches beyond the prismatic joints: $y_w = q_1 + L \cos q_3$.",
+}
+
+
 def grading(d: dict, a: dict, result) -> tuple:
     """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): the area and the
     extreme coordinates, with the near misses of leaving out the last link."""
     L, q1m, q1M, q2m, q2M = (as_float(d[k]) for k in ("L", "q1_min", "q1_max", "q2_min", "q2_max"))
     V = np.array(a["vertices"])
-    link = "The last link reaches beyond the prismatic joints: "
-    rows = [("area", "area [m²]", a["area"], 3, [((q1M - q1m) * (q2M - q2m),
-              "That is the rectangle of $(q_2, q_1)$ alone: the workspace is that rectangle swept by the arc "
-              "of the last link (a Minkowski sum).")]),
-            ("xmax", "largest $x_w$ reached [m]", float(V[:, 0].max()), 3,
-             [(q2M, link + r"$x_w = q_2 - L \sin q_3$.")]),
-            ("ymin", "smallest $y_w$ reached [m]", float(V[:, 1].min()), 3,
-             [(q1m, link + r"$y_w = q_1 + L \cos q_3$.")])]
+    rows = [("area", "area [m²]", a["area"], 3, [((q1M - q1m) * (q2M - q2m), HINTS["rectangle"])]),
+            ("xmax", "largest $x_w$ reached [m]", float(V[:, 0].max()), 3, [(q2M, HINTS["x_link"])]),
+            ("ymin", "smallest $y_w$ reached [m]", float(V[:, 1].min()), 3, [(q1m, HINTS["y_link"])])]
     return tuple(Group(k, label, (Box(k, label, dec),), (Alternative((value_box(k, v),)),),
                        tuple(Alternative((value_box(k, m),), hint) for m, hint in misses))
                  for k, label, v, dec, misses in rows)

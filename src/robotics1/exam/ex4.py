@@ -103,36 +103,54 @@ def check(d: dict, a: dict, exact) -> list:
             "motor speed from counts per second through the arc ratios"]
 
 
+#: The hints of this exercise's near misses, by name (read by the Practice pages' script too:
+#: :func:`robotics1.jsgen.grading_tables`).
+HINTS = {
+    "J_l_n": r"$J_l$ is $J_m n^2$, not $J_m n$: the inertia seen through a reduction $n$ grows with its square.",
+    "J_l_divided": r"The link side sees the motor's inertia multiplied by $n^2$, not divided: $J_l = n^2 J_m$.",
+    "J_l_n_me": r"$n_{me}^2$ only: the reduction is the whole train's, $n = n_{me} n_{el} = r_l/r_m$.",
+    "acc_link_inertia": r"The motor drives $J_m$ and the link's $J_l/n^2 = J_m$ too: the inertia at the "
+                        r"motor is $2 J_m$.",
+    "acc_times_n": r"The link turns $n$ times slower than the motor: divide by $n$, not multiply.",
+    "acc_motor": r"That is the motor's acceleration: the link's is $n$ times smaller.",
+    "N_link": r"The encoder is on the middle gear, which turns $1/n_{el}$ times the link: "
+              r"$N = \lceil 360 / (n_{el} \Delta_l) \rceil$.",
+    "N_inverse": r"$n_{el}$ the other way round: the middle gear turns $1/n_{el}$ times the link.",
+    "N_round": "Round up: the resolution must be at least as fine as asked.",
+    "N_e_quadrature": r"Quadrature counts 4 edges per line: $N_e = \lceil N/4 \rceil$.",
+    "N_e_round": r"Round up: a line less would not give $N$ pulses.",
+    "speed_sign": r"The encoder's gear turns against the motor's: $\dot\theta_m = -n_{me} \dot\theta_e$.",
+    "speed_turns": r"That is in turns per second: rad/s asked, one turn is $2\pi$ rad.",
+}
+#: The slack of rounding a count up (N is a whole number: a computed 360/res a few roundings above
+#: an integer is that integer)
+COUNT_SLACK = 1e-9
+
+
 def grading(d: dict, a: dict, result) -> tuple:
     """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): the five answers of
     the exam's questions, with the near misses of the usual mistakes."""
     J_m, tau, res = (as_float(d[k]) for k in ("J_m", "tau_m", "link_resolution_deg"))
     n, n_me, n_el = a["n"], a["n_me"], a["n_el"]
-    up = lambda x: float(math.ceil(x - 1e-9))   # noqa: E731  (N is a whole number: a count)
+    up = lambda x: float(math.ceil(x - COUNT_SLACK))   # noqa: E731
     rows = [("J_l", "$J_l$ [kg m²]", a["J_l"], decimals_for(a["J_l"]), [
-                (J_m * n, r"$J_l$ is $J_m n^2$, not $J_m n$: the inertia seen through a reduction $n$ grows with its square."),
-                (J_m / n ** 2, r"The link side sees the motor's inertia multiplied by $n^2$, not divided: $J_l = n^2 J_m$."),
-                (J_m * n_me ** 2, r"$n_{me}^2$ only: the reduction is the whole train's, $n = n_{me} n_{el} = r_l/r_m$.")]),
+                (J_m * n, HINTS["J_l_n"]), (J_m / n ** 2, HINTS["J_l_divided"]), (J_m * n_me ** 2, HINTS["J_l_n_me"])]),
             ("ddtheta_l", r"link acceleration $\ddot\theta_l$ [rad/s²]", a["ddtheta_l"],
              decimals_for(a["ddtheta_l"]), [
-                (tau / (n * J_m), r"The motor drives $J_m$ and the link's $J_l/n^2 = J_m$ too: the inertia at the "
-                                  r"motor is $2 J_m$."),
-                (tau * n / (2 * J_m), r"The link turns $n$ times slower than the motor: divide by $n$, not multiply."),
-                (tau / (2 * J_m), r"That is the motor's acceleration: the link's is $n$ times smaller.")]),
+                (tau / (n * J_m), HINTS["acc_link_inertia"]), (tau * n / (2 * J_m), HINTS["acc_times_n"]),
+                (tau / (2 * J_m), HINTS["acc_motor"])]),
             ("N", "$N$ [pulses/turn]", float(a["N"]), 0, [
-                (up(360 / res), r"The encoder is on the middle gear, which turns $1/n_{el}$ times the link: "
-                                r"$N = \lceil 360 / (n_{el} \Delta_l) \rceil$."),
-                (up(360 * n_el / res), r"$n_{el}$ the other way round: the middle gear turns $1/n_{el}$ times the link."),
-                (float(a["N"]) - 1, "Round up: the resolution must be at least as fine as asked.")]),
+                (up(360 / res), HINTS["N_link"]), (up(360 * n_el / res), HINTS["N_inverse"]),
+                (float(a["N"]) - 1, HINTS["N_round"])]),
             ("N_e", "$N_e$ [disc lines]", float(a["N_e"]), 0, [
-                (float(a["N"]), r"Quadrature counts 4 edges per line: $N_e = \lceil N/4 \rceil$."),
-                (float(a["N_e"]) - 1, r"Round up: a line less would not give $N$ pulses.")]),
+                (float(a["N"]), HINTS["N_e_quadrature"]), (float(a["N_e"]) - 1, HINTS["N_e_round"])]),
             ("dtheta_m_rad", r"motor speed $\dot\theta_m$ [rad/s]", a["dtheta_m_rad"],
              decimals_for(a["dtheta_m_rad"], 3), [
-                (-a["dtheta_m_rad"], r"The encoder's gear turns against the motor's: $\dot\theta_m = -n_{me} \dot\theta_e$."),
-                (a["dtheta_m_turns"], r"That is in turns per second: rad/s asked, one turn is $2\pi$ rad.")])]
+                (-a["dtheta_m_rad"], HINTS["speed_sign"]), (a["dtheta_m_turns"], HINTS["speed_turns"])])]
+    # a mistake that gives the answer (n_el = 1: n_me = n) is no near miss: it is right to the decimals asked
     return tuple(Group(k, label, (Box(k, label, dec),), (Alternative((value_box(k, v),)),),
-                       tuple(Alternative((value_box(k, m),), hint) for m, hint in misses if m != v))
+                       tuple(Alternative((value_box(k, m),), hint) for m, hint in misses
+                             if abs(m - v) > Box(k, label, dec).tol))
                  for k, label, v, dec, misses in rows)
 
 

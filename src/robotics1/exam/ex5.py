@@ -158,6 +158,14 @@ KIND_HINTS = {
 }
 
 
+#: The hints of this exercise's near misses other than a wrong case, by name (read by the Practice
+#: pages' script too: :func:`robotics1.jsgen.grading_tables`).
+HINTS = {
+    "q2_sign": r"$q_2 = p_z - L \sin\alpha$: the last link rises by $L \sin q_4$.",
+    "mixed": r"$q_1$ depends on the sign of $q_3$: take $q_1$ and $q_3$ of the same branch.",
+}
+
+
 def grading(d: dict, a: list, result) -> tuple:
     """This exercise's answer key (:func:`robotics1.exam.grading.answer_key`): per target its case
     and its joint values (either branch; ``free`` or ``none`` where that is the case), with the
@@ -182,11 +190,10 @@ def grading(d: dict, a: list, result) -> tuple:
         if kind in ("regular", "singular-single"):
             right = tuple(Alternative(ang(q)) for q in ak["solutions"])
             alpha, p_z = as_float(t["alpha"]), as_float(t["p_z"])
-            misses.append(Alternative(equal(keys[1:2], [p_z + L * math.sin(alpha)]),
-                                      r"$q_2 = p_z - L \sin\alpha$: the last link rises by $L \sin q_4$."))
+            misses.append(Alternative(equal(keys[1:2], [p_z + L * math.sin(alpha)]), HINTS["q2_sign"]))
             if kind == "regular":
                 (p1, _, p3, _), (m1, _, m3, _) = ak["solutions"]
-                mixed = r"$q_1$ depends on the sign of $q_3$: take $q_1$ and $q_3$ of the same branch."
+                mixed = HINTS["mixed"]
                 misses += [Alternative(equal(keys[:1], [p1], angle=True) + equal(keys[2:3], [m3]), mixed),
                            Alternative(equal(keys[:1], [m1], angle=True) + equal(keys[2:3], [p3]), mixed)]
             misses += degree_misses(right, {keys[0], keys[3]})

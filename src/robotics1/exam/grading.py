@@ -39,7 +39,7 @@ import json
 import math
 import re
 
-__all__ = ["SLACK", "DEGREE_TOL", "MARKS", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
+__all__ = ["SLACK", "DEGREE_TOL", "DEGREE_HINT", "MARKS", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
            "answer_key", "parse_typed", "value_box", "word", "equal", "combination", "matrix_boxes",
            "matrix_conditions", "matrix_group", "degree_misses", "grade_group"]
 
@@ -49,6 +49,8 @@ SLACK = 1e-9
 MARKS = {"right": "✔ right", "wrong": "✘ not this one", "incomplete": "… incomplete", "empty": "(empty)"}
 #: The tolerance, in degrees, of a "degrees instead of radians" near miss (a value typed to a tenth of a degree).
 DEGREE_TOL = 0.05
+#: The hint of a "degrees instead of radians" near miss (:func:`degree_misses`).
+DEGREE_HINT = r"Degrees? The angles are asked in radians (multiply degrees by $\pi/180$)."
 
 _NUMBER = re.compile(r"^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$")
 _SPACE = re.compile(r"^[ \t\n\r\f\v\u00a0]+|[ \t\n\r\f\v\u00a0]+$")   # the same in check-answer.js
@@ -185,7 +187,7 @@ def matrix_group(name: str, title: str, symbol: str, M, rows: int, cols: int, wr
 
 def degree_misses(alternatives, keys, hint=None) -> tuple[Alternative, ...]:
     """The near misses "the same angles in degrees" of each alternative, for the boxes ``keys``."""
-    hint = hint or r"Degrees? The angles are asked in radians (multiply degrees by $\pi/180$)."
+    hint = hint or DEGREE_HINT
     out = []
     for alt in alternatives:
         conds = tuple(Condition(c.terms, math.degrees(c.value), False, DEGREE_TOL) for c in alt.conditions
@@ -316,7 +318,9 @@ class AnswerKey:
                       members={g.name: tuple(b.key for b in g.boxes) for g in chosen})
 
     def to_json(self) -> dict:
-        """The key as the Practice pages' script reads it."""
+        """The key as the Practice pages' script reads it: per group its boxes (from which the
+        script builds the form: key, label, decimals, the cases to pick from, a matrix entry's
+        cell), their tolerances, its right alternatives and its near misses."""
         def cond(c):
             out = {"terms": [[k, c_] for k, c_ in c.terms], "value": c.value}
             if c.angle:
@@ -325,8 +329,17 @@ class AnswerKey:
                 out["tol"] = c.tol
             return out
 
+        def box(b):
+            out = {"key": b.key, "label": b.label, "decimals": b.decimals, "asked": b.asked}
+            if b.choices:
+                out["choices"] = list(b.choices)
+            if b.cell:
+                out["cell"] = list(b.cell)
+            return out
+
         return {"exercise": self.exercise, "marks": MARKS, "groups": [
-            {"name": g.name, "tols": {b.key: b.tol for b in g.boxes},
+            {"name": g.name, "title": g.title, "symbol": g.symbol, "boxes": [box(b) for b in g.boxes],
+             "tols": {b.key: b.tol for b in g.boxes},
              "right": [[cond(c) for c in a.conditions] for a in g.right],
              "misses": [{"hint": m.hint, "conditions": [cond(c) for c in m.conditions]} for m in g.misses]}
             for g in self.groups]}
