@@ -25,6 +25,7 @@ import pytest
 from tools.book_pages import PAGES, ROOT, WIDTHS, local_path, recheck_scroll
 CHAPTERS = [p for p in PAGES if re.fullmatch(r".*exercise\d+", p)]
 PRACTICE = [p for p in PAGES if re.fullmatch(r"book/practice/seed-\d+", p)]
+NEW_SET = [p for p in PAGES if p == "book/practice/new"]     # a set drawn in the page
 MIN_TEXT_PX = 11.0             # smallest text in a figure, in CSS px at its displayed width at 1280
 FONT_CHUNK = "robotics1:min-text-pt"   # PNG tEXt chunk: smallest font size in the image, in points
 AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
@@ -160,15 +161,16 @@ def test_phone_page_never_scrolls_sideways(at, name):
         f"{name}: the page is {widths['page']} px wide on a {widths['screen']} px screen: {widths['culprits']}"
 
 
-@pytest.mark.parametrize("name", CHAPTERS + PRACTICE)
+@pytest.mark.parametrize("name", CHAPTERS + PRACTICE + NEW_SET)
 def test_widgets_and_answer_boxes_fit_their_column_on_a_phone(at, name):
     """At 390 px with every solution open, nothing of a live widget (controls, read-outs, its
-    drawing) or of an answer form (labels, boxes, verdicts, hints) pokes out of it, and neither
-    pokes out of the text column."""
+    drawing), of an answer form (labels, boxes, verdicts, hints) or of a new set's figure or
+    solution step pokes out of it, and none pokes out of the text column."""
     page = at("phone", name, "open").page
     out = page.evaluate("""() => {
         const column = document.querySelector('.bd-article').getBoundingClientRect(), bad = [];
-        for (const root of document.querySelectorAll('.bd-article .r1-live, .bd-article form.check-answer')) {
+        for (const root of document.querySelectorAll('.bd-article .r1-live, .bd-article form.check-answer, '
+                                                     + '.bd-article .r1-newset-figure, .bd-article .r1-newset-step')) {
             if (!root.checkVisibility()) continue;
             const box = root.getBoundingClientRect();
             if (box.left < column.left - 1 || box.right > column.right + 1)
@@ -586,7 +588,7 @@ def test_nothing_wider_than_its_column(at, name):
 
 
 # the pages with SVG figures drawn in the browser: the chapters' live widgets, the new set's figures
-SVG_PAGES = CHAPTERS + [p for p in PAGES if p == "book/practice/new"]
+SVG_PAGES = CHAPTERS + NEW_SET
 
 
 @pytest.mark.parametrize("width", ["laptop", "phone"])

@@ -20,7 +20,7 @@ from ..rotations import scipy_sequence
 from .parse import as_float
 from .grading import Alternative, Box, Group, combination, degree_misses, equal, matrix_group, value_box, word
 from .text import PageText, fill
-from .spec import Answer, Control, Datum, Exercise
+from .spec import Answer, Control, Datum, Exercise, hooks
 
 #: the edge cases a practice variant may get
 EDGE_CASES = ("chi = 0", "chi = pi", "theta = pi")
@@ -295,11 +295,7 @@ SPEC = Exercise(
         Control("a2", "2nd angle", **_ANGLE),
         Control("a3", "3rd angle", **_ANGLE),
     ),
-    compute=compute,
-    check=check,
-    draw=draw,
-    texts=texts,
-    grading=grading,
+    **hooks(globals()),
     package_names={"angles[0]": "alpha", "angles[1]": "beta", "angles[2]": "gamma", "angles": "alpha, beta, gamma",
                    "r": "axis", "R": "axis"},
 )

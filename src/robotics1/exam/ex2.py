@@ -18,7 +18,7 @@ from .ex1 import angle_on_grid
 from .parse import as_float
 from .grading import Alternative, Box, Group, equal, matrix_group
 from .text import PageText
-from .spec import Answer, Control, Datum, Exercise, Grid
+from .spec import Answer, Control, Datum, Exercise, Grid, hooks
 
 #: what :func:`draw` draws the two turns from (``k pi / 6``, ``k`` in ``[-5, 7)``, not 0), besides
 #: the data's grids; the browser's ``draw.js`` reads it through :mod:`robotics1.jsgen`
@@ -140,10 +140,6 @@ SPEC = Exercise(
         Control("vartheta", "ϑ [rad]", datum="vartheta", **_ANGLE),
         Control("varphi", "φ [rad]", datum="varphi", **_ANGLE),
     ),
-    compute=compute,
-    check=check,
-    draw=draw,
-    texts=texts,
-    grading=grading,
+    **hooks(globals()),
     package_names={"rolled angle": "rolled angle", "angle": "d/r"},
 )

@@ -20,7 +20,7 @@ from .datafile import load_data
 from .parse import as_float, parse_value
 from .grading import Alternative, Box, Group, value_box
 from .text import PageText
-from .spec import Answer, Control, DataError, Datum, Exercise, Grid, decimal_text, show_value
+from .spec import Answer, Control, DataError, Datum, Exercise, Grid, decimal_text, show_value, hooks
 
 #: The exam's range of q3 [rad], exact (its own numbers; the data file's ``q3_min``, ``q3_max``).
 #: what :func:`draw` draws besides the data's grids (the browser's ``draw.js`` reads it through
@@ -200,13 +200,8 @@ SPEC = Exercise(
         Control("q2_max", "q2,M", lo=1.0, hi=3.0, datum="q2_max", **_LIMIT),
         Control("L_", "L [m]", lo=0.1, hi=0.8, step=0.05, datum="L"),
     ),
-    compute=compute,
-    relations=relations,
+    **hooks(globals()),
     assumes="q1_max - q1_min > 2L, q2_max - q2_min > 2L, q3_min <= q3_max <= q3_min + 2*pi",
-    check=check,
-    draw=draw,
-    texts=texts,
-    grading=grading,
     package_names={"radius": "L", "x_range low": "q2_min", "x_range high": "q2_max", "x_range": "q2_min, q2_max",
                    "y_range low": "q1_min", "y_range high": "q1_max", "y_range": "q1_min, q1_max",
                    "x_m": "q2_min", "x_M": "q2_max", "y_m": "q1_min", "y_M": "q1_max",

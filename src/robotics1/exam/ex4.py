@@ -16,7 +16,7 @@ from ..models import gear_train
 from .parse import as_float
 from .grading import Alternative, Box, Group, value_box
 from .text import PageText, decimals_for
-from .spec import Answer, Control, Datum, Exercise, Grid, finite_number
+from .spec import Answer, Control, Datum, Exercise, Grid, finite_number, hooks
 
 #: the data each answer comes from (named when it overflows)
 _SOURCES = {
@@ -187,11 +187,7 @@ SPEC = Exercise(
         Control("link_resolution", "res. [deg]", "logslider", lo=-3, hi=0, step=0.1, datum="link_resolution_deg"),
         Control("pulse_rate", "pulses/s", lo=0, hi=2000, step=10, datum="pulse_rate"),
     ),
-    compute=compute,
-    check=check,
-    draw=draw,
-    texts=texts,
-    grading=grading,
+    **hooks(globals()),
     package_names={"radius 0": "r_m", "radius 1": "r_e", "radius 2": "r_l",
                    "encoder_per_link": "n_el"},
 )

@@ -19,7 +19,7 @@ from ..models import rppr_robot as rppr
 from .parse import as_float
 from .grading import Alternative, Box, Group, degree_misses, equal, word
 from .text import PageText
-from .spec import Answer, Control, Datum, Exercise, Grid
+from .spec import Answer, Control, Datum, Exercise, Grid, hooks
 
 #: the classes, in the order of the exam's cases (the package's own tuple)
 KINDS = rppr.KINDS
@@ -233,11 +233,7 @@ SPEC = Exercise(
         Control("alpha_d", "alpha [rad]", lo=-math.pi, hi=math.pi, step=math.pi / 24, datum="alpha"),
         Control("L_len", "L [m]", lo=0.5, hi=2.5, step=0.1, datum="L"),
     ),
-    compute=compute,
-    check=check,
-    draw=draw,
-    texts=texts,
-    grading=grading,
+    **hooks(globals()),
     exam_target="r_d1",
     package_names={"r_d[0]": "p_x", "r_d[1]": "p_y", "r_d[2]": "p_z", "r_d[3]": "alpha",
                    "r_d": "(p_x, p_y, p_z, alpha)"},

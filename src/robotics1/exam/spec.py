@@ -41,7 +41,7 @@ from typing import Any, Callable
 
 import sympy as sp
 
-__all__ = ["DataError", "Grid", "Datum", "Control", "Answer", "Exercise", "show_value"]
+__all__ = ["DataError", "Grid", "Datum", "Control", "Answer", "Exercise", "HOOKS", "hooks", "show_value"]
 
 
 class DataError(ValueError):
@@ -184,6 +184,18 @@ class Answer:
         """The answer as the chapters and the live widgets label it: ``J_l [kg m^2]``."""
         name = self.short or self.name
         return f"{name} [{self.unit}]" if self.unit else name
+
+
+#: The functions an exercise's module defines for its :class:`Exercise`, by their field names
+HOOKS = ("compute", "relations", "check", "draw", "texts", "grading")
+
+
+def hooks(namespace: dict) -> dict:
+    """The :data:`HOOKS` that a specification's module defines (its ``globals()``), as the keyword
+    arguments of its :class:`Exercise`: ``SPEC = Exercise(key=..., ..., **hooks(globals()))``."""
+    own = namespace.get("__name__")       # the module's own functions, not a name it imported
+    return {name: namespace[name] for name in HOOKS
+            if callable(namespace.get(name)) and getattr(namespace[name], "__module__", None) == own}
 
 
 @dataclasses.dataclass(frozen=True)
