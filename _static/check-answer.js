@@ -50,7 +50,8 @@
     if (cond.tol !== undefined) { tol = cond.tol; }
     var diff = total - cond.value;
     if (!isFinite(diff)) { return false; }   // "1e999" typed: never right
-    if (cond.angle) { diff = diff - 2 * Math.PI * Math.floor(diff / (2 * Math.PI) + 0.5); }
+    var period = cond.angle ? 2 * Math.PI : cond.period;   // an angle: 2 pi; degrees: 360
+    if (period) { diff = diff - period * Math.floor(diff / period + 0.5); }
     return Math.abs(diff) <= tol * (1 + SLACK);
   }
 

@@ -39,7 +39,7 @@ def _text(value: float, decimals, rng) -> str:
 
 def fill(group: Group, alt: Alternative, rng: random.Random, base: dict | None = None, turns=True) -> dict:
     """Typed values that meet every condition of ``alt`` (the other boxes from ``base``): angles
-    shifted by whole turns at random (when ``turns``), words in any case, and a combination
+    shifted by whole turns at random (when ``turns``; an angle in degrees always), words in any case, and a combination
     (``phi + psi = c``) met by a random first value."""
     dec = {b.key: b.decimals for b in group.boxes}
     typed = dict(base or {})
@@ -48,6 +48,8 @@ def fill(group: Group, alt: Alternative, rng: random.Random, base: dict | None =
             typed[c.keys[0]] = rng.choice([c.value, c.value.upper(), f" {c.value.title()} "])
         elif len(c.terms) == 1:
             shift = 2 * math.pi * rng.choice([-1, 0, 1]) if (c.angle and turns) else 0.0
+            if c.period:              # a "degrees" near miss: any turn of it (180 for -180)
+                shift = c.period * rng.choice([-1, 0, 1])
             typed[c.keys[0]] = _text(c.value + shift, dec[c.keys[0]] if c.tol is None else 6, rng)
         else:
             (k1, c1), (k2, c2) = c.terms

@@ -22,7 +22,6 @@ import sympy as sp
 
 from robotics1 import variants
 from robotics1.exam import ex2, ex3, ex5
-from robotics1.exam.grading import DEGREE_TOL
 from robotics1.exam.prng import SEED_LIMIT, Rng
 from robotics1.models import rppr_robot as rppr
 
@@ -251,11 +250,12 @@ def _same_key(got, want, where):
         for a, b in alts:
             assert len(a) == len(b), at
             for c, d in zip(a, b):
-                assert c["terms"] == d["terms"] and c.get("angle") == d.get("angle") and c.get("tol") == d.get("tol"), (at, c, d)
+                assert [c["terms"], c.get("angle"), c.get("tol"), c.get("period")] == \
+                    [d["terms"], d.get("angle"), d.get("tol"), d.get("period")], (at, c, d)
                 if isinstance(d["value"], str):
                     assert c["value"] == d["value"], (at, c, d)
-                elif d.get("tol") == DEGREE_TOL:      # a "degrees" near miss: q1 = pi may come as -pi
-                    assert abs(math.remainder(c["value"] - d["value"], 360)) <= 1e-9 * max(1, abs(d["value"])), (at, c, d)
+                elif d.get("period"):                 # a "degrees" near miss: q1 = pi may come as -pi
+                    assert abs(math.remainder(c["value"] - d["value"], d["period"])) <= 1e-9 * max(1, abs(d["value"])), (at, c, d)
                 else:
                     _close(c["value"], d["value"], at, angles=bool(d.get("angle")))
 

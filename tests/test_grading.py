@@ -222,7 +222,8 @@ def test_the_key_as_the_page_reads_it():
     assert {"terms": [["phi1", 1.0]], "value": "free"} in conds
     assert all("tol" not in c for c in conds)
     degrees = [m for g in answer_key("ex1").to_json()["groups"] for m in g["misses"] if "Degrees" in m["hint"]]
-    assert degrees and all(c["tol"] == 0.05 and "angle" not in c for m in degrees for c in m["conditions"])
+    assert degrees and all(c["tol"] == 0.05 and c["period"] == 360 and "angle" not in c
+                           for m in degrees for c in m["conditions"])
 
 
 def _g(right, boxes=("a", "b"), misses=()):
@@ -267,13 +268,22 @@ def test_the_verdicts_of_a_group_step_by_step():
 
 
 def test_degree_misses_of_the_angles_only():
-    from robotics1.exam.grading import DEGREE_TOL, Alternative, Condition, combination, degree_misses, equal, value_box
+    from robotics1.exam.grading import (DEGREE_PERIOD, DEGREE_TOL, Alternative, Condition, combination, degree_misses,
+                                        equal, value_box)
 
     alt = Alternative((value_box("a", 0.01, angle=True), value_box("b", 2.0, angle=True), value_box("c", 3.0),
                        combination({"a": 1, "b": 1}, 1.0, angle=True), value_box("d", 1.0, angle=True)))
     (miss,) = degree_misses([alt], {"a", "b", "c"})
-    assert miss.conditions == (Condition((("b", 1.0),), math.degrees(2.0), False, DEGREE_TOL),)
+    assert miss.conditions == (Condition((("b", 1.0),), math.degrees(2.0), False, DEGREE_TOL, DEGREE_PERIOD),)
     assert miss.hint == r"Degrees? The angles are asked in radians (multiply degrees by $\pi/180$)."
+    # in degrees as in radians, modulo a turn: -pi typed as 180 (or -180, 540) is "degrees"
+    from robotics1.exam.grading import Box, Group, grade_group
+
+    (half,) = degree_misses([Alternative((value_box("q", -math.pi, angle=True),))], {"q"})
+    g = Group("g", "g", (Box("q", "q", 4),), (Alternative((value_box("q", -math.pi, angle=True),)),), (half,))
+    for typed in ("180", "-180.0", "540", "179.96"):
+        assert grade_group(g, {"q": typed})["hint"] == half.hint, typed
+    assert grade_group(g, {"q": "179.9"})["hint"] == "" and grade_group(g, {"q": "90"})["hint"] == ""
     assert degree_misses([alt], {"d"}, hint="h")[0].hint == "h"
     assert degree_misses([Alternative((value_box("a", 0.005, angle=True),))], {"a"}) == ()
     assert equal("a", (1,))[0].angle is False and equal("a", (1,), tol=0.1)[0].tol == 0.1

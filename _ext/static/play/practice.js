@@ -94,10 +94,11 @@ function solve(variant, G, Live, P) {
 // R1PRACTICE.solve and the generated functions (R1GEN) evaluated at the mistakes' data. This
 // section holds only which near misses each exercise's `grading` lists, in its order
 // (robotics1.exam.ex1 ... ex5 .grading); tests/test_draw_js.py compares the keys of 200 sets.
-function cond(key, v, angle, tol) {     // grading.value_box / equal: the box `key` holds v
+function cond(key, v, angle, tol, period) {     // grading.value_box / equal: the box `key` holds v
   const c = {terms: [[key, 1.0]], value: v};
   if (angle) { c.angle = true; }
   if (tol !== undefined) { c.tol = tol; }
+  if (period !== undefined) { c.period = period; }
   return c;
 }
 const equal = (keys, values, angle, tol) => keys.map((k, i) => cond(k, values[i], angle, tol));
@@ -117,7 +118,7 @@ function degreeMisses(right, keys, K) {   // grading.degree_misses
   for (const alt of right) {
     const conds = alt.filter(c => c.terms.length === 1 && keys.includes(c.terms[0][0]) && typeof c.value === "number"
                                   && c.angle && Math.abs(c.value) > 0.01)
-                     .map(c => cond(c.terms[0][0], c.value / (Math.PI / 180), false, K.DEGREE_TOL));
+                     .map(c => cond(c.terms[0][0], c.value / (Math.PI / 180), false, K.DEGREE_TOL, K.DEGREE_PERIOD));
     if (conds.length) { out.push({hint: K.DEGREE_HINT, conditions: conds}); }
   }
   return out;

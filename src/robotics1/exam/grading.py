@@ -39,7 +39,7 @@ import json
 import math
 import re
 
-__all__ = ["SLACK", "DEGREE_TOL", "DEGREE_HINT", "MARKS", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
+__all__ = ["SLACK", "DEGREE_TOL", "DEGREE_PERIOD", "DEGREE_HINT", "MARKS", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
            "answer_key", "parse_typed", "value_box", "word", "equal", "combination", "matrix_boxes",
            "matrix_conditions", "matrix_group", "degree_misses", "grade_group"]
 
@@ -49,6 +49,8 @@ SLACK = 1e-9
 MARKS = {"right": "✔ right", "wrong": "✘ not this one", "incomplete": "… incomplete", "empty": "(empty)"}
 #: The tolerance, in degrees, of a "degrees instead of radians" near miss (a value typed to a tenth of a degree).
 DEGREE_TOL = 0.05
+#: A "degrees" near miss holds modulo a turn, as its angle does in radians (-180 and 180 alike)
+DEGREE_PERIOD = 360.0
 #: The hint of a "degrees instead of radians" near miss (:func:`degree_misses`).
 DEGREE_HINT = r"Degrees? The angles are asked in radians (multiply degrees by $\pi/180$)."
 
@@ -112,13 +114,15 @@ def _asked(decimals) -> str:
 
 @dataclasses.dataclass(frozen=True)
 class Condition:
-    """``sum(coef * box) == value`` within the tolerance (modulo ``2 pi`` if ``angle``), or, when
+    """``sum(coef * box) == value`` within the tolerance (modulo ``2 pi`` if ``angle``, modulo
+    ``period`` if one is given: 360 for an angle in degrees), or, when
     ``value`` is a string, the one box's word equals it."""
 
     terms: tuple[tuple[str, float], ...]
     value: float | str
     angle: bool = False
     tol: float | None = None     #: None: the boxes' tolerances, times the coefficients
+    period: float | None = None  #: the value holds modulo this too (360: degrees); ``angle`` is 2 pi
 
     @property
     def keys(self) -> tuple[str, ...]:
@@ -190,7 +194,7 @@ def degree_misses(alternatives, keys, hint=None) -> tuple[Alternative, ...]:
     hint = hint or DEGREE_HINT
     out = []
     for alt in alternatives:
-        conds = tuple(Condition(c.terms, math.degrees(c.value), False, DEGREE_TOL) for c in alt.conditions
+        conds = tuple(Condition(c.terms, math.degrees(c.value), False, DEGREE_TOL, DEGREE_PERIOD) for c in alt.conditions
                       if len(c.terms) == 1 and c.terms[0][0] in keys and isinstance(c.value, float) and c.angle
                       and abs(c.value) > 0.01)
         if conds:
@@ -218,8 +222,9 @@ def _holds(cond: Condition, tols: dict, values: dict):
     diff = total - cond.value
     if not math.isfinite(diff):          # "1e999" typed: never right
         return False
-    if cond.angle:
-        diff = diff - 2 * math.pi * math.floor(diff / (2 * math.pi) + 0.5)
+    period = 2 * math.pi if cond.angle else cond.period
+    if period:
+        diff = diff - period * math.floor(diff / period + 0.5)
     return abs(diff) <= tol * (1 + SLACK)
 
 
@@ -327,6 +332,8 @@ class AnswerKey:
                 out["angle"] = True
             if c.tol is not None:
                 out["tol"] = c.tol
+            if c.period is not None:
+                out["period"] = c.period
             return out
 
         def box(b):
