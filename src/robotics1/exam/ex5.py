@@ -95,8 +95,9 @@ def compute(L, p_x, p_y, p_z, alpha):
 #: the statement and each target's (:attr:`robotics1.exam.spec.Exercise.statement`)
 STATEMENT = (
     "For the RPPR robot of Fig. 4 and Table 1 of the exam, with the task vector "
-    "$\\boldsymbol{r} = (q_3 \\sin q_1 + L\\cos q_1 \\cos q_4,\\ -q_3\\cos q_1 + L \\sin q_1\\cos q_4,\\ "
-    "q_2 + L\\sin q_4,\\ q_4)$ and $L = <<L>>$ m, solve the inverse kinematics for <<targets>> "
+    "$\\boldsymbol{r} = (p_x, p_y, p_z, \\alpha)$ of "    # each component its own formula: a phone's line wraps between them
+    "$p_x = q_3 \\sin q_1 + L\\cos q_1 \\cos q_4$, $p_y = -q_3\\cos q_1 + L \\sin q_1\\cos q_4$, "
+    "$p_z = q_2 + L\\sin q_4$, $\\alpha = q_4$ and $L = <<L>>$ m, solve the inverse kinematics for <<targets>> "
     "[m, m, m, rad]: every solution, or the singular or empty case.")
 TARGET_STATEMENT = "$\\boldsymbol{r}_{d<<k>>} = (<<p_x>>, <<p_y>>, <<p_z>>, <<alpha>>)$"
 
