@@ -332,13 +332,14 @@ def test_text_px_arithmetic():
     assert text_px({"text": {}, "dpi": 100.0, "width": 800}, 400) is None
 
 
-@pytest.mark.parametrize("name", pages_for("test_every_image_has_alt_text", CHAPTERS))
+@pytest.mark.parametrize("name", pages_for("test_every_image_has_alt_text", CHAPTERS + PRACTICE + NEW_SET))
 def test_every_image_has_alt_text(at, name):
-    """Every image (figures, outputs, animation frames) says what it shows: an alt text of a few words."""
-    page = at("laptop", name).page
-    bare = page.evaluate("""() => [...document.querySelectorAll('.bd-article img')]
+    """Every image (figures, outputs, animation frames, a drawn set's SVG figures) says what it
+    shows: an alt text (or an SVG's label) of a few words."""
+    page = at("laptop", name, "open").page
+    bare = page.evaluate("""() => [...document.querySelectorAll('.bd-article img, .bd-article svg.r1-figure')]
         .filter(img => (img.getAttribute('alt') || img.getAttribute('aria-label') || '').trim().split(/\\s+/).length < 3)
-        .map(img => (img.closest('figure') && img.closest('figure').id) || img.id || img.src.slice(-30))""")
+        .map(img => (img.closest('figure') && img.closest('figure').id) || img.id || (img.src || '').slice(-30))""")
     assert not bare, f"{name}: images without a descriptive alt text: {bare}"
 
 
@@ -562,7 +563,7 @@ def test_back_to_top_contrast_when_scrolled(at, label, name):
 # ------------------------------------------------------------------ with the solutions open
 # (on the page opened as a reader does: at(..., "open"))
 
-@pytest.mark.parametrize("name", pages_for("test_nothing_wider_than_its_column", CHAPTERS))
+@pytest.mark.parametrize("name", pages_for("test_nothing_wider_than_its_column", CHAPTERS + PRACTICE + NEW_SET))
 def test_nothing_wider_than_its_column(at, name):
     """At 1280 px, with every solution open, no display formula, output or table is wider than
     the column: a reader sees each answer whole without scrolling inside it."""
