@@ -179,7 +179,13 @@
   }
 
   // exposed for the tests (Node and the browser): the same functions the page uses
-  var api = { parseTyped: parseTyped, gradeGroup: gradeGroup, formHtml: formHtml };
+  // every condition holds for these values (box key -> number or word): robotics1.exam.grading's
+  // rule for dropping a near miss that the answer itself meets
+  function allHold(conditions, tols, values) {
+    var held = score(conditions, tols, values).held;
+    return held.length > 0 && allTrue(held);
+  }
+  var api = { parseTyped: parseTyped, gradeGroup: gradeGroup, formHtml: formHtml, mathHtml: mathHtml, allHold: allHold };
   if (typeof module !== "undefined" && module.exports) { module.exports = api; }
   if (typeof window === "undefined") { return; }
   window.R1CHECK = api;
@@ -192,18 +198,9 @@
   // A hint's text, its $math$ typeset by the page's MathJax (loaded by the page itself; plain
   // TeX stays readable if it is not there). data-hint keeps the text as the key has it.
   function setHint(el, text) {
-    el.textContent = "";
     el.setAttribute("data-hint", text);
-    if (!text) { return; }
-    var parts = ("Hint: " + text).split("$");
-    for (var i = 0; i < parts.length; i++) {
-      if (i % 2 === 0) { el.appendChild(document.createTextNode(parts[i])); continue; }
-      var span = document.createElement("span");
-      span.className = "math notranslate nohighlight";
-      span.textContent = "\\(" + parts[i] + "\\)";
-      el.appendChild(span);
-    }
-    if (window.MathJax && window.MathJax.typesetPromise) {
+    el.innerHTML = text ? mathHtml("Hint: " + text) : "";
+    if (text && window.MathJax && window.MathJax.typesetPromise) {
       window.MathJax.typesetPromise([el]).catch(function () {});
     }
   }

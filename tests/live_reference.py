@@ -154,17 +154,12 @@ def variant_answers(seed: int) -> tuple[dict, dict]:
 
 def variant_keys(seed: int) -> dict:
     """The package's answer keys of ``seed``'s practice variant, by exercise: each an
-    :class:`~robotics1.exam.grading.AnswerKey`, as ``robotics1.exam.grading.answer_key`` builds it,
-    from the solutions of :func:`variant_answers` (solved once per test process)."""
-    from robotics1.exam import spec_of
-    from robotics1.exam.grading import AnswerKey
+    :class:`~robotics1.exam.grading.AnswerKey` (``robotics1.exam.grading.key_of``), from the
+    solutions of :func:`variant_answers` (solved once per test process)."""
+    from robotics1.exam.grading import key_of
 
     data, sols = _variant_solutions(seed)
-    out = {ex: AnswerKey(ex, tuple(spec_of(ex).grading(data[ex], sols[ex].answers, sols[ex].result)))
-           for ex in ("ex1", "ex2", "ex3", "ex4")}
-    out["ex5"] = AnswerKey("ex5", tuple(spec_of("ex5").grading(data["ex5"], [s.answers for s in sols["ex5"]],
-                                                               [s.result for s in sols["ex5"]])))
-    return out
+    return {ex: key_of(ex, data[ex], sol) for ex, sol in sols.items()}
 
 
 def printed_answers(seed: int) -> dict:

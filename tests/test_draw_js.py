@@ -30,7 +30,7 @@ from js_fuzz import run_node
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PLAY = ROOT / "_ext" / "static" / "play"
-SCRIPTS = [PLAY / "live.js", PLAY / "draw.js", PLAY / "practice.js"]
+SCRIPTS = [PLAY / "live.js", PLAY / "draw.js", ROOT / "_static" / "check-answer.js", PLAY / "practice.js"]
 SEEDS = range(400)
 SOLVED = range(200)    # the seeds whose answers are compared (the package's exact solve is the cost)
 RUNNER = r"""

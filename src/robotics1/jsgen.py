@@ -293,7 +293,8 @@ def grading_tables() -> dict:
         groups = grading.answer_key(key).to_json()["groups"]
         layouts[key] = [{k: g[k] for k in ("name", "title", "symbol", "boxes")} for g in groups]
     return {"MARKS": grading.MARKS, "SLACK": grading.SLACK, "DEGREE_TOL": grading.DEGREE_TOL,
-            "DEGREE_PERIOD": grading.DEGREE_PERIOD,
+            "DEGREE_PERIOD": grading.DEGREE_PERIOD, "DEGREE_MIN": grading.DEGREE_MIN,
+            "EX4_SIGNIFICANT": ex4.SIGNIFICANT,
             "DEGREE_HINT": grading.DEGREE_HINT, "COUNT_SLACK": ex4.COUNT_SLACK, "EX1_WRONG_R": list(ex1.WRONG_R),
             "HINTS": {"ex1": ex1.HINTS, "ex2": ex2.HINTS, "ex3": ex3.HINTS, "ex4": ex4.HINTS, "ex5": ex5.HINTS},
             "KINDS": list(ex5.KINDS), "KIND_HINTS": ex5.KIND_HINTS, "LAYOUTS": layouts,

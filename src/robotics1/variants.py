@@ -205,7 +205,7 @@ def build(variant: dict, solutions: dict, checks: dict, figs: dict) -> list:
         e = spec.texts(d[ex], answers[ex], result, figs)
         e.statement = spec.statement_of(d[ex])
         e.checks = checks[ex]
-        e.key = grading.AnswerKey(ex, spec.grading(d[ex], answers[ex], result))
+        e.key = grading.key_of(ex, d[ex], sol)
         out.append(e)
     return out
 

@@ -117,7 +117,7 @@ function degreeMisses(right, keys, K) {   // grading.degree_misses
   const out = [];
   for (const alt of right) {
     const conds = alt.filter(c => c.terms.length === 1 && keys.includes(c.terms[0][0]) && typeof c.value === "number"
-                                  && c.angle && Math.abs(c.value) > 0.01)
+                                  && c.angle && Math.abs(c.value) > K.DEGREE_MIN)
                      .map(c => cond(c.terms[0][0], c.value / (Math.PI / 180), false, K.DEGREE_TOL, K.DEGREE_PERIOD));
     if (conds.length) { out.push({hint: K.DEGREE_HINT, conditions: conds}); }
   }
@@ -125,12 +125,10 @@ function degreeMisses(right, keys, K) {   // grading.degree_misses
 }
 // decimals that give about `significant` digits (robotics1.exam.text.decimals_for)
 function decimalsFor(x, significant) {
-  significant = significant === undefined ? 4 : significant;
   if (x === 0) { return 4; }
   return Math.min(6, Math.max(0, significant - 1 - Math.floor(Math.log10(Math.abs(x)))));
 }
 const miss = (hint, conditions) => ({hint: hint, conditions: conditions});
-const allclose = (a, b) => a.every((x, i) => Math.abs(x - b[i]) <= 1e-8 + 1e-5 * Math.abs(b[i]));   // numpy.allclose
 
 function keyMakers(G, Live, K) {
   const H = K.HINTS;
@@ -166,15 +164,17 @@ function keyMakers(G, Live, K) {
         }
         misses = misses.concat(degreeMisses(right, rows.flatMap(names), K));
       } else {
-        const inv = Live.eulerInverse(R_if, "YXY", "fixed"), plusSum = inv.fixed === "sum", sign = plusSum ? 1 : -1;
-        const family = k => [cond(`chi${k}`, inv.middle, true), combination({[`phi${k}`]: 1, [`psi${k}`]: sign}, inv.value, true)];
-        const free = k => [cond(`chi${k}`, inv.middle, true), wordIs(`phi${k}`, "free"), cond(`psi${k}`, inv.value, true)];
+        // the singular case's fixed values, as R1PRACTICE.solve gives them: chi and the fixed combination
+        const comb = Object.keys(a.fixed).find(k => k !== "chi"), chi = a.fixed.chi, fixedValue = a.fixed[comb];
+        const plusSum = comb === G.consts.EX1_COMBINATION_FIELD.sum, sign = plusSum ? 1 : -1;
+        const family = k => [cond(`chi${k}`, chi, true), combination({[`phi${k}`]: 1, [`psi${k}`]: sign}, fixedValue, true)];
+        const free = k => [cond(`chi${k}`, chi, true), wordIs(`phi${k}`, "free"), cond(`psi${k}`, fixedValue, true)];
         right = [];
         for (const r1 of [family("1"), free("1")]) { for (const r2 of [family("2"), free("2")]) { right.push(r1.concat(r2)); } }
         const [fixed, other] = plusSum ? ["\\phi + \\psi", "\\phi - \\psi"] : ["\\phi - \\psi", "\\phi + \\psi"];
-        const hint = fill(h.combination, {chi: numberText(inv.middle, 4), fixed: fixed, other: other});
+        const hint = fill(h.combination, {chi: numberText(chi, 4), fixed: fixed, other: other});
         for (const k of rows) {
-          misses.push(miss(hint, [cond(`chi${k}`, inv.middle, true), combination({[`phi${k}`]: 1, [`psi${k}`]: -sign}, inv.value, true)]));
+          misses.push(miss(hint, [cond(`chi${k}`, chi, true), combination({[`phi${k}`]: 1, [`psi${k}`]: -sign}, fixedValue, true)]));
         }
       }
       return {R_if: mat, sigma: sigma, angles: {right: right, misses: misses}};
@@ -189,7 +189,7 @@ function keyMakers(G, Live, K) {
                  misses: wrong.concat([[transpose(T.slice(0, 3).map(row => row.slice(0, 3))), h.transposed]])
                               .map(([M, hint]) => miss(hint, matrixConditions("R", M)))};
       const keys = ["p_x", "p_y", "p_z"], pos = M => [0, 1, 2].map(i => M[i][3]);
-      const pWrong = wrong.filter(([M]) => !allclose(pos(M), pos(T))).map(([M, hint]) => [pos(M), hint]);
+      const pWrong = wrong.map(([M, hint]) => [pos(M), hint]);
       pWrong.push([[hh / 2, dist, r], h.centre]);
       return {R: R, p: {right: [equal(keys, pos(T))], misses: pWrong.map(([v, hint]) => miss(hint, equal(keys, v)))}};
     },
@@ -202,21 +202,20 @@ function keyMakers(G, Live, K) {
     },
     ex4(d, a) {
       const [J_m, tau, res] = ["J_m", "tau_m", "link_resolution_deg"].map(k => value(d[k])), h = H.ex4;
-      const n = a.n, n_el = a.n_el, n_me = a.n_me, up = x => Math.ceil(x - K.COUNT_SLACK);
+      const n = a.n, n_el = a.n_el, n_me = a.n_me, up = x => Math.ceil(x - K.COUNT_SLACK), S = K.EX4_SIGNIFICANT;
       const rows = {
-        J_l: [a.J_l, decimalsFor(a.J_l), [[J_m * n, h.J_l_n], [J_m / n ** 2, h.J_l_divided], [J_m * n_me ** 2, h.J_l_n_me]]],
-        ddtheta_l: [a.ddtheta_l, decimalsFor(a.ddtheta_l), [[tau / (n * J_m), h.acc_link_inertia],
+        J_l: [a.J_l, decimalsFor(a.J_l, S.J_l), [[J_m * n, h.J_l_n], [J_m / n ** 2, h.J_l_divided], [J_m * n_me ** 2, h.J_l_n_me]]],
+        ddtheta_l: [a.ddtheta_l, decimalsFor(a.ddtheta_l, S.ddtheta_l), [[tau / (n * J_m), h.acc_link_inertia],
                     [tau * n / (2 * J_m), h.acc_times_n], [tau / (2 * J_m), h.acc_motor]]],
         N: [a.N, 0, [[up(360 / res), h.N_link], [up(360 * n_el / res), h.N_inverse], [a.N - 1, h.N_round]]],
         N_e: [a.N_e, 0, [[a.N, h.N_e_quadrature], [a.N_e - 1, h.N_e_round]]],
-        dtheta_m_rad: [a.dtheta_m_rad, decimalsFor(a.dtheta_m_rad, 3), [[-a.dtheta_m_rad, h.speed_sign],
+        dtheta_m_rad: [a.dtheta_m_rad, decimalsFor(a.dtheta_m_rad, S.dtheta_m_rad), [[-a.dtheta_m_rad, h.speed_sign],
                        [a.dtheta_m_turns, h.speed_turns]]],
       };
       const out = {};
       for (const [k, [v, decimals, misses]] of Object.entries(rows)) {
         out[k] = {right: [[cond(k, v)]], decimals: {[k]: decimals},
-                  misses: misses.filter(([m]) => Math.abs(m - v) > K.TOLS[String(decimals)])   // as ex4.grading
-                          .map(([m, hint]) => miss(hint, [cond(k, m)]))};
+                  misses: misses.map(([m, hint]) => miss(hint, [cond(k, m)]))};
       }
       return out;
     },
@@ -266,10 +265,13 @@ function key(ex, d, answers, G, Live, P) {
       const decimals = g.decimals && g.decimals[b.key] !== undefined ? g.decimals[b.key] : b.decimals;
       return {...b, decimals: decimals, asked: decimals === null ? "" : K.ASKED[String(decimals)]};
     });
-    const tols = {};
+    const tols = {}, answer = {};
     for (const b of boxes) { tols[b.key] = b.decimals === null ? 0.0 : K.TOLS[String(b.decimals)]; }
+    for (const c of g.right[0]) { if (c.terms.length === 1) { answer[c.terms[0][0]] = c.value; } }
+    // without the near misses that the answer itself meets (robotics1.exam.grading.key_of)
+    const misses = g.misses.filter(m => !root.R1CHECK.allHold(m.conditions, tols, answer));
     groups.push({name: layout.name, title: layout.title, symbol: layout.symbol, boxes: boxes, tols: tols,
-                 right: g.right, misses: g.misses});
+                 right: g.right, misses: misses});
   }
   return {exercise: ex, marks: K.MARKS, groups: groups};
 }
@@ -329,11 +331,7 @@ function formatText(ex, answers, d, G, only) {
 // ---------------------------------------------------------------- the page: book/practice/new
 // A statement (Markdown with $math$, robotics1.exam.spec.Exercise.statement_of) as HTML: the text escaped, each
 // formula in a span that the book's MathJax typesets (its processHtmlClass: "math")
-function escapeHtml(t) { return t.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;"); }
-function statementHtml(text) {
-  return text.split("$").map((part, k) => k % 2
-    ? `<span class="math notranslate nohighlight">\\(${escapeHtml(part)}\\)</span>` : escapeHtml(part)).join("");
-}
+const statementHtml = text => root.R1CHECK.mathHtml(text);   // check-answer.js's, as the boxes' labels
 const el = (tag, attrs, parent, text) => root.R1Live.el(tag, attrs, parent, text);
 // math written after the page's first typesetting (a figure's caption, a step): typeset by the page's MathJax
 function typeset(node) {

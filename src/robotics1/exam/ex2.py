@@ -113,7 +113,7 @@ def grading(d: dict, a: dict, result) -> tuple:
     R = matrix_group("R", r"${}^w\boldsymbol{R}_c$", r"{}^w\boldsymbol{R}_c", T, 3, 3, wrong + transposed)
     keys = ("p_x", "p_y", "p_z")
     p_boxes = tuple(Box(k, f"${k}$ of $O_c$ [m]") for k in keys)
-    p_wrong = [(M[:3, 3], hint) for M, hint in wrong if not np.allclose(M[:3, 3], T[:3, 3])]
+    p_wrong = [(M[:3, 3], hint) for M, hint in wrong]
     p_wrong.append(((h / 2, dist, r), HINTS["centre"]))
     p = Group("p", "$O_c$", p_boxes, (Alternative(equal(keys, T[:3, 3])),),
               tuple(Alternative(equal(keys, v), hint) for v, hint in p_wrong))

@@ -122,6 +122,8 @@ HINTS = {
     "speed_sign": r"The encoder's gear turns against the motor's: $\dot\theta_m = -n_{me} \dot\theta_e$.",
     "speed_turns": r"That is in turns per second: rad/s asked, one turn is $2\pi$ rad.",
 }
+#: The significant digits a box asks of each answer that is not a count (its decimals: decimals_for)
+SIGNIFICANT = {"J_l": 4, "ddtheta_l": 4, "dtheta_m_rad": 3}
 #: The slack of rounding a count up (N is a whole number: a computed 360/res a few roundings above
 #: an integer is that integer)
 COUNT_SLACK = 1e-9
@@ -133,10 +135,10 @@ def grading(d: dict, a: dict, result) -> tuple:
     J_m, tau, res = (as_float(d[k]) for k in ("J_m", "tau_m", "link_resolution_deg"))
     n, n_me, n_el = a["n"], a["n_me"], a["n_el"]
     up = lambda x: float(math.ceil(x - COUNT_SLACK))   # noqa: E731
-    rows = [("J_l", "$J_l$ [kg m²]", a["J_l"], decimals_for(a["J_l"]), [
+    rows = [("J_l", "$J_l$ [kg m²]", a["J_l"], decimals_for(a["J_l"], SIGNIFICANT["J_l"]), [
                 (J_m * n, HINTS["J_l_n"]), (J_m / n ** 2, HINTS["J_l_divided"]), (J_m * n_me ** 2, HINTS["J_l_n_me"])]),
             ("ddtheta_l", r"link acceleration $\ddot\theta_l$ [rad/s²]", a["ddtheta_l"],
-             decimals_for(a["ddtheta_l"]), [
+             decimals_for(a["ddtheta_l"], SIGNIFICANT["ddtheta_l"]), [
                 (tau / (n * J_m), HINTS["acc_link_inertia"]), (tau * n / (2 * J_m), HINTS["acc_times_n"]),
                 (tau / (2 * J_m), HINTS["acc_motor"])]),
             ("N", "$N$ [pulses/turn]", float(a["N"]), 0, [
@@ -145,12 +147,10 @@ def grading(d: dict, a: dict, result) -> tuple:
             ("N_e", "$N_e$ [disc lines]", float(a["N_e"]), 0, [
                 (float(a["N"]), HINTS["N_e_quadrature"]), (float(a["N_e"]) - 1, HINTS["N_e_round"])]),
             ("dtheta_m_rad", r"motor speed $\dot\theta_m$ [rad/s]", a["dtheta_m_rad"],
-             decimals_for(a["dtheta_m_rad"], 3), [
+             decimals_for(a["dtheta_m_rad"], SIGNIFICANT["dtheta_m_rad"]), [
                 (-a["dtheta_m_rad"], HINTS["speed_sign"]), (a["dtheta_m_turns"], HINTS["speed_turns"])])]
-    # a mistake that gives the answer (n_el = 1: n_me = n) is no near miss: it is right to the decimals asked
     return tuple(Group(k, label, (Box(k, label, dec),), (Alternative((value_box(k, v),)),),
-                       tuple(Alternative((value_box(k, m),), hint) for m, hint in misses
-                             if abs(m - v) > Box(k, label, dec).tol))
+                       tuple(Alternative((value_box(k, m),), hint) for m, hint in misses))
                  for k, label, v, dec, misses in rows)
 
 

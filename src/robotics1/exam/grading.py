@@ -39,8 +39,8 @@ import json
 import math
 import re
 
-__all__ = ["SLACK", "DEGREE_TOL", "DEGREE_PERIOD", "DEGREE_HINT", "MARKS", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
-           "answer_key", "parse_typed", "value_box", "word", "equal", "combination", "matrix_boxes",
+__all__ = ["SLACK", "DEGREE_TOL", "DEGREE_PERIOD", "DEGREE_MIN", "DEGREE_HINT", "MARKS", "Box", "Condition", "Alternative", "Group", "AnswerKey", "Report",
+           "answer_key", "key_of", "parse_typed", "value_box", "word", "equal", "combination", "matrix_boxes",
            "matrix_conditions", "matrix_group", "degree_misses", "grade_group"]
 
 #: Relative slack on every tolerance: binary rounding only, never a digit.
@@ -51,6 +51,8 @@ MARKS = {"right": "✔ right", "wrong": "✘ not this one", "incomplete": "… i
 DEGREE_TOL = 0.05
 #: A "degrees" near miss holds modulo a turn, as its angle does in radians (-180 and 180 alike)
 DEGREE_PERIOD = 360.0
+#: An angle at most this small (rad) reads nearly alike in degrees: it gets no "degrees" near miss
+DEGREE_MIN = 0.01
 #: The hint of a "degrees instead of radians" near miss (:func:`degree_misses`).
 DEGREE_HINT = r"Degrees? The angles are asked in radians (multiply degrees by $\pi/180$)."
 
@@ -196,7 +198,7 @@ def degree_misses(alternatives, keys, hint=None) -> tuple[Alternative, ...]:
     for alt in alternatives:
         conds = tuple(Condition(c.terms, math.degrees(c.value), False, DEGREE_TOL, DEGREE_PERIOD) for c in alt.conditions
                       if len(c.terms) == 1 and c.terms[0][0] in keys and isinstance(c.value, float) and c.angle
-                      and abs(c.value) > 0.01)
+                      and abs(c.value) > DEGREE_MIN)
         if conds:
             out.append(Alternative(conds, hint))
     return tuple(out)
@@ -356,23 +358,42 @@ class AnswerKey:
         return json.dumps(self.to_json(), separators=(",", ":"))
 
 
+def _distinct(group: Group) -> Group:
+    """``group`` without the near misses that its answer itself meets (the values of its first
+    right alternative, typed: a mistake that gives the answer, such as R_if^T of a symmetric
+    R_if or J_m n_me^2 when n_el = 1, is no near miss)."""
+    right = {c.keys[0]: c.value for c in group.right[0].conditions if len(c.terms) == 1}
+    tols = {b.key: b.tol for b in group.boxes}
+    misses = tuple(m for m in group.misses if not all(_holds(c, tols, right) is True for c in m.conditions))
+    return dataclasses.replace(group, misses=misses)
+
+
+def key_of(exercise: str, data: dict, solution) -> AnswerKey:
+    """The answer key of ``exercise`` for ``data`` (strings), from its
+    :class:`~robotics1.exam.Solution` (Exercise 5: a list, one per target): the specification's
+    groups (``Exercise.grading``), each without the near misses its answer meets."""
+    from . import spec_of
+
+    if isinstance(solution, (list, tuple)):
+        answers, result = [s.answers for s in solution], [s.result for s in solution]
+    else:
+        answers, result = solution.answers, solution.result
+    return AnswerKey(exercise, tuple(_distinct(g) for g in spec_of(exercise).grading(data, answers, result)))
+
+
 def answer_key(exercise: str, data: dict | None = None) -> AnswerKey:
     """The answer key of ``exercise`` for ``data`` (its data as strings, as ``robotics1 solve``
     and the data file hold them; Exercise 5: ``L`` and ``targets``, a list of
-    ``{p_x, p_y, p_z, alpha}``), or for the exam's own data when ``data`` is None."""
-    from . import exam_data, load_data, solution, spec_of
+    ``{p_x, p_y, p_z, alpha}``), or for the exam's own data when ``data`` is None: :func:`~robotics1.exam.grading.key_of`
+    its solution."""
+    from . import exam_data, load_data, solution
 
-    spec = spec_of(exercise)
     if exercise == "ex5":
         if data is None:
             table = load_data()["ex5"]
             names = ("p_x", "p_y", "p_z", "alpha")
             data = {"L": table["L"], "targets": [dict(zip(names, (p.strip() for p in t.split(","))))
                                                  for t in table["targets"].values()]}
-        sols = [solution("ex5", {"L": data["L"], **t}) for t in data["targets"]]
-        groups = spec.grading(data, [s.answers for s in sols], [s.result for s in sols])
-    else:
-        data = exam_data(exercise) if data is None else data
-        sol = solution(exercise, data)
-        groups = spec.grading(data, sol.answers, sol.result)
-    return AnswerKey(exercise, tuple(groups))
+        return key_of("ex5", data, [solution("ex5", {"L": data["L"], **t}) for t in data["targets"]])
+    data = exam_data(exercise) if data is None else data
+    return key_of(exercise, data, solution(exercise, data))
